@@ -1,0 +1,14 @@
+#pragma once
+// One function per CLI command; each lives in its own <name>_command.cpp.
+#include <string>
+#include <vector>
+
+namespace ms::cli {
+
+using Args = std::vector<std::string>;
+
+int runCheck(const Args& args);
+int runRepair(const Args& args);
+int runSample(const Args& args);
+
+}  // namespace ms::cli

@@ -1,0 +1,1 @@
+morphosphere_core_module(common)

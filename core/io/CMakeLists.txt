@@ -1,0 +1,1 @@
+morphosphere_core_module(io DEPENDS ms_core_mesh)

@@ -1,0 +1,1 @@
+morphosphere_core_module(mesh DEPENDS ms_core_common)

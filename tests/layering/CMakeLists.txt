@@ -1,0 +1,7 @@
+add_test(NAME layering.core_has_no_qt_or_vtk_and_viz_has_no_qt_widgets
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+set_tests_properties(layering.core_has_no_qt_or_vtk_and_viz_has_no_qt_widgets PROPERTIES LABELS "layering")
+# The check itself must catch a violation: run it on a planted bad tree.
+add_test(NAME layering.detects_a_planted_violation
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/planted -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+set_tests_properties(layering.detects_a_planted_violation PROPERTIES LABELS "layering" WILL_FAIL TRUE)

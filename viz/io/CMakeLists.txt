@@ -1,0 +1,1 @@
+morphosphere_viz_module(io DEPENDS ms_core_io)
