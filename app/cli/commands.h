@@ -10,5 +10,8 @@ using Args = std::vector<std::string>;
 int runCheck(const Args& args);
 int runRepair(const Args& args);
 int runSample(const Args& args);
+int runMap(const Args& args);
+int runPrepare(const Args& args);
+int runRun(const Args& args);
 
 }  // namespace ms::cli

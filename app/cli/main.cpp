@@ -21,6 +21,9 @@ const Command kCommands[] = {
     {"sample", "sample --out DIR                 write the bundled synthetic sample project", ms::cli::runSample},
     {"check", "check [--json] [--self-intersections] FILE...   topology and validity report", ms::cli::runCheck},
     {"repair", "repair IN --out OUT [options]    explicit, reported repairs", ms::cli::runRepair},
+    {"prepare", "prepare INPUT --out OUTPUT.ply [--target-vertices N] [--edge-length L] [--threshold T | --label K]", ms::cli::runPrepare},
+    {"map", "map MESH --out SPHERE.ply [--report REPORT.json]   spherical conformal map", ms::cli::runMap},
+    {"run", "run PROJECT.json --out DIR [--skip-invalid]   consistent parameterization + remeshes of a sample", ms::cli::runRun},
 };
 
 void printUsage(std::FILE* out) {

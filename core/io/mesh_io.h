@@ -19,13 +19,15 @@ enum class MeshFormat { Ply, Obj, Stl, Off, Vtp, Vtk, Unknown };
 MeshFormat meshFormatFromPath(const std::filesystem::path& path);
 
 struct MeshReadInfo {
-  int weldedVertices = 0;          // STL: corners merged because they were bit-identical
+  int weldedVertices = 0;          // STL: corners merged because they were bit-identical (-0 == +0)
   int triangulatedPolygons = 0;    // OBJ/OFF/PLY: faces with more than three corners split
   std::vector<std::string> notes;  // anything else the reader changed or skipped, as sentences
   std::string encoding;            // how the file was stored, e.g. "ply binary_big_endian", "stl ascii"
 };
 
 // Reads PLY, OBJ, STL or OFF; throws FileError / ParseError naming the file, line or element.
+// The result always has at least one triangle, finite coordinates and indices in range (a file
+// without faces is a ParseError); polygons are fan-triangulated (c0, ci, ci+1).
 TriangleMesh readMesh(const std::filesystem::path& path, MeshReadInfo* info = nullptr);
 TriangleMesh readPly(const std::filesystem::path& path, MeshReadInfo* info = nullptr);
 TriangleMesh readObj(const std::filesystem::path& path, MeshReadInfo* info = nullptr);

@@ -90,7 +90,7 @@ bool parseDouble(std::string_view token, double& value) { return parseWhole(toke
 bool parseFloat(std::string_view token, float& value) { return parseWhole(token, value); }
 bool parseInteger(std::string_view token, long long& value) { return parseWhole(token, value); }
 
-std::string quoted(std::string_view token) {
+std::string quoteToken(std::string_view token) {
   constexpr std::size_t kMaxShown = 40;
   std::string text = "'";
   for (std::size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
@@ -108,6 +108,12 @@ std::string quoted(std::string_view token) {
 }
 
 std::string lineLocation(int line) { return "line " + std::to_string(line); }
+
+std::string numberText(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
 
 void appendFan(std::vector<Triangle>& triangles, const int* corners, std::size_t n) {
   for (std::size_t i = 1; i + 1 < n; ++i) triangles.push_back({corners[0], corners[i], corners[i + 1]});

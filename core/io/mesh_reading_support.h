@@ -8,6 +8,7 @@
 
 #include "core/common/errors.h"
 #include "core/common/progress.h"
+#include "core/io/mesh_io.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms::io_detail {
@@ -20,6 +21,7 @@ public:
   bool next(std::string_view& line);
   int lineNumber() const { return lineNumber_; }  // the line last returned
   std::size_t remainingBytes() const { return text_.size() - position_; }
+  std::size_t position() const { return position_; }  // offset of the next line
 
 private:
   std::string_view text_;
@@ -54,8 +56,9 @@ bool parseFloat(std::string_view token, float& value);
 bool parseInteger(std::string_view token, long long& value);
 
 // A token for an error message: quoted, shortened, non-printable bytes escaped.
-std::string quoted(std::string_view token);
+std::string quoteToken(std::string_view token);
 std::string lineLocation(int line);  // "line 12"
+std::string numberText(double value);  // shortest exact text, e.g. "57", "1.5", "nan"
 
 // Appends the fan triangulation (c0, ci, ci+1) of a polygon with n >= 3 corners.
 void appendFan(std::vector<Triangle>& triangles, const int* corners, std::size_t n);
@@ -69,5 +72,15 @@ void requireFaces(const TriangleMesh& mesh, const std::string& sourceName);
 
 // Progress is reported every this many elements (cheap enough, frequent enough to cancel).
 constexpr int kProgressInterval = 1 << 16;
+
+// The per-format readers behind readMeshFromMemory; `info` is always valid here.
+TriangleMesh parsePly(std::string_view bytes, const std::string& sourceName, MeshReadInfo& info,
+                      const Progress& progress);
+TriangleMesh parseObj(std::string_view bytes, const std::string& sourceName, MeshReadInfo& info,
+                      const Progress& progress);
+TriangleMesh parseStl(std::string_view bytes, const std::string& sourceName, MeshReadInfo& info,
+                      const Progress& progress);
+TriangleMesh parseOff(std::string_view bytes, const std::string& sourceName, MeshReadInfo& info,
+                      const Progress& progress);
 
 }  // namespace ms::io_detail

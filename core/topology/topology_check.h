@@ -24,6 +24,10 @@ struct ComponentTopology {
   bool manifold = false;
   int eulerCharacteristic = 0;
   std::optional<int> genus;  // defined for closed, manifold, orientable components
+  int nonManifoldEdges = 0;
+  int nonManifoldVertices = 0;
+  bool orientable = true;
+  int firstFace = 0;  // lowest face index: components are listed in this order
 };
 
 struct TopologyReport {
@@ -31,26 +35,39 @@ struct TopologyReport {
   int faces = 0;
   int edges = 0;
   int boundaryEdges = 0;
-  int boundaryLoops = 0;
+  int boundaryLoops = 0;        // connected sets of boundary edges (holes touching at a vertex count once)
   int nonManifoldEdges = 0;     // edges with more than two incident faces
-  int nonManifoldVertices = 0;  // vertices whose incident faces form more than one fan
+  // Vertices whose incident faces form more than one fan (pinch points). Fans are joined through
+  // any shared edge, so the ends of a non-manifold edge are not counted again here.
+  int nonManifoldVertices = 0;
   int components = 0;           // connected through shared vertices
   int eulerCharacteristic = 0;  // V - E + F over the referenced vertices
-  std::optional<int> genus;     // one closed manifold component: its genus; several: the sum; else none
+  // Faces with a repeated vertex index are counted in `faces` and `degenerateFaces` but have no
+  // edges and take no part in edges, components, fans, orientation or the Euler characteristic.
+  // One closed manifold component: its genus. Otherwise the sum over the closed, manifold,
+  // orientable components (genus = (2 - χ) / 2 each); none when there is no such component.
+  std::optional<int> genus;
   std::vector<ComponentTopology> componentDetails;
   int degenerateFaces = 0;
   int duplicateFaces = 0;
   int unreferencedVertices = 0;
-  bool consistentlyOriented = false;
+  bool consistentlyOriented = false;  // every two-face edge is run over in opposite directions
+  int inconsistentEdges = 0;     // two-face edges run over twice in the same direction
+  int facesAgainstNeighbours = 0;  // fewest faces whose flip makes the orientation consistent
+  bool orientable = true;        // every patch of faces joined through two-face edges is orientable
   bool outwardOriented = false;  // signed volume > 0
   double area = 0.0;
   double signedVolume = 0.0;
   BoundingBox bounds;
   std::optional<int> selfIntersectingFaces;  // set when findSelfIntersections was asked
-  bool validGenus0 = false;      // one closed, manifold, consistently oriented genus-0 component
+  // One closed, manifold, consistently and outward oriented genus-0 component (χ = 2) without
+  // degenerate or duplicate faces, unreferenced vertices or (when searched) self-intersections.
+  bool validGenus0 = false;
   std::vector<std::string> problems;  // readable sentences; empty exactly when validGenus0
 };
 
+// O(n log n) (duplicate search) and O(n) otherwise; self-intersections add CGAL's box search.
+// Throws InvalidInputError when a face refers to a vertex that does not exist.
 TopologyReport checkTopology(const TriangleMesh& mesh, const TopologyCheckOptions& options = {},
                              const Progress& progress = {});
 

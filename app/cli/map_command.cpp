@@ -1,0 +1,99 @@
+// morphosphere-cli map: the spherical conformal map of a closed genus-0 mesh, with its quality report.
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/cli/cli_support.h"
+#include "app/cli/commands.h"
+#include "core/common/atomic_file.h"
+#include "core/common/errors.h"
+#include "core/conformal/spherical_conformal_map.h"
+#include "core/io/mesh_io.h"
+#include "viz/io/mesh_loader.h"
+
+namespace ms::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: morphosphere-cli map MESH --out SPHERE.ply [--report REPORT.json] [options]\n"
+    "\n"
+    "Maps a closed genus-0 surface conformally onto the unit sphere (FLASH two-step map, refined\n"
+    "by conformal-energy descent, normalized to zero area-weighted mass centre) and writes the\n"
+    "sphere as a double-precision PLY with the input's vertex order and triangles.\n"
+    "  --out FILE                  the spherical mesh (.ply)\n"
+    "  --report FILE               the quality report as JSON\n"
+    "  --refinement-iterations N   conformal-energy descent steps (default 3; 0 = FLASH only)\n"
+    "  --south-fixed-fraction F    vertices held in the south-pole Beltrami step (default 0.8)\n"
+    "  --quiet                     no progress lines on stderr\n"
+    "Exit status: 0 done, 1 the mesh is not a closed genus-0 surface (or the map failed),\n"
+    "2 bad arguments or unreadable input.\n";
+
+using Json = nlohmann::ordered_json;
+
+}  // namespace
+
+int runMap(const Args& args) {
+  const Arguments arguments(args, {"--help", "--quiet"},
+                            {"--out", "--report", "--refinement-iterations", "--south-fixed-fraction"});
+  if (arguments.has("--help")) {
+    std::fputs(kUsage, stdout);
+    return kExitOk;
+  }
+  if (arguments.positional().size() != 1) throw UsageError("give exactly one mesh file.");
+  const std::string input = arguments.positional().front();
+  const std::string output = arguments.required("--out");
+  SphericalConformalMapOptions options;
+  options.refinementIterations = static_cast<int>(arguments.integer("--refinement-iterations", options.refinementIterations));
+  options.southPoleFixedFraction = arguments.number("--south-fixed-fraction", options.southPoleFixedFraction);
+  if (options.refinementIterations < 0) throw UsageError("--refinement-iterations must not be negative.");
+  if (!(options.southPoleFixedFraction > 0.0 && options.southPoleFixedFraction < 1.0))
+    throw UsageError("--south-fixed-fraction must lie strictly between 0 and 1.");
+
+  MeshReadInfo info;
+  const TriangleMesh surface = viz::loadMesh(input, &info);
+  for (const std::string& note : info.notes) std::fprintf(stderr, "%s: %s\n", input.c_str(), note.c_str());
+  SphericalMapResult result;
+  try {
+    result = computeSphericalConformalMap(surface, options, stderrProgress(arguments.has("--quiet")));
+  } catch (const InvalidInputError& e) {
+    std::fprintf(stderr, "morphosphere-cli map: %s is not a closed genus-0 surface: %s\n", input.c_str(), e.what());
+    return kExitFailure;
+  }
+  writePly(output, result.sphere);
+
+  const ConformalQuality& q = result.quality;
+  std::printf("%s -> %s: %d vertices, %d triangles\n", input.c_str(), output.c_str(), surface.vertexCount(),
+              surface.triangleCount());
+  std::printf("  angle distortion   mean %.4f deg, sd %.4f deg, max %.3f deg\n", q.angleDistortionMeanDeg,
+              q.angleDistortionSdDeg, q.angleDistortionMaxDeg);
+  std::printf("  area distortion    %.4f (mean |log area ratio|)\n", q.areaDistortion);
+  std::printf("  folded triangles   %d\n", q.foldedTriangles);
+  std::printf("  |mass centre|      %.3g\n", q.massCentreNorm);
+  std::printf("  time               %.3f s (", result.seconds);
+  for (size_t k = 0; k < result.stageSeconds.size(); ++k)
+    std::printf("%s%s %.3f", k ? ", " : "", result.stageSeconds[k].first.c_str(), result.stageSeconds[k].second);
+  std::printf(")\n");
+  for (const std::string& note : result.notes) std::printf("  note: %s\n", note.c_str());
+
+  if (const auto report = arguments.value("--report")) {
+    Json stages = Json::object();
+    for (const auto& [stage, seconds] : result.stageSeconds) stages[stage] = seconds;
+    Json j{{"input", input},
+           {"output", output},
+           {"vertices", surface.vertexCount()},
+           {"triangles", surface.triangleCount()},
+           {"angle_distortion_mean_deg", q.angleDistortionMeanDeg},
+           {"angle_distortion_sd_deg", q.angleDistortionSdDeg},
+           {"angle_distortion_max_deg", q.angleDistortionMaxDeg},
+           {"area_distortion", q.areaDistortion},
+           {"folded_triangles", q.foldedTriangles},
+           {"mass_centre_norm", q.massCentreNorm},
+           {"seconds", result.seconds},
+           {"stage_seconds", stages},
+           {"notes", result.notes}};
+    writeTextFileAtomically(*report, j.dump(2) + "\n");
+  }
+  return kExitOk;
+}
+
+}  // namespace ms::cli

@@ -1,0 +1,84 @@
+// morphosphere: the desktop application. A thin shell over the core and the viz facade.
+//   morphosphere [FILE...]                 open meshes and projects (.json)
+//   morphosphere --screenshot PATH FILE... open, render, save a grab of the window to PATH, quit
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QPixmap>
+#include <QScreen>
+#include <QTimer>
+#include <cstdio>
+
+#include "app/gui/main_window.h"
+
+namespace {
+
+// Saves a grab of the window, including the natively rendered 3D view, and quits. Prints the
+// 3D view's rectangle inside the image so that tests can look at exactly that region.
+void takeScreenshotAndQuit(ms::gui::MainWindow& window, const QString& path) {
+  window.scene().refresh();
+  // Let the window manager and layout settle before the final render and grab.
+  QTimer::singleShot(250, &window, [&window, path] {
+    // Settle pending layout and expose events, then render synchronously right before the grab.
+    QApplication::processEvents();
+    window.scene().refresh();
+    QScreen* screen = window.screen();
+    const QPixmap pixmap = screen != nullptr ? screen->grabWindow(window.winId()) : QPixmap();
+    if (pixmap.isNull() || !pixmap.save(path, "PNG")) {
+      std::fprintf(stderr, "morphosphere: could not save the screenshot to %s\n", path.toLocal8Bit().constData());
+      QApplication::exit(1);
+      return;
+    }
+    const QRect view = window.sceneRectInWindow();
+    const qreal ratio = pixmap.devicePixelRatio();
+    std::printf("screenshot %s view %d %d %d %d\n", path.toLocal8Bit().constData(), static_cast<int>(view.x() * ratio),
+                static_cast<int>(view.y() * ratio), static_cast<int>(view.width() * ratio),
+                static_cast<int>(view.height() * ratio));
+    std::fflush(stdout);
+    QApplication::exit(window.errorCount() > 0 ? 1 : 0);
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setApplicationName(QStringLiteral("MorphoSphere"));
+  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  QApplication::setOrganizationName(QStringLiteral("MorphoSphere"));
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral("Geometric morphometrics of closed genus-0 surfaces."));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                      QStringLiteral("Open FILEs, render, save a grab of the window to PATH and quit "
+                                                     "(exit code 1 when anything failed)."),
+                                      QStringLiteral("PATH"));
+  parser.addOption(screenshot);
+  const QCommandLineOption colorBy(QStringList{QStringLiteral("color-by"), QStringLiteral("colour-by")},
+                                   QStringLiteral("Colour surfaces by the vertex field NAME (a PLY vertex property) "
+                                                  "where they have it."),
+                                   QStringLiteral("NAME"));
+  parser.addOption(colorBy);
+  parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Meshes and projects (.json) to open."),
+                               QStringLiteral("[FILE...]"));
+  parser.process(app);
+
+  const bool batch = parser.isSet(screenshot);
+  ms::gui::MainWindow window(batch);
+  window.resize(1400, 860);
+  if (parser.isSet(colorBy)) window.setColorBy(parser.value(colorBy).toStdString());
+  window.show();
+  window.openFiles(parser.positionalArguments());
+
+  if (batch) {
+    const QString path = parser.value(screenshot);
+    auto whenIdle = [&window, path] { QTimer::singleShot(300, &window, [&window, path] { takeScreenshotAndQuit(window, path); }); };
+    if (window.tasks().busy()) {
+      QObject::connect(&window.tasks(), &ms::gui::TaskRunner::idle, &window, whenIdle, Qt::SingleShotConnection);
+    } else {
+      whenIdle();
+    }
+  }
+  return QApplication::exec();
+}

@@ -1,0 +1,35 @@
+#pragma once
+// One specimen as the GUI holds it: where it came from, its surface, its check report.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/io/mesh_io.h"
+#include "core/mesh/triangle_mesh.h"
+#include "core/topology/topology_check.h"
+#include "viz/render/scene_view.h"
+
+namespace ms::gui {
+
+struct Specimen {
+  std::string id;
+  std::string group;
+  std::filesystem::path meshPath;
+  std::shared_ptr<const TriangleMesh> mesh;  // null when it could not be read
+  MeshReadInfo readInfo;
+  std::optional<TopologyReport> report;
+  std::vector<ScalarField> scalars;      // per-vertex fields stored in the mesh file (PLY properties)
+  std::vector<viz::Landmark> landmarks;  // present landmarks, labelled with template names
+  std::string loadError;                 // why the mesh or its landmarks could not be read
+};
+
+// Short status for the list: "valid genus 0", "genus 2", "3 components", "unreadable", ...
+std::string checkSummary(const Specimen& specimen);
+
+// How a field is coloured: signed fields (values on both sides of zero) with the diverging map,
+// symmetric around zero; all others with the sequential map over their range.
+viz::ScalarColoring coloringFor(const ScalarField& field);
+
+}  // namespace ms::gui

@@ -1,0 +1,28 @@
+#pragma once
+// Loading specimens for the GUI, on a worker thread: read each mesh, check its topology, read its
+// landmarks. A file that cannot be read is reported, the others still load; cancelling throws.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/gui/specimen.h"
+#include "core/common/progress.h"
+
+namespace ms::gui {
+
+struct SpecimenLoadResult {
+  std::vector<Specimen> specimens;    // in input order; unreadable project entries included
+  std::vector<std::string> failures;  // one sentence per file that could not be read
+};
+
+// True for project files (".json"); everything else is opened as a mesh.
+bool isProjectFile(const std::filesystem::path& path);
+
+// Meshes given one by one: the specimen id is the file name without extension.
+SpecimenLoadResult loadMeshSpecimens(const std::vector<std::filesystem::path>& files, const Progress& progress);
+
+// Every specimen of a project, with its group and landmarks. Throws InvalidInputError / FileError
+// when the project itself is unusable.
+SpecimenLoadResult loadProjectSpecimens(const std::filesystem::path& projectFile, const Progress& progress);
+
+}  // namespace ms::gui

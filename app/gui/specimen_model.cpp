@@ -1,0 +1,113 @@
+#include "app/gui/specimen_model.h"
+
+#include <QBrush>
+#include <QColor>
+#include <QLocale>
+#include <QString>
+#include <QStringList>
+
+namespace ms::gui {
+namespace {
+
+QString toolTipFor(const Specimen& s) {
+  QStringList lines;
+  lines << QString::fromStdString(s.meshPath.string());
+  if (!s.loadError.empty()) lines << QString::fromStdString(s.loadError);
+  if (s.report) {
+    for (const std::string& problem : s.report->problems) lines << QStringLiteral("• ") + QString::fromStdString(problem);
+  }
+  return lines.join('\n');
+}
+
+}  // namespace
+
+std::string checkSummary(const Specimen& s) {
+  if (!s.mesh) return "unreadable";
+  if (!s.report) return "not checked";
+  const TopologyReport& r = *s.report;
+  if (r.validGenus0) return s.loadError.empty() ? "valid, genus 0" : "valid, landmarks unreadable";
+  if (r.components > 1) return std::to_string(r.components) + " components";
+  if (r.boundaryEdges > 0) return std::to_string(r.boundaryLoops) + " holes";
+  if (r.nonManifoldEdges > 0 || r.nonManifoldVertices > 0) return "non-manifold";
+  if (r.genus && *r.genus != 0) return "genus " + std::to_string(*r.genus);
+  return std::to_string(r.problems.size()) + (r.problems.size() == 1 ? " problem" : " problems");
+}
+
+viz::ScalarColoring coloringFor(const ScalarField& field) {
+  viz::ScalarColoring coloring;
+  coloring.name = field.name;
+  coloring.values = field.values;
+  bool negative = false;
+  bool positive = false;
+  for (double v : field.values) {
+    negative = negative || v < 0.0;
+    positive = positive || v > 0.0;
+  }
+  const bool signedField = negative && positive;
+  coloring.map = signedField ? viz::ColorMap::CoolWarm : viz::ColorMap::Viridis;
+  coloring.symmetricAroundZero = signedField;
+  return coloring;
+}
+
+int SpecimenModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(specimens_.size());
+}
+
+int SpecimenModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
+
+QVariant SpecimenModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= count()) return {};
+  const Specimen& s = specimen(index.row());
+  const QLocale locale;
+  if (role == Qt::DisplayRole) {
+    switch (index.column()) {
+      case IdColumn: return QString::fromStdString(s.id);
+      case GroupColumn: return QString::fromStdString(s.group);
+      case VerticesColumn: return s.mesh ? locale.toString(s.mesh->vertexCount()) : QString();
+      case TrianglesColumn: return s.mesh ? locale.toString(s.mesh->triangleCount()) : QString();
+      case CheckColumn: return QString::fromStdString(checkSummary(s));
+      default: return {};
+    }
+  }
+  if (role == Qt::ToolTipRole) return toolTipFor(s);
+  if (role == Qt::TextAlignmentRole && (index.column() == VerticesColumn || index.column() == TrianglesColumn)) {
+    return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  }
+  if (role == Qt::ForegroundRole && index.column() == CheckColumn) {
+    const bool good = s.report && s.report->validGenus0 && s.loadError.empty();
+    return QBrush(good ? QColor(0x1b, 0x7a, 0x3a) : QColor(0xb0, 0x22, 0x1c));
+  }
+  return {};
+}
+
+QVariant SpecimenModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+  switch (section) {
+    case IdColumn: return tr("Specimen");
+    case GroupColumn: return tr("Group");
+    case VerticesColumn: return tr("Vertices");
+    case TrianglesColumn: return tr("Triangles");
+    case CheckColumn: return tr("Check");
+    default: return {};
+  }
+}
+
+void SpecimenModel::insert(int row, std::vector<Specimen> specimens) {
+  if (specimens.empty()) return;
+  beginInsertRows({}, row, row + static_cast<int>(specimens.size()) - 1);
+  specimens_.insert(specimens_.begin() + row, std::make_move_iterator(specimens.begin()),
+                    std::make_move_iterator(specimens.end()));
+  endInsertRows();
+}
+
+std::vector<Specimen> SpecimenModel::take(int row, int n) {
+  if (n <= 0) return {};
+  beginRemoveRows({}, row, row + n - 1);
+  std::vector<Specimen> taken(std::make_move_iterator(specimens_.begin() + row),
+                              std::make_move_iterator(specimens_.begin() + row + n));
+  specimens_.erase(specimens_.begin() + row, specimens_.begin() + row + n);
+  endRemoveRows();
+  return taken;
+}
+
+}  // namespace ms::gui

@@ -1,0 +1,161 @@
+#include "core/conformal/closed_surface_graph.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <string>
+
+#include "core/common/errors.h"
+
+namespace ms {
+namespace {
+
+int findRoot(std::vector<int>& parent, int v) {
+  while (parent[v] != v) {
+    parent[v] = parent[parent[v]];
+    v = parent[v];
+  }
+  return v;
+}
+
+std::string edgeName(int a, int b) { return "(" + std::to_string(a) + ", " + std::to_string(b) + ")"; }
+
+}  // namespace
+
+ClosedSurfaceGraph buildClosedSurfaceGraph(const TriangleMesh& mesh) {
+  const int vertexCount = mesh.vertexCount();
+  const int triangleCount = mesh.triangleCount();
+  if (vertexCount < 4 || triangleCount < 4)
+    throw InvalidInputError("The mesh is not a closed genus-0 surface: it has " + std::to_string(vertexCount) +
+                            " vertices and " + std::to_string(triangleCount) +
+                            " triangles, fewer than a tetrahedron.");
+  for (int t = 0; t < triangleCount; ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k)
+      if (tri[k] < 0 || tri[k] >= vertexCount)
+        throw InvalidInputError("Triangle " + std::to_string(t) + " refers to vertex " + std::to_string(tri[k]) +
+                                ", which does not exist.");
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0])
+      throw InvalidInputError("Triangle " + std::to_string(t) + " repeats a vertex; the mesh is not a valid surface.");
+  }
+
+  // Bucket the 3F half-edges by their smaller vertex (counting sort), then sort each bucket by the
+  // larger vertex: linear work, and a deterministic order.
+  std::vector<int> bucketStart(vertexCount + 1, 0);
+  for (const Triangle& tri : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++bucketStart[std::min(tri[(k + 1) % 3], tri[(k + 2) % 3]) + 1];
+  std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
+  // Half-edge record: larger vertex, direction (0 when it runs small -> large), and its corner id 3t+k.
+  struct HalfEdge {
+    int other;
+    int corner;
+  };
+  std::vector<HalfEdge> halfEdges(3 * static_cast<size_t>(triangleCount));
+  {
+    std::vector<int> fill(bucketStart.begin(), bucketStart.end() - 1);
+    for (int t = 0; t < triangleCount; ++t) {
+      const Triangle& tri = mesh.triangles[t];
+      for (int k = 0; k < 3; ++k) {
+        const int a = tri[(k + 1) % 3], b = tri[(k + 2) % 3];
+        halfEdges[fill[std::min(a, b)]++] = {std::max(a, b), 3 * t + k};
+      }
+    }
+  }
+
+  ClosedSurfaceGraph graph;
+  graph.vertexCount = vertexCount;
+  graph.columnStart.assign(vertexCount + 1, 0);
+  graph.rowIndex.reserve(vertexCount + 3 * static_cast<size_t>(triangleCount) / 2);
+  graph.edgeSlot.resize(triangleCount);
+  std::vector<int> parent(vertexCount);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<char> used(vertexCount, 0);
+
+  for (int v = 0; v < vertexCount; ++v) {
+    graph.columnStart[v] = static_cast<int>(graph.rowIndex.size());
+    graph.rowIndex.push_back(v);
+    auto begin = halfEdges.begin() + bucketStart[v], end = halfEdges.begin() + bucketStart[v + 1];
+    std::sort(begin, end, [](const HalfEdge& x, const HalfEdge& y) {
+      return x.other != y.other ? x.other < y.other : x.corner < y.corner;
+    });
+    for (auto it = begin; it != end;) {
+      auto next = it;
+      while (next != end && next->other == it->other) ++next;
+      const int other = it->other;
+      const long count = next - it;
+      if (count == 1)
+        throw InvalidInputError("The mesh is not closed: edge " + edgeName(v, other) +
+                                " belongs to only one triangle (" + std::to_string(it->corner / 3) +
+                                "), so the surface has a boundary.");
+      if (count > 2)
+        throw InvalidInputError("The mesh is not manifold: edge " + edgeName(v, other) + " is shared by " +
+                                std::to_string(count) + " triangles.");
+      const auto runsUp = [&](const HalfEdge& h) {
+        const Triangle& tri = mesh.triangles[h.corner / 3];
+        return tri[(h.corner % 3 + 1) % 3] == v;
+      };
+      if (runsUp(*it) == runsUp(*(it + 1)))
+        throw InvalidInputError("The mesh is not consistently oriented: triangles " +
+                                std::to_string(it->corner / 3) + " and " + std::to_string((it + 1)->corner / 3) +
+                                " traverse edge " + edgeName(v, other) + " in the same direction.");
+      const int slot = static_cast<int>(graph.rowIndex.size());
+      graph.rowIndex.push_back(other);
+      for (auto h = it; h != next; ++h) graph.edgeSlot[h->corner / 3][h->corner % 3] = slot;
+      used[v] = used[other] = 1;
+      const int ra = findRoot(parent, v), rb = findRoot(parent, other);
+      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+      ++graph.edgeCount;
+      it = next;
+    }
+  }
+  graph.columnStart[vertexCount] = static_cast<int>(graph.rowIndex.size());
+
+  for (int v = 0; v < vertexCount; ++v)
+    if (!used[v])
+      throw InvalidInputError("Vertex " + std::to_string(v) +
+                              " is used by no triangle; remove unreferenced vertices before mapping.");
+  int components = 0;
+  for (int v = 0; v < vertexCount; ++v)
+    if (findRoot(parent, v) == v) ++components;
+  if (components != 1)
+    throw InvalidInputError("The mesh has " + std::to_string(components) +
+                            " connected components; a spherical map needs exactly one.");
+  const int euler = vertexCount - graph.edgeCount + triangleCount;
+  if (euler != 2) {
+    const int genus = (2 - euler) / 2;
+    throw InvalidInputError("The mesh is closed but not genus 0: V - E + F = " + std::to_string(vertexCount) +
+                            " - " + std::to_string(graph.edgeCount) + " + " + std::to_string(triangleCount) +
+                            " = " + std::to_string(euler) + ", i.e. genus " + std::to_string(genus) +
+                            " (handles must be removed before a spherical map exists).");
+  }
+  // A pinched vertex (two fans sharing it) can still give chi = 2 (two spheres glued at two
+  // points), so walk the fan of every vertex and compare with its number of triangles.
+  std::vector<std::array<int, 2>> slotTriangles(graph.rowIndex.size(), {-1, -1});
+  for (int t = 0; t < triangleCount; ++t)
+    for (int k = 0; k < 3; ++k) {
+      auto& pair = slotTriangles[graph.edgeSlot[t][k]];
+      pair[pair[0] < 0 ? 0 : 1] = t;
+    }
+  std::vector<int> incident(vertexCount, 0), firstTriangle(vertexCount, -1);
+  for (int t = 0; t < triangleCount; ++t)
+    for (int corner : mesh.triangles[t]) {
+      ++incident[corner];
+      if (firstTriangle[corner] < 0) firstTriangle[corner] = t;
+    }
+  for (int v = 0; v < vertexCount; ++v) {
+    int t = firstTriangle[v], fan = 0;
+    do {
+      const Triangle& tri = mesh.triangles[t];
+      const int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+      const auto& pair = slotTriangles[graph.edgeSlot[t][(k + 1) % 3]];
+      t = pair[0] == t ? pair[1] : pair[0];
+      ++fan;
+    } while (t != firstTriangle[v] && fan <= incident[v]);
+    if (fan != incident[v])
+      throw InvalidInputError("The mesh is not manifold at vertex " + std::to_string(v) + ": its " +
+                              std::to_string(incident[v]) + " triangles form more than one fan.");
+  }
+  return graph;
+}
+
+}  // namespace ms

@@ -1,0 +1,136 @@
+#include "core/conformal/spherical_conformal_map.h"
+
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "core/common/errors.h"
+#include "core/conformal/closed_surface_graph.h"
+#include "core/conformal/conformal_refinement.h"
+#include "core/conformal/flash_steps.h"
+#include "core/conformal/mobius_centring.h"
+#include "core/conformal/sparse_spd_solver.h"
+
+namespace ms {
+namespace {
+
+class StageClock {
+public:
+  explicit StageClock(std::vector<std::pair<std::string, double>>& stages) : stages_(stages) {}
+  void finish(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    stages_.emplace_back(stage, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+  }
+
+private:
+  std::vector<std::pair<std::string, double>>& stages_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+int countSphericalFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere) {
+  int folds = 0;
+  for (const Triangle& t : triangles)
+    if (!(sphere[t[0]].dot(sphere[t[1]].cross(sphere[t[2]])) > 0.0)) ++folds;
+  return folds;
+}
+
+std::string formatNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", value);
+  return buffer;
+}
+
+}  // namespace
+
+SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
+                                                const SphericalConformalMapOptions& options,
+                                                const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  SphericalMapResult result;
+  StageClock clock(result.stageSeconds);
+
+  progress.step(0.0, "checking the surface");
+  for (int v = 0; v < surface.vertexCount(); ++v)
+    if (!surface.vertices[v].allFinite())
+      throw InvalidInputError("Vertex " + std::to_string(v) + " has a non-finite coordinate.");
+  const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(surface);
+  clock.finish("topology");
+
+  progress.step(0.1, "ordering the sparse system");
+  SurfaceSpdSolver solver(graph);
+  clock.finish("symbolic_analysis");
+
+  progress.step(0.2, "harmonic map (FLASH north-pole step)");
+  NorthPoleStepResult north = flashNorthPoleStep(surface, graph, solver);
+  if (north.usedTutteFallback)
+    result.notes.push_back(
+        "The cotangent Laplacian could not be solved (degenerate triangles); the Tutte embedding (uniform "
+        "weights) was used for the harmonic step instead, so distortion is higher.");
+  if (north.clampedWeights > 0)
+    result.notes.push_back("Harmonic step: " + std::to_string(north.clampedWeights) +
+                           " edges with a negative cotangent weight (non-Delaunay) were given a small positive "
+                           "weight, because the exact cotangent map folded.");
+  std::vector<Vec3> sphere = std::move(north.sphere);
+  clock.finish("north_pole_step");
+
+  progress.step(0.45, "Beltrami correction (FLASH south-pole step)");
+  const int northFolds = countSphericalFolds(surface.triangles, sphere);
+  const std::vector<Vec3> northSphere = sphere;
+  const SouthPoleStepResult south =
+      flashSouthPoleStep(surface, graph, options.southPoleFixedFraction, sphere);
+  if (const int southFolds = countSphericalFolds(surface.triangles, sphere); southFolds > northFolds) {
+    // The Beltrami system has no positivity guarantee on a poor triangulation: keep the north-step
+    // map (the refinement then lowers its distortion without folding).
+    result.notes.push_back("The south-pole Beltrami step would have folded " + std::to_string(southFolds) +
+                           " triangles (the harmonic step folded " + std::to_string(northFolds) +
+                           "); it was skipped.");
+    sphere = northSphere;
+  }
+  if (south.attempts > 1)
+    result.notes.push_back("The south-pole Beltrami solve needed " + std::to_string(south.fixedVertices) +
+                           " fixed vertices (attempt " + std::to_string(south.attempts) + ").");
+  clock.finish("south_pole_step");
+
+  const std::vector<double> areas = vertexAreas(surface);
+  MobiusCentringOptions centring;
+  centring.tolerance = options.massCentreTolerance;
+  centring.maxIterations = options.massCentreMaxIterations;
+  if (options.centreMass) {
+    progress.step(0.6, "zero mass centre (Möbius)");
+    centreOnSphere(sphere, areas, centring);
+    clock.finish("mobius_centring");
+  }
+
+  if (options.refinementIterations > 0) {
+    progress.step(0.65, "refining the conformal map");
+    ConformalRefinementOptions refine;
+    refine.iterations = options.refinementIterations;
+    refine.relativeDecrease = options.refinementRelativeDecrease;
+    const Triangle& big = surface.triangles[north.bigTriangle];
+    const std::vector<int> pinned(big.begin(), big.end());
+    // `solver` still holds the north-step factorization: the preconditioner costs no new factor.
+    const ConformalRefinementResult refined =
+        refineSphericalConformalMap(surface, solver, pinned, sphere, refine, progress.sub(0.65, 0.9));
+    result.notes.push_back("Refinement: " + std::to_string(refined.iterations) +
+                           " preconditioned steps lowered the conformal energy from " +
+                           formatNumber(refined.initialEnergy) + " to " + formatNumber(refined.finalEnergy) + ".");
+    if (options.centreMass) centreOnSphere(sphere, areas, centring);
+    clock.finish("refinement");
+  }
+
+  progress.step(0.95, "measuring distortion");
+  result.sphere.vertices = std::move(sphere);
+  result.sphere.triangles = surface.triangles;
+  result.quality = measureConformalQuality(surface, result.sphere);
+  clock.finish("quality");
+  if (result.quality.foldedTriangles > 0)
+    result.notes.push_back(std::to_string(result.quality.foldedTriangles) +
+                           " spherical triangles are folded (orientation not positive).");
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.step(1.0, "spherical map done");
+  return result;
+}
+
+}  // namespace ms

@@ -1,0 +1,36 @@
+#pragma once
+// The reproducing kernel of the sphere LDDMM: Wendland's compactly supported C^4 function
+// phi_{3,2}(r) = (1 - r)_+^6 (35 r^2 + 18 r + 3) / 3 of the chordal distance r = |x - y| / width
+// (Wendland, Adv. Comput. Math. 4, 1995, Table 1). It is positive definite on R^3 and hence on
+// S^2 by restriction; projected onto the tangent planes, K(x, y) = phi(|x - y|) P_x P_y is the
+// matrix kernel of a space of tangent vector fields (Glaunès, Vaillant & Miller 2004, Sec. 3).
+// Compact support keeps the velocity evaluation cheap: points farther than `width` from every
+// landmark do not move.
+#include <cmath>
+
+namespace ms {
+
+struct WendlandKernel {
+  double width = 1.0;  // support radius, chordal (|x - y| <= 2 on the unit sphere)
+
+  // phi(|d|/width) for the squared chordal distance d2 = |x - y|^2; phi(0) = 1.
+  double value(double d2) const {
+    const double r2 = d2 / (width * width);
+    if (r2 >= 1.0) return 0.0;
+    const double r = std::sqrt(r2);
+    const double s = 1.0 - r;
+    const double s2 = s * s;
+    return s2 * s2 * s2 * (35.0 * r2 + 18.0 * r + 3.0) / 3.0;
+  }
+  // (d phi/d r) / r / width^2, so that grad_x phi(|x - y|/width) = gradientFactor * (x - y).
+  double gradientFactor(double d2) const {
+    const double r2 = d2 / (width * width);
+    if (r2 >= 1.0) return 0.0;
+    const double r = std::sqrt(r2);
+    const double s = 1.0 - r;
+    const double s2 = s * s;
+    return -56.0 / 3.0 * s2 * s2 * s * (5.0 * r + 1.0) / (width * width);
+  }
+};
+
+}  // namespace ms

@@ -1,0 +1,93 @@
+#pragma once
+// Landmark-matching diffeomorphisms of the sphere by large deformations (LDDMM), after Glaunès,
+// Vaillant & Miller, "Landmark matching via large deformation diffeomorphisms on the sphere",
+// J. Math. Imaging Vis. 20, 2004.
+//
+// Velocity fields are v_t(y) = sum_k phi(|y - x_k(t)|) P_y a_k(t) with P_y = I - y y^T / |y|^2 and
+// the Wendland kernel phi (sphere_kernel.h). The landmark trajectories x_k and momenta p_k follow
+// the Hamiltonian geodesic equations (ibid. Sec. 4, written in R^3 with degree-0 projections so the
+// flow stays on T*S^2):
+//   H(x, p)  = 1/2 sum_kl phi(|x_k - x_l|) <a_k, a_l>,   a_k = P_{x_k} p_k,
+//   dx_k/dt  = dH/dp_k = v_t(x_k),    dp_k/dt = -dH/dx_k,
+// integrated over t in [0, 1] with classical RK4 (points re-normalized after every step). The
+// initial tangent momenta are found by shooting: Newton / Levenberg-Marquardt on the 2n tangent
+// coordinates with a central finite-difference Jacobian, starting from the linearized solution
+// sum_l phi_kl a_l = log_{x_k}(c_k), until every landmark reaches its target within
+// `shootingTolerance`. Every other point then flows through the same time-dependent field with the
+// same RK4 steps (stage by stage), so a point placed on a landmark follows it bit for bit.
+//
+// Step count: at least `minSteps`, raised until h * sum_k |a_k(t)| / width <= maxStepDeformation
+// on every step (a bound on |Dv| h, which keeps every RK4 step a small perturbation of the identity).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/progress.h"
+#include "core/correspondence/sphere_kernel.h"
+#include "core/mesh/triangle_mesh.h"
+
+namespace ms {
+
+struct SphereLddmmOptions {
+  // Chordal support radius of the kernel. Default: kernelWidthFactor * the median, over the target
+  // landmarks, of the chordal distance to the nearest other target (1.0 for a single landmark).
+  std::optional<double> kernelWidth;
+  double kernelWidthFactor = 2.0;
+  double shootingTolerance = 1e-12;  // rad: the shooting stops when every landmark is this close
+  double requiredTolerance = 1e-9;   // rad: NumericalError when the shooting cannot reach this
+  int maxShootingIterations = 60;
+  int minSteps = 16;
+  double maxStepDeformation = 0.025;  // per RK4 step, h * sum_k |a_k(t)| / width
+  int maxSteps = 4096;
+  // For messages: landmark names (one per landmark) and what the landmarks belong to.
+  std::vector<std::string> landmarkNames;
+  std::string context = "the landmark set";
+};
+
+// The recorded time-dependent field: landmark positions and projected momenta at every RK4 stage.
+struct SphereLandmarkFlow {
+  WendlandKernel kernel;
+  int steps = 0;
+  // [4 * step + stage][landmark], stage 0..3 in RK4 order; t = (step + {0, .5, .5, 1}) / steps.
+  std::vector<std::vector<Vec3>> stagePositions;
+  std::vector<std::vector<Vec3>> stageMomenta;
+};
+
+struct SphereLddmmResult {
+  SphereLandmarkFlow flow;
+  std::vector<Vec3> initialMomenta;  // a_k(0), tangent at the sources
+  std::vector<Vec3> reached;         // x_k(1)
+  double energy = 0.0;               // H(0) = 1/2 int_0^1 |v_t|_V^2 dt
+  double landmarkResidual = 0.0;     // max_k geodesic |x_k(1), c_k| (rad)
+  double kernelWidth = 0.0;
+  int shootingIterations = 0;
+  int steps = 0;
+  double maxStepDeformation = 0.0;   // the largest h * sum_k |a_k| / width over the steps
+};
+
+// Throws InvalidInputError when two landmarks are at the same place (chordal distance < 1e-9),
+// naming both.
+void requireDistinctLandmarks(const std::vector<Vec3>& points, const std::vector<std::string>& names,
+                              const std::string& context);
+
+// The default kernel width for `targets` (see SphereLddmmOptions::kernelWidth).
+double defaultSphereKernelWidth(const std::vector<Vec3>& targets, double factor = 2.0);
+
+// Shoots the geodesic that carries unit `sources` onto unit `targets`. Throws InvalidInputError for
+// unequal sizes, non-unit or coinciding landmarks; NumericalError when the tolerance is not reached.
+SphereLddmmResult shootSphereLandmarks(const std::vector<Vec3>& sources, const std::vector<Vec3>& targets,
+                                       const SphereLddmmOptions& options = {}, const Progress& progress = {});
+
+// Moves unit `points` (in place) through the recorded field from t = 0 to 1.
+void flowOnSphere(const SphereLandmarkFlow& flow, std::vector<Vec3>& points, const Progress& progress = {});
+
+// Signed area ratios of the flat triangles before and after a deformation of the sphere.
+struct SphereFoldReport {
+  double minAreaRatio = 1.0;    // smallest after / before over triangles with a positive area before
+  int foldedTriangles = 0;      // such triangles whose signed area is <= 0 after
+  int nonPositiveBefore = 0;    // triangles already degenerate or folded before (not counted above)
+};
+SphereFoldReport measureSphereFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& before,
+                                    const std::vector<Vec3>& after);
+
+}  // namespace ms

@@ -1,0 +1,1 @@
+morphosphere_core_module(landmarks DEPENDS ms_core_mesh nlohmann_json::nlohmann_json)

@@ -1,0 +1,132 @@
+#include "core/mesh/icosphere.h"
+
+#include <array>
+#include <cmath>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "core/common/errors.h"
+
+// Link workaround, to be removed once core/mesh/triangle_mesh.cpp includes <Eigen/Geometry>: that file
+// calls Vec3::cross with only <Eigen/Core> visible, so the compiler leaves the two cross() instantiations
+// below undefined. Defining them here (same library) lets every program that links ms_core_mesh link.
+using MsVecDifference = Eigen::CwiseBinaryOp<Eigen::internal::scalar_difference_op<double, double>, const ms::Vec3,
+                                             const ms::Vec3>;
+template Eigen::MatrixBase<MsVecDifference>::cross_product_return_type<MsVecDifference>::type
+Eigen::MatrixBase<MsVecDifference>::cross<MsVecDifference>(const Eigen::MatrixBase<MsVecDifference>&) const;
+template Eigen::MatrixBase<ms::Vec3>::cross_product_return_type<ms::Vec3>::type
+Eigen::MatrixBase<ms::Vec3>::cross<ms::Vec3>(const Eigen::MatrixBase<ms::Vec3>&) const;
+
+namespace ms {
+namespace {
+
+void checkLevel(int level) {
+  if (level < 0 || level > kMaxIcosphereLevel)
+    throw InvalidInputError("Icosphere level " + std::to_string(level) + " is outside the supported range 0.." +
+                            std::to_string(kMaxIcosphereLevel) + ".");
+}
+
+TriangleMesh makeIcosahedron() {
+  TriangleMesh mesh;
+  mesh.vertices.reserve(12);
+  const double ringZ = 1.0 / std::sqrt(5.0);
+  const double ringRadius = 2.0 / std::sqrt(5.0);
+  const double pi = std::acos(-1.0);
+  mesh.vertices.emplace_back(0.0, 0.0, 1.0);
+  for (int k = 0; k < 5; ++k) {
+    const double longitude = 2.0 * pi * k / 5.0;
+    mesh.vertices.emplace_back(ringRadius * std::cos(longitude), ringRadius * std::sin(longitude), ringZ);
+  }
+  for (int k = 0; k < 5; ++k) {
+    const double longitude = 2.0 * pi * (k + 0.5) / 5.0;
+    mesh.vertices.emplace_back(ringRadius * std::cos(longitude), ringRadius * std::sin(longitude), -ringZ);
+  }
+  mesh.vertices.emplace_back(0.0, 0.0, -1.0);
+  // Windings checked by hand (viewer outside, up = +z, right = increasing longitude) and by tests.
+  for (int k = 0; k < 5; ++k) {
+    const int upper = 1 + k, upperNext = 1 + (k + 1) % 5;
+    const int lower = 6 + k, lowerNext = 6 + (k + 1) % 5;
+    mesh.triangles.push_back({0, upper, upperNext});
+    mesh.triangles.push_back({upper, lower, upperNext});
+    mesh.triangles.push_back({lower, lowerNext, upperNext});
+    mesh.triangles.push_back({11, lowerNext, lower});
+  }
+  return mesh;
+}
+
+// Midpoint vertices of the edges, keyed by the smaller endpoint; a vertex of an icosphere is the
+// smaller endpoint of at most 6 edges (valence <= 6), so a fixed small table per vertex suffices.
+class EdgeMidpoints {
+public:
+  explicit EdgeMidpoints(int vertexCount) : slots_(static_cast<size_t>(vertexCount)) {}
+
+  // Returns the midpoint index of edge (a, b), creating it as `next` when absent.
+  int getOrCreate(int a, int b, int& next, std::vector<Vec3>& vertices) {
+    const int low = a < b ? a : b;
+    const int high = a < b ? b : a;
+    Slot& slot = slots_[static_cast<size_t>(low)];
+    for (int i = 0; i < slot.count; ++i)
+      if (slot.other[i] == high) return slot.midpoint[i];
+    if (slot.count == kMaxSlots) throw InvalidInputError("Icosphere subdivision met a vertex of valence above 6.");
+    const int created = next++;
+    vertices[static_cast<size_t>(created)] = (vertices[static_cast<size_t>(a)] + vertices[static_cast<size_t>(b)]).normalized();
+    slot.other[slot.count] = high;
+    slot.midpoint[slot.count] = created;
+    ++slot.count;
+    return created;
+  }
+
+private:
+  static constexpr int kMaxSlots = 6;
+  struct Slot {
+    std::array<int, kMaxSlots> other{};
+    std::array<int, kMaxSlots> midpoint{};
+    int count = 0;
+  };
+  std::vector<Slot> slots_;
+};
+
+TriangleMesh subdivide(const TriangleMesh& coarse) {
+  const int coarseVertices = coarse.vertexCount();
+  const int coarseEdges = coarseVertices + coarse.triangleCount() - 2;  // Euler, genus 0
+  TriangleMesh fine;
+  fine.vertices.resize(static_cast<size_t>(coarseVertices + coarseEdges));
+  std::copy(coarse.vertices.begin(), coarse.vertices.end(), fine.vertices.begin());
+  fine.triangles.reserve(coarse.triangles.size() * 4);
+  EdgeMidpoints midpoints(coarseVertices);
+  int next = coarseVertices;
+  for (const Triangle& t : coarse.triangles) {
+    const int ab = midpoints.getOrCreate(t[0], t[1], next, fine.vertices);
+    const int bc = midpoints.getOrCreate(t[1], t[2], next, fine.vertices);
+    const int ca = midpoints.getOrCreate(t[2], t[0], next, fine.vertices);
+    fine.triangles.push_back({t[0], ab, ca});
+    fine.triangles.push_back({ab, t[1], bc});
+    fine.triangles.push_back({ca, bc, t[2]});
+    fine.triangles.push_back({ab, bc, ca});
+  }
+  if (next != static_cast<int>(fine.vertices.size()))
+    throw InvalidInputError("Icosphere subdivision produced an unexpected vertex count.");
+  return fine;
+}
+
+}  // namespace
+
+int icosphereVertexCount(int level) {
+  checkLevel(level);
+  return 10 * (1 << (2 * level)) + 2;
+}
+
+int icosphereTriangleCount(int level) {
+  checkLevel(level);
+  return 20 * (1 << (2 * level));
+}
+
+TriangleMesh makeIcosphere(int level) {
+  checkLevel(level);
+  TriangleMesh mesh = makeIcosahedron();
+  for (int l = 0; l < level; ++l) mesh = subdivide(mesh);
+  return mesh;
+}
+
+}  // namespace ms

@@ -1,0 +1,79 @@
+#pragma once
+// The `run` pipeline: landmark-calibrated consistent parameterization of a whole sample
+// (Specht, Lebrun & Zollikofer 2007, steps 1-6; docs/correspondence.md):
+//   load + check every specimen -> landmarks projected onto the surfaces -> spherical conformal map
+//   f_i -> landmark images f_i(l_ij) -> spherical Procrustes g_i and consensus c_j -> sphere LDDMM
+//   d_i with d_i(g_i(f_i(l_ij))) = c_j -> h_i = d_i o g_i o f_i -> icosphere resampling.
+// Outputs (written into a hidden sibling folder, renamed to `outDir` only when everything succeeded):
+//   spheres/<id>.ply   h_i(M_i): the specimen's own vertices and triangles on the unit sphere
+//   remesh/<id>.ply    the consistent remesh at settings.samplingLevel (icosphere connectivity)
+//   consensus.csv      name,x,y,z of the consensus landmarks on the sphere
+//   report.json        per specimen: conformal quality, GPA residual, LDDMM energy/residual, folds,
+//                      resampling fallbacks, timings; totals (layout in docs/correspondence.md)
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/progress.h"
+#include "core/conformal/spherical_conformal_map.h"
+#include "core/correspondence/sphere_lddmm.h"
+#include "core/io/mesh_io.h"
+#include "core/mesh/triangle_mesh.h"
+#include "core/project/project.h"
+
+namespace ms {
+
+// One specimen after resampling: what an analysis stage needs.
+struct SpecimenCorrespondence {
+  std::string id;
+  std::string group;
+  TriangleMesh remesh;                            // icosphere connectivity, positions on the surface
+  std::vector<std::optional<Vec3>> landmarks;     // projected on the surface, template order; nullopt = missing
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // g_i of the spherical Procrustes
+};
+
+struct SkippedSpecimen {
+  std::string id;
+  std::vector<std::string> reasons;  // sentences
+};
+
+struct CorrespondenceRun {
+  std::vector<std::string> landmarkNames;
+  std::vector<Vec3> consensus;                   // c_j on S^2, canonically oriented
+  std::vector<SpecimenCorrespondence> specimens; // the analysed ones, in project order
+  std::vector<SkippedSpecimen> skipped;          // invalid specimens left out (skip_invalid)
+  int samplingLevel = 7;
+  double kernelWidth = 0.0;
+  nlohmann::json report;                         // what report.json holds
+  std::filesystem::path outputDir;
+};
+
+// Called after resampling, before the output folder is committed: the place where the shape
+// analysis (unit volume, Procrustes, PCA, ...) is appended. It may write more files into
+// `stagingDir` and add keys to `report`; throwing aborts the run and leaves no output folder.
+using AnalysisStage = std::function<void(const CorrespondenceRun& run, const std::filesystem::path& stagingDir,
+                                         nlohmann::json& report, const Progress& progress)>;
+
+struct CorrespondencePipelineOptions {
+  MeshLoader loadMesh;                 // how mesh files are read; empty: ms::readMesh (PLY/OBJ/STL/OFF)
+  std::optional<bool> skipInvalid;     // overrides settings.skipInvalid
+  bool overwrite = false;              // replace a non-empty outDir (otherwise InvalidInputError)
+  int workers = 2;                     // threads over specimens; results do not depend on it
+  SphericalConformalMapOptions conformal;
+  SphereLddmmOptions lddmm;            // kernelWidth is taken from settings.kernelWidth when set there
+  AnalysisStage analysis;              // optional, see AnalysisStage
+};
+
+// Runs the pipeline on `project` and writes `outDir`. Throws InvalidInputError naming every invalid
+// specimen with its reasons (before any mapping) unless skipping, or when too few specimens remain;
+// NumericalError when a map folds or a tolerance is missed (naming the specimen); CancelledError.
+// On any failure no `outDir` is created and the staging folder is removed.
+CorrespondenceRun runCorrespondencePipeline(const Project& project, const std::filesystem::path& outDir,
+                                            const CorrespondencePipelineOptions& options = {},
+                                            const Progress& progress = {});
+
+}  // namespace ms

@@ -1,0 +1,165 @@
+#include "core/pipeline/specimen_stages.h"
+
+#include <chrono>
+
+#include "core/common/errors.h"
+#include "core/correspondence/sphere_geometry.h"
+#include "core/correspondence/sphere_resampling.h"
+#include "core/project/specimen_landmarks.h"
+#include "core/topology/topology_check.h"
+
+namespace ms::pipeline {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+}  // namespace
+
+void loadAndCheckSpecimen(SpecimenWork& work, const LandmarkTemplate& landmarkTemplate, const MeshLoader& loader,
+                          const Progress& progress) {
+  const SpecimenEntry& entry = *work.entry;
+  auto start = Clock::now();
+  progress.step(0.0, "loading " + entry.id);
+  try {
+    work.surface = loader ? loader(entry.mesh) : readMesh(entry.mesh);
+  } catch (const Error& e) {
+    work.problems.push_back(std::string("its mesh cannot be read: ") + e.what());
+    return;
+  }
+  work.seconds.emplace_back("load", since(start));
+
+  start = Clock::now();
+  progress.step(0.3, "checking " + entry.id);
+  const TopologyReport topology = checkTopology(work.surface);
+  work.seconds.emplace_back("check", since(start));
+  if (!topology.validGenus0) {
+    for (const std::string& p : topology.problems) work.problems.push_back("mesh " + entry.mesh.string() + ": " + p);
+    if (topology.problems.empty()) work.problems.push_back("mesh " + entry.mesh.string() + " is not a closed genus-0 surface.");
+  }
+
+  start = Clock::now();
+  progress.step(0.7, "landmarks of " + entry.id);
+  try {
+    const LandmarkList list = loadSpecimenLandmarkList(entry, landmarkTemplate);
+    const LandmarkProjectionResult projected =
+        projectLandmarks(work.surface, list, landmarkTemplate, {}, "specimen '" + entry.id + "'");
+    work.warnings = projected.warnings;
+    work.landmarkProjectionMaxDistance = projected.maxDistance;
+    std::vector<Vec3> present;
+    std::vector<std::string> presentNames;
+    for (int j = 0; j < projected.landmarks.size(); ++j) {
+      const auto& placed = projected.landmarks.entries[j];
+      work.landmarkPoints.push_back(placed ? std::optional<SurfacePoint>(placed->surface) : std::nullopt);
+      work.landmarkPositions.push_back(placed ? std::optional<Vec3>(placed->position) : std::nullopt);
+      if (placed) {
+        present.push_back(placed->position);
+        presentNames.push_back(landmarkTemplate.names[j]);
+      }
+    }
+    if (present.size() < 2)
+      work.problems.push_back("only " + std::to_string(present.size()) +
+                              " of its landmarks are present; at least two are needed to align it.");
+    // Coinciding landmarks (relative to the mesh size) cannot be separated by any diffeomorphism.
+    const double scale = std::max(boundingBox(work.surface).diagonal(), 1e-300);
+    for (Vec3& p : present) p /= scale;
+    requireDistinctLandmarks(present, presentNames, "specimen '" + entry.id + "'");
+  } catch (const Error& e) {
+    work.problems.push_back(std::string("its landmarks cannot be used: ") + e.what());
+  }
+  work.seconds.emplace_back("landmarks", since(start));
+  progress.step(1.0, "checked " + entry.id);
+}
+
+void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions& options, const Progress& progress) {
+  const auto start = Clock::now();
+  SphericalMapResult map = computeSphericalConformalMap(work.surface, options, progress.sub(0.0, 0.95));
+  work.sphere = std::move(map.sphere.vertices);
+  work.conformalQuality = map.quality;
+  work.conformalNotes = map.notes;
+  // f_i(l_ij): the landmark's barycentric weights applied to the sphere images of its triangle's
+  // corners, pushed radially onto S^2 (the inverse of the point location used for resampling).
+  for (const auto& point : work.landmarkPoints) {
+    if (!point) {
+      work.sphereLandmarks.push_back(std::nullopt);
+      continue;
+    }
+    const Triangle& t = work.surface.triangles[point->triangle];
+    const Vec3& b = point->barycentric;
+    work.sphereLandmarks.push_back(
+        Vec3(b[0] * work.sphere[t[0]] + b[1] * work.sphere[t[1]] + b[2] * work.sphere[t[2]]).normalized());
+  }
+  work.seconds.emplace_back("conformal_map", since(start));
+  progress.step(1.0, "mapped " + work.entry->id);
+}
+
+void correspondSpecimen(SpecimenWork& work, const Eigen::Matrix3d& rotation, const std::vector<Vec3>& consensus,
+                        const std::vector<std::string>& landmarkNames, const SphereLddmmOptions& lddmmOptions,
+                        const TriangleMesh& samplingSphere, const std::filesystem::path& stagingDir,
+                        const Progress& progress) {
+  const std::string& id = work.entry->id;
+  auto start = Clock::now();
+  // Present landmarks only: a missing landmark is neither a source nor a target of d_i.
+  std::vector<Vec3> sources, targets;
+  std::vector<std::string> names;
+  for (size_t j = 0; j < consensus.size(); ++j) {
+    if (!work.sphereLandmarks[j]) continue;
+    sources.push_back((rotation * *work.sphereLandmarks[j]).normalized());
+    targets.push_back(consensus[j]);
+    names.push_back(landmarkNames[j]);
+  }
+  SphereLddmmOptions options = lddmmOptions;
+  options.landmarkNames = names;
+  options.context = "specimen '" + id + "'";
+  work.lddmm = shootSphereLandmarks(sources, targets, options, progress.sub(0.0, 0.1));
+  work.seconds.emplace_back("lddmm_shooting", since(start));
+
+  start = Clock::now();
+  std::vector<Vec3> rotated(work.sphere.size());
+  for (size_t v = 0; v < rotated.size(); ++v) rotated[v] = (rotation * work.sphere[v]).normalized();
+  std::vector<Vec3> mapped = rotated;
+  flowOnSphere(work.lddmm.flow, mapped, progress.sub(0.1, 0.6));
+  work.lddmm.flow = {};  // the recorded field is no longer needed
+  work.folds = measureSphereFolds(work.surface.triangles, rotated, mapped);
+  work.seconds.emplace_back("lddmm_flow", since(start));
+  if (work.folds.foldedTriangles > 0)
+    throw NumericalError("The landmark-matching map of specimen '" + id + "' folds " +
+                         std::to_string(work.folds.foldedTriangles) +
+                         " triangles (smallest signed area ratio " + std::to_string(work.folds.minAreaRatio) +
+                         "); try a larger kernel_width.");
+  for (size_t j = 0, k = 0; j < consensus.size(); ++j) {
+    if (!work.landmarkPoints[j]) continue;
+    const Triangle& t = work.surface.triangles[work.landmarkPoints[j]->triangle];
+    const Vec3& b = work.landmarkPoints[j]->barycentric;
+    const Vec3 image = Vec3(b[0] * mapped[t[0]] + b[1] * mapped[t[1]] + b[2] * mapped[t[2]]).normalized();
+    work.meshLandmarkResidual = std::max(work.meshLandmarkResidual, sphere::geodesicDistance(image, targets[k++]));
+  }
+
+  start = Clock::now();
+  progress.step(0.6, "writing the sphere of " + id);
+  TriangleMesh sphereMesh;
+  sphereMesh.triangles = work.surface.triangles;
+  sphereMesh.vertices = mapped;
+  writePly(stagingDir / "spheres" / (id + ".ply"), sphereMesh);
+  work.seconds.emplace_back("write_sphere", since(start));
+
+  start = Clock::now();
+  SphereResamplingResult resampled = resampleOnSphere(work.surface, mapped, samplingSphere, {}, progress.sub(0.65, 0.9));
+  work.resamplingFallbacks = resampled.fallbackPoints;
+  work.resamplingMaxFallbackDistance = resampled.maxFallbackDistance;
+  work.resamplingSkippedTriangles = resampled.skippedTriangles;
+  work.remesh = std::move(resampled.remesh);
+  work.seconds.emplace_back("resampling", since(start));
+
+  start = Clock::now();
+  progress.step(0.9, "writing the remesh of " + id);
+  writePly(stagingDir / "remesh" / (id + ".ply"), work.remesh);
+  work.seconds.emplace_back("write_remesh", since(start));
+  // The surface and its sphere are no longer needed: keep the memory bounded on large samples.
+  work.surface = {};
+  work.sphere = {};
+  progress.step(1.0, "done " + id);
+}
+
+}  // namespace ms::pipeline

@@ -1,0 +1,58 @@
+#pragma once
+// The per-specimen stages of the run pipeline (internal to core/pipeline).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/common/progress.h"
+#include "core/conformal/spherical_conformal_map.h"
+#include "core/correspondence/sphere_lddmm.h"
+#include "core/io/mesh_io.h"
+#include "core/landmarks/landmark_projection.h"
+#include "core/project/project.h"
+
+namespace ms::pipeline {
+
+struct SpecimenWork {
+  const SpecimenEntry* entry = nullptr;
+  // Stage 1: loading and checking.
+  TriangleMesh surface;
+  std::vector<std::optional<SurfacePoint>> landmarkPoints;  // template order
+  std::vector<std::optional<Vec3>> landmarkPositions;      // on the surface
+  double landmarkProjectionMaxDistance = 0.0;
+  std::vector<std::string> warnings;
+  std::vector<std::string> problems;  // non-empty: the specimen is invalid
+  // Stage 2: conformal map f_i and landmark images f_i(l_ij).
+  std::vector<Vec3> sphere;
+  ConformalQuality conformalQuality;
+  std::vector<std::string> conformalNotes;
+  std::vector<std::optional<Vec3>> sphereLandmarks;
+  // Stage 3: d_i, folds, resampling.
+  SphereLddmmResult lddmm;             // the flow itself is dropped after use
+  double meshLandmarkResidual = 0.0;   // landmark images on the piecewise-flat h_i(M_i) vs c_j (rad)
+  SphereFoldReport folds;
+  int resamplingFallbacks = 0;
+  double resamplingMaxFallbackDistance = 0.0;
+  int resamplingSkippedTriangles = 0;
+  TriangleMesh remesh;
+  std::vector<std::pair<std::string, double>> seconds;  // stage -> wall time
+};
+
+// Loads the mesh, checks its topology, reads and projects the landmarks. Problems are collected in
+// work.problems (never thrown) so that every invalid specimen can be named at once.
+void loadAndCheckSpecimen(SpecimenWork& work, const LandmarkTemplate& landmarkTemplate, const MeshLoader& loader,
+                          const Progress& progress);
+
+// Spherical conformal map and the landmark images on the sphere.
+void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions& options, const Progress& progress);
+
+// g_i, the LDDMM d_i onto `consensus`, the fold check (NumericalError if any), spheres/<id>.ply,
+// resampling onto `samplingSphere` and remesh/<id>.ply, all under `stagingDir`.
+void correspondSpecimen(SpecimenWork& work, const Eigen::Matrix3d& rotation, const std::vector<Vec3>& consensus,
+                        const std::vector<std::string>& landmarkNames, const SphereLddmmOptions& lddmmOptions,
+                        const TriangleMesh& samplingSphere, const std::filesystem::path& stagingDir,
+                        const Progress& progress);
+
+}  // namespace ms::pipeline

@@ -1,0 +1,34 @@
+#pragma once
+// How far one surface lies from another: the two-sided closest-point distance, sampled at the
+// vertices and triangle centroids of both meshes and measured exactly to the other mesh's
+// triangles (AABB tree).
+// This is the vertex-sampled form of the symmetric Hausdorff distance (Cignon et al. 1998, Metro).
+#include "core/common/progress.h"
+#include "core/mesh/triangle_mesh.h"
+
+namespace ms {
+
+struct DeviationStatistics {
+  int samples = 0;
+  double mean = 0.0;
+  double percentile95 = 0.0;
+  double max = 0.0;
+};
+
+struct SurfaceDeviation {
+  DeviationStatistics referenceToResult;  // reference vertices and centroids -> closest point on the result
+  DeviationStatistics resultToReference;  // result vertices and centroids -> closest point on the reference
+  DeviationStatistics twoSided;           // both sample sets pooled
+  double referenceDiagonal = 0.0;         // bounding-box diagonal of the reference, the unit of the *Relative values
+  double meanRelative() const { return referenceDiagonal > 0 ? twoSided.mean / referenceDiagonal : 0.0; }
+  double percentile95Relative() const {
+    return referenceDiagonal > 0 ? twoSided.percentile95 / referenceDiagonal : 0.0;
+  }
+  double maxRelative() const { return referenceDiagonal > 0 ? twoSided.max / referenceDiagonal : 0.0; }
+};
+
+// Throws InvalidInputError when either mesh has no triangles.
+SurfaceDeviation measureSurfaceDeviation(const TriangleMesh& reference, const TriangleMesh& result,
+                                         const Progress& progress = {});
+
+}  // namespace ms

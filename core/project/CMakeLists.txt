@@ -1,0 +1,1 @@
+morphosphere_core_module(project DEPENDS ms_core_landmarks ms_core_mesh nlohmann_json::nlohmann_json)

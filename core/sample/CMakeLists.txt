@@ -1,0 +1,1 @@
+morphosphere_core_module(sample DEPENDS ms_core_project ms_core_landmarks ms_core_io ms_core_mesh)

@@ -1,0 +1,35 @@
+#pragma once
+// The bundled sample: a small, deterministic project of synthetic braincase-like closed surfaces
+// in two groups, so that every step of the pipeline can be tried without real data.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/common/progress.h"
+#include "core/mesh/triangle_mesh.h"
+
+namespace ms {
+
+struct SampleOptions {
+  int specimensPerGroup = 4;  // groups "A" and "B"
+  int meshLevel = 5;          // icosphere level of every surface: 10,242 vertices at 5
+  std::uint64_t seed = 20070101;  // individual variation and poses (splitmix64)
+};
+
+struct SampleResult {
+  std::filesystem::path projectFile;           // <dir>/project.json
+  std::vector<std::filesystem::path> meshes;   // in specimen order
+  std::vector<std::filesystem::path> landmarkFiles;
+};
+
+// Writes <dir>/project.json, <dir>/meshes/<id>.ply (binary PLY) and <dir>/landmarks/<id>.csv
+// (one specimen's landmarks as .mrk.json, to exercise another reader). Byte-identical on reruns with
+// the same options. `dir` must not exist or be empty (InvalidInputError otherwise).
+SampleResult writeSampleProject(const std::filesystem::path& dir, const SampleOptions& options = {},
+                                const Progress& progress = {});
+
+// The seven sample landmark names, in template order.
+std::vector<std::string> sampleLandmarkNames();
+
+}  // namespace ms

@@ -1,0 +1,8 @@
+morphosphere_test(test_conformal
+  SOURCES test_spherical_conformal_map.cpp test_mobius_centring.cpp
+  LIBS ms_core_conformal ms_core_mesh
+  LABELS "core;conformal")
+morphosphere_test(test_conformal_realdata
+  SOURCES test_conformal_realdata.cpp
+  LIBS ms_core_conformal ms_core_io ms_core_mesh
+  LABELS "core;conformal;realdata")

@@ -1,0 +1,16 @@
+# Runs the `morphosphere` GUI itself (--screenshot) and tests its specimen list; exists only when
+# the GUI is built.
+if(NOT TARGET morphosphere)
+  return()
+endif()
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Concurrent)
+morphosphere_test(test_gui
+  SOURCES test_gui.cpp test_specimen_list.cpp test_task_runner.cpp
+          ${PROJECT_SOURCE_DIR}/app/gui/specimen_model.cpp ${PROJECT_SOURCE_DIR}/app/gui/specimen_model.h
+          ${PROJECT_SOURCE_DIR}/app/gui/specimen_commands.cpp
+          ${PROJECT_SOURCE_DIR}/app/gui/task_runner.cpp ${PROJECT_SOURCE_DIR}/app/gui/task_runner.h
+  LIBS ms_viz_render ms_core_io ms_core_mesh Qt6::Gui Qt6::Concurrent
+  LABELS "app;gui")
+set_target_properties(test_gui PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_gui PRIVATE MORPHOSPHERE_GUI_EXECUTABLE="$<TARGET_FILE:morphosphere>")
+add_dependencies(test_gui morphosphere)

@@ -1,0 +1,198 @@
+// End-to-end: the `morphosphere` executable opens a mesh given on the command line, renders it in
+// its embedded 3D view and grabs the window (--screenshot). The grab must show the surface there.
+#include <gtest/gtest.h>
+
+#include <QColor>
+#include <QImage>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "core/io/mesh_io.h"
+#include "core/mesh/icosphere.h"
+#include "viz/render/scene_view.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+#define REQUIRE_DISPLAY()                                                         \
+  do {                                                                            \
+    const std::string reason = ms::viz::renderingUnavailableReason();             \
+    if (!reason.empty()) {                                                        \
+      const char* required = std::getenv("MORPHOSPHERE_REQUIRE_DISPLAY");         \
+      if (required != nullptr && std::string(required) == "1") FAIL() << reason; \
+      GTEST_SKIP() << reason;                                                     \
+    }                                                                             \
+  } while (false)
+
+struct RunResult {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr
+};
+
+RunResult runGui(const std::string& arguments) {
+  const std::string command = std::string("'") + MORPHOSPHERE_GUI_EXECUTABLE + "' " + arguments + " 2>&1";
+  RunResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
+  const int status = pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+// "screenshot PATH view X Y W H" as printed by --screenshot.
+bool parseViewRect(const std::string& output, int& x, int& y, int& w, int& h) {
+  const auto at = output.find(" view ");
+  if (at == std::string::npos) return false;
+  std::istringstream in(output.substr(at + 6));
+  return static_cast<bool>(in >> x >> y >> w >> h);
+}
+
+fs::path scratchFolder(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("morphosphere_test_gui_" + name);
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+TEST(GuiScreenshot, ShowsTheOpenedSphereInsideThe3DView) {
+  REQUIRE_DISPLAY();
+  const fs::path folder = scratchFolder("sphere");
+  const fs::path mesh = folder / "icosphere.ply";
+  ms::writePly(mesh, ms::makeIcosphere(3));
+  const fs::path shot = folder / "window.png";
+
+  const RunResult run = runGui("--screenshot '" + shot.string() + "' '" + mesh.string() + "'");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  int x = 0, y = 0, w = 0, h = 0;
+  ASSERT_TRUE(parseViewRect(run.output, x, y, w, h)) << run.output;
+  QImage image(QString::fromStdString(shot.string()));
+  ASSERT_FALSE(image.isNull()) << shot;
+  image = image.convertToFormat(QImage::Format_RGB32);
+  ASSERT_GE(w, 320);
+  ASSERT_GE(h, 240);
+  ASSERT_LE(x + w, image.width());
+  ASSERT_LE(y + h, image.height());
+
+  // The background is a cool (blue-grey) gradient; the surface is bone-coloured, i.e. warm.
+  std::set<QRgb> colours;
+  long warm = 0;
+  long black = 0;
+  int warmInMiddleRow = 0;
+  for (int row = y; row < y + h; ++row) {
+    for (int column = x; column < x + w; ++column) {
+      const QColor c = image.pixelColor(column, row);
+      colours.insert(image.pixel(column, row));
+      const bool isWarm = c.red() > c.blue() + 12;
+      if (isWarm) ++warm;
+      if (isWarm && row == y + h / 2) ++warmInMiddleRow;
+      if (c.red() + c.green() + c.blue() < 10) ++black;
+    }
+  }
+  const double area = static_cast<double>(w) * h;
+  EXPECT_GT(colours.size(), 200u) << "the 3D view looks uniform";
+  EXPECT_LT(black, area / 100) << "the 3D view is (partly) black: nothing was rendered into the native window";
+  const QColor centre = image.pixelColor(x + w / 2, y + h / 2);
+  EXPECT_GT(centre.red(), centre.blue() + 12) << "the view centre does not show the surface";
+  const QColor corner = image.pixelColor(x + 3, y + 3);
+  EXPECT_LT(corner.red(), corner.blue()) << "the view corner does not show the background";
+  // The camera fits the bounding sphere (radius sqrt 3) into 1/1.08 of the 30 degree view angle:
+  // the unit sphere's silhouette then spans an independently known share of the view height.
+  const double distance = 1.08 * std::sqrt(3.0) / std::sin(15.0 * M_PI / 180.0);
+  const double diameter = h * std::tan(std::asin(1.0 / distance)) / std::tan(15.0 * M_PI / 180.0);
+  EXPECT_NEAR(warmInMiddleRow, diameter, 0.05 * diameter + 3);
+  fs::remove_all(folder);
+}
+
+TEST(GuiScreenshot, ColoursBySequentialVertexFieldWithAScalarBar) {
+  REQUIRE_DISPLAY();
+  const fs::path folder = scratchFolder("field");
+  const ms::TriangleMesh sphere = ms::makeIcosphere(3);
+  ms::VertexAttributes attributes;
+  ms::ScalarField height{"height", {}};
+  for (const ms::Vec3& v : sphere.vertices) height.values.push_back(v.z() + 1.0);  // 0 .. 2: sequential
+  attributes.scalars.push_back(height);
+  ms::writePly(folder / "field.ply", sphere, attributes);
+  const fs::path shot = folder / "window.png";
+  const RunResult run =
+      runGui("--color-by height --screenshot '" + shot.string() + "' '" + (folder / "field.ply").string() + "'");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  int x = 0, y = 0, w = 0, h = 0;
+  ASSERT_TRUE(parseViewRect(run.output, x, y, w, h)) << run.output;
+  const QImage image = QImage(QString::fromStdString(shot.string())).convertToFormat(QImage::Format_RGB32);
+  ASSERT_FALSE(image.isNull());
+  // The +z pole faces the camera: the field's maximum, viridis yellow (253,231,37) shaded by light.
+  const QColor centre = image.pixelColor(x + w / 2, y + h / 2);
+  EXPECT_LT(centre.blue() * 2, centre.red()) << "centre is not viridis yellow";
+  EXPECT_LT(centre.blue() * 2, centre.green());
+  // The scalar bar on the right of the view runs from purple (minimum) to yellow (maximum).
+  bool purple = false;
+  bool yellow = false;
+  for (int column = x + w * 86 / 100; column < x + w * 98 / 100; ++column) {
+    for (int row = y + h / 5; row < y + h * 4 / 5; ++row) {
+      const QColor c = image.pixelColor(column, row);
+      purple = purple || (c.blue() > c.green() + 60 && c.red() > c.green() + 30);
+      yellow = yellow || (c.red() > 200 && c.green() > 180 && c.blue() < 90);
+    }
+  }
+  EXPECT_TRUE(purple) << "no purple end of a scalar bar";
+  EXPECT_TRUE(yellow) << "no yellow end of a scalar bar";
+  fs::remove_all(folder);
+}
+
+TEST(GuiScreenshot, OpensAProjectAndShowsTheFirstSpecimensLandmarks) {
+  REQUIRE_DISPLAY();
+  const fs::path folder = scratchFolder("project");
+  ms::writePly(folder / "ball.ply", ms::makeIcosphere(3));
+  ms::writePly(folder / "coarse_ball.ply", ms::makeIcosphere(1));
+  {
+    std::ofstream landmarks(folder / "ball.csv");
+    landmarks << "name,x,y,z\npole,0,0,1\nequator,1,0,0\n";
+    std::ofstream coarseLandmarks(folder / "coarse_ball.csv");
+    coarseLandmarks << "name,x,y,z\npole,0,0,1\nequator,,,\n";  // one missing
+    std::ofstream project(folder / "study.json");
+    project << R"({"format": "morphosphere-project", "version": 1, "landmarks": ["pole", "equator"],
+                   "specimens": [{"id": "ball", "mesh": "ball.ply", "group": "A", "landmarks": "ball.csv"},
+                                 {"id": "coarse", "mesh": "coarse_ball.ply", "group": "B",
+                                  "landmarks": "coarse_ball.csv"}]})";
+  }
+  const fs::path shot = folder / "window.png";
+  const RunResult run = runGui("--screenshot '" + shot.string() + "' '" + (folder / "study.json").string() + "'");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  int x = 0, y = 0, w = 0, h = 0;
+  ASSERT_TRUE(parseViewRect(run.output, x, y, w, h)) << run.output;
+  const QImage image = QImage(QString::fromStdString(shot.string())).convertToFormat(QImage::Format_RGB32);
+  ASSERT_FALSE(image.isNull());
+  // The camera looks down -z at the first specimen: the "pole" landmark (red) sits at the centre,
+  // the surface (bone) right beside it.
+  const QColor centre = image.pixelColor(x + w / 2, y + h / 2);
+  EXPECT_GT(centre.red(), centre.green() + 40) << "no landmark sphere at the view centre";
+  EXPECT_GT(centre.red(), centre.blue() + 40);
+  const QColor beside = image.pixelColor(x + w / 2 + h / 10, y + h / 2);
+  EXPECT_GT(beside.red(), beside.blue() + 12);
+  EXPECT_LT(std::abs(beside.red() - beside.green()), 40) << "beside the landmark should be bone, not red";
+  fs::remove_all(folder);
+}
+
+TEST(GuiScreenshot, AnUnreadableFileIsReportedWithItsNameAndTheExitCode) {
+  REQUIRE_DISPLAY();
+  const fs::path folder = scratchFolder("missing");
+  const fs::path missing = folder / "no_such_mesh.ply";
+  const fs::path shot = folder / "window.png";
+  const RunResult run = runGui("--screenshot '" + shot.string() + "' '" + missing.string() + "'");
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find("no_such_mesh.ply"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::exists(shot)) << "the window is still grabbed after the error";
+  fs::remove_all(folder);
+}
+
+}  // namespace

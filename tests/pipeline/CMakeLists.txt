@@ -1,0 +1,10 @@
+morphosphere_test(test_pipeline
+  SOURCES test_pipeline.cpp
+  LIBS ms_core_pipeline ms_core_sample ms_core_correspondence ms_core_conformal ms_core_project ms_core_landmarks
+       ms_core_topology ms_core_io ms_core_mesh ms_core_common
+  LABELS "core;pipeline")
+morphosphere_test(test_pipeline_realdata
+  SOURCES test_pipeline_realdata.cpp
+  LIBS ms_core_pipeline ms_core_correspondence ms_core_conformal ms_core_project ms_core_landmarks
+       ms_core_topology ms_core_io ms_core_mesh ms_core_common
+  LABELS "core;pipeline;realdata")

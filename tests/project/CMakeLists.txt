@@ -1,0 +1,4 @@
+morphosphere_test(test_project
+  SOURCES project_test.cpp
+  LIBS ms_core_project
+  LABELS "core;project")

@@ -1,0 +1,22 @@
+#pragma once
+// Internal to viz/render: camera placement and mouse-driven motion, computed here rather than by
+// a VTK interactor so that no VTK event loop is ever involved.
+#include "core/mesh/triangle_mesh.h"
+#include "viz/render/scene_view.h"
+
+class vtkCamera;
+
+namespace ms::viz::detail {
+
+// Puts the whole box in view along the camera's current direction of projection.
+void fitCamera(vtkCamera& camera, const BoundingBox& box);
+// Looks at the box centre from the named side, then fits.
+void placeCamera(vtkCamera& camera, const BoundingBox& box, StandardView view);
+
+// dx, dy: pointer motion in pixels (y down, as Qt); width, height: the viewport in pixels.
+void rotateCamera(vtkCamera& camera, int dx, int dy, int width, int height);
+void panCamera(vtkCamera& camera, int dx, int dy, int height);
+// factor > 1 moves towards the focal point.
+void zoomCamera(vtkCamera& camera, double factor);
+
+}  // namespace ms::viz::detail
