@@ -32,7 +32,8 @@ target_link_libraries(morphosphere_cholmod INTERFACE ${CHOLMOD_LIBRARY} ${SUITES
 
 # Warnings for the project's own targets only (third-party headers come in as SYSTEM).
 function(morphosphere_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local -Wno-missing-field-initializers)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+    $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local> -Wno-missing-field-initializers)
   if(MORPHOSPHERE_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
@@ -66,8 +67,13 @@ function(morphosphere_test NAME)
   endif()
   gtest_discover_tests(${NAME}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
+  # A label list does not survive gtest_discover_tests' PROPERTIES (the ';' splits it), so the
+  # labels are set by a file ctest includes after the discovered tests exist.
+  set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_labels.cmake)
+  file(WRITE ${label_file} "if(${NAME}_TESTS)\n  set_tests_properties(\${${NAME}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
 endfunction()
 
 add_subdirectory(core)

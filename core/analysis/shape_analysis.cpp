@@ -8,6 +8,8 @@
 #include "core/analysis/shared_connectivity.h"
 #include "core/analysis/triangle_bvh.h"
 #include "core/analysis/unit_volume.h"
+#include <Eigen/Geometry>
+
 #include "core/common/errors.h"
 
 namespace ms {

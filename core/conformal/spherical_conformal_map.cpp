@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <string>
 

@@ -75,6 +75,20 @@ Vec3 rk4Step(const Vec3& y, double h, const Vec3& k1, const Vec3& k2, const Vec3
   return (y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)).normalized();
 }
 
+// Bound on |v| near any point: a point within the support of landmarks k and m has |x_k - x_m| <
+// 2 width, so max_l sum_{k : |x_k - x_l| < 2 width} |a_k| bounds sum_k phi |a_k| everywhere.
+double localMomentumBound(const WendlandKernel& kernel, const Points& x, const Points& a) {
+  const double reach2 = 4.0 * kernel.width * kernel.width;
+  double bound = 0.0;
+  for (size_t l = 0; l < x.size(); ++l) {
+    double sum = 0.0;
+    for (size_t k = 0; k < x.size(); ++k)
+      if ((x[k] - x[l]).squaredNorm() < reach2) sum += a[k].norm();
+    bound = std::max(bound, sum);
+  }
+  return bound;
+}
+
 struct Integration {
   Points reached;
   double maxStepDeformation = 0.0;
@@ -101,11 +115,11 @@ Integration integrate(const WendlandKernel& kernel, int steps, const Points& x0,
     hamiltonianRates(kernel, x3, p3, a3, dx3, dp3);
     const Points x4 = axpy(x, h, dx3), p4 = axpy(p, h, dp3);
     hamiltonianRates(kernel, x4, p4, a4, dx4, dp4);
-    for (const Points* stage : {&a1, &a2, &a3, &a4}) {
-      double total = 0.0;
-      for (const Vec3& v : *stage) total += v.norm();
-      result.maxStepDeformation = std::max(result.maxStepDeformation, h * total / kernel.width);
-    }
+    const Points* stagePositions[] = {&x, &x2, &x3, &x4};
+    const Points* stageMomenta[] = {&a1, &a2, &a3, &a4};
+    for (int s = 0; s < 4; ++s)
+      result.maxStepDeformation =
+          std::max(result.maxStepDeformation, h * localMomentumBound(kernel, *stagePositions[s], *stageMomenta[s]) / kernel.width);
     if (flow) {
       flow->stagePositions[4 * step] = x;
       flow->stagePositions[4 * step + 1] = x2;
@@ -269,6 +283,8 @@ SphereLddmmResult shootSphereLandmarks(const std::vector<Vec3>& sources, const s
   Eigen::VectorXd u = gram.fullPivLu().solve(rhs);
   if (!u.allFinite()) u.setZero();
 
+  double largestMove = 0.0;
+  for (size_t k = 0; k < n; ++k) largestMove = std::max(largestMove, sphere::geodesicDistance(sources[k], targets[k]));
   int steps = std::max(1, options.minSteps);
   {
     const double deformation = integrate(shooting.kernel, steps, sources, shooting.momenta(u), nullptr).maxStepDeformation;
@@ -280,7 +296,8 @@ SphereLddmmResult shootSphereLandmarks(const std::vector<Vec3>& sources, const s
     if (steps > options.maxSteps)
       throw NumericalError("LDDMM on the sphere: " + options.context + " needs more than " +
                            std::to_string(options.maxSteps) + " time steps (the deformation is too large for kernel width " +
-                           std::to_string(result.kernelWidth) + ").");
+                           std::to_string(result.kernelWidth) + "; the largest landmark move is " +
+                           std::to_string(largestMove) + " rad).");
     iterations += solveShooting(shooting, steps, u, options, progress.sub(0.0, 0.9));
     const Integration check = integrate(shooting.kernel, steps, sources, shooting.momenta(u), nullptr);
     if (check.maxStepDeformation <= options.maxStepDeformation * (1.0 + 1e-9) || refinement >= 4) break;

@@ -16,8 +16,9 @@
 // `shootingTolerance`. Every other point then flows through the same time-dependent field with the
 // same RK4 steps (stage by stage), so a point placed on a landmark follows it bit for bit.
 //
-// Step count: at least `minSteps`, raised until h * sum_k |a_k(t)| / width <= maxStepDeformation
-// on every step (a bound on |Dv| h, which keeps every RK4 step a small perturbation of the identity).
+// Step count: at least `minSteps`, raised until h * B(t) / width <= maxStepDeformation on every
+// step, with B = max_l sum_{k : |x_k - x_l| < 2 width} |a_k| bounding the speed anywhere (a bound on
+// |Dv| h, which keeps every RK4 step a small perturbation of the identity).
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,7 +38,7 @@ struct SphereLddmmOptions {
   double requiredTolerance = 1e-9;   // rad: NumericalError when the shooting cannot reach this
   int maxShootingIterations = 60;
   int minSteps = 16;
-  double maxStepDeformation = 0.025;  // per RK4 step, h * sum_k |a_k(t)| / width
+  double maxStepDeformation = 0.025;  // per RK4 step, h * B(t) / width (see above)
   int maxSteps = 4096;
   // For messages: landmark names (one per landmark) and what the landmarks belong to.
   std::vector<std::string> landmarkNames;
@@ -62,7 +63,7 @@ struct SphereLddmmResult {
   double kernelWidth = 0.0;
   int shootingIterations = 0;
   int steps = 0;
-  double maxStepDeformation = 0.0;   // the largest h * sum_k |a_k| / width over the steps
+  double maxStepDeformation = 0.0;   // the largest h * B(t) / width over the steps
 };
 
 // Throws InvalidInputError when two landmarks are at the same place (chordal distance < 1e-9),

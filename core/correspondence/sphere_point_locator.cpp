@@ -1,5 +1,6 @@
 #include "core/correspondence/sphere_point_locator.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +10,9 @@
 
 namespace ms {
 namespace {
+
+// Barycentric margin beyond which a point is taken as interior and the search stops.
+constexpr double kInteriorMargin = 1e-9;
 
 // Closest point of triangle (a, b, c) to p as barycentric coordinates (Ericson, Real-Time
 // Collision Detection, 2005, Sec. 5.1.5).
@@ -156,6 +160,11 @@ SphereLocation SpherePointLocator::locate(const Vec3& direction) const {
         bestMin = smallest;
         best.triangle = t;
         best.barycentric = lambda;
+      }
+      // Clearly inside: in a fold-free triangulation no other positive triangle can contain q.
+      if (smallest > kInteriorMargin) {
+        top = 0;
+        break;
       }
     }
   }

@@ -9,9 +9,10 @@
 // each grown by the sagitta 1 - dist(origin, plane) so the spherical cap lies inside. Only
 // positively oriented triangles (counter-clockwise seen from outside, after the mesh's overall
 // orientation) are indexed: with folds the positive ones still cover the sphere. Points on edges and
-// vertices are accepted with a barycentric tolerance; among several candidates the one with the
-// largest smallest coordinate wins (ties: lowest triangle index), so the answer does not depend on
-// the traversal. A point inside no indexed triangle (rounding at cracks or degenerate slivers) goes
+// vertices are accepted with a barycentric tolerance; the search stops at the first triangle that
+// holds q with every coordinate above 1e-9 (in a fold-free triangulation the only one), otherwise the
+// candidate with the largest smallest coordinate wins (ties: lowest triangle index). The traversal
+// order is fixed, so the answer is deterministic. A point inside no indexed triangle (rounding at cracks or degenerate slivers) goes
 // to a counted fallback: the nearest triangle by angle, accepted only within `fallbackTolerance`.
 #include <vector>
 

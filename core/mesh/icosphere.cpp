@@ -4,19 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include <Eigen/Geometry>
-
 #include "core/common/errors.h"
-
-// Link workaround, to be removed once core/mesh/triangle_mesh.cpp includes <Eigen/Geometry>: that file
-// calls Vec3::cross with only <Eigen/Core> visible, so the compiler leaves the two cross() instantiations
-// below undefined. Defining them here (same library) lets every program that links ms_core_mesh link.
-using MsVecDifference = Eigen::CwiseBinaryOp<Eigen::internal::scalar_difference_op<double, double>, const ms::Vec3,
-                                             const ms::Vec3>;
-template Eigen::MatrixBase<MsVecDifference>::cross_product_return_type<MsVecDifference>::type
-Eigen::MatrixBase<MsVecDifference>::cross<MsVecDifference>(const Eigen::MatrixBase<MsVecDifference>&) const;
-template Eigen::MatrixBase<ms::Vec3>::cross_product_return_type<ms::Vec3>::type
-Eigen::MatrixBase<ms::Vec3>::cross<ms::Vec3>(const Eigen::MatrixBase<ms::Vec3>&) const;
 
 namespace ms {
 namespace {

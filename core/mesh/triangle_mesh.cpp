@@ -1,5 +1,7 @@
 #include "core/mesh/triangle_mesh.h"
 
+#include <Eigen/Geometry>
+
 #include <limits>
 
 namespace ms {

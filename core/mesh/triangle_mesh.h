@@ -2,6 +2,7 @@
 // The one triangle-mesh type of the core: positions and index triples, nothing else.
 // Per-vertex data lives beside it (see VertexAttributes in core/io/mesh_io.h).
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // Vec3::cross is used wherever meshes are
 #include <array>
 #include <cstdint>
 #include <vector>

@@ -72,9 +72,18 @@ void loadAndCheckSpecimen(SpecimenWork& work, const LandmarkTemplate& landmarkTe
   progress.step(1.0, "checked " + entry.id);
 }
 
-void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions& options, const Progress& progress) {
+void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions& options, std::mutex& conformalLock,
+                         const Progress& progress) {
   const auto start = Clock::now();
-  SphericalMapResult map = computeSphericalConformalMap(work.surface, options, progress.sub(0.0, 0.95));
+  SphericalMapResult map;
+  try {
+    const std::lock_guard<std::mutex> lock(conformalLock);
+    map = computeSphericalConformalMap(work.surface, options, progress.sub(0.0, 0.95));
+  } catch (const NumericalError& e) {
+    throw NumericalError("Specimen '" + work.entry->id + "': " + e.what());
+  } catch (const InvalidInputError& e) {
+    throw InvalidInputError("Specimen '" + work.entry->id + "': " + e.what());
+  }
   work.sphere = std::move(map.sphere.vertices);
   work.conformalQuality = map.quality;
   work.conformalNotes = map.notes;

@@ -1,6 +1,7 @@
 #pragma once
 // The per-specimen stages of the run pipeline (internal to core/pipeline).
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -45,8 +46,11 @@ struct SpecimenWork {
 void loadAndCheckSpecimen(SpecimenWork& work, const LandmarkTemplate& landmarkTemplate, const MeshLoader& loader,
                           const Progress& progress);
 
-// Spherical conformal map and the landmark images on the sphere.
-void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions& options, const Progress& progress);
+// Spherical conformal map and the landmark images on the sphere. `conformalLock` serializes the
+// conformal map itself: concurrent calls were seen to give different (and failing) results, see
+// docs/correspondence.md; everything else of the stage runs in parallel.
+void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions& options, std::mutex& conformalLock,
+                         const Progress& progress);
 
 // g_i, the LDDMM d_i onto `consensus`, the fold check (NumericalError if any), spheres/<id>.ply,
 // resampling onto `samplingSphere` and remesh/<id>.ply, all under `stagingDir`.

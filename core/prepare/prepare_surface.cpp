@@ -43,15 +43,30 @@ PreparationResult prepareSurface(const TriangleMesh& mesh, const PreparationOpti
     return result;
   }
 
-  TriangleMesh current;
-  if (inputValid) {
-    current = mesh;
-  } else {
-    GenusRepairResult repair = repairToGenus0(mesh, options.repair, progress.sub(0.02, 0.6));
+  TriangleMesh current = mesh;
+  // Simplification keeps the topology, so a big closed manifold input that is to be simplified
+  // anyway is simplified first: the repair then works on the smaller mesh (much faster).
+  const TopologyReport& in = result.inputReport;
+  const bool simplifyFirst = !inputValid && options.targetVertices && !options.targetEdgeLength &&
+                             mesh.vertexCount() > *options.targetVertices && in.boundaryEdges == 0 &&
+                             in.nonManifoldEdges == 0 && in.nonManifoldVertices == 0 && in.consistentlyOriented &&
+                             in.degenerateFaces == 0 && in.duplicateFaces == 0 && in.unreferencedVertices == 0;
+  if (simplifyFirst) {
+    SimplifyOptions simplifyOptions;
+    simplifyOptions.targetVertices = *options.targetVertices;
+    simplifyOptions.maxNormalFlipDegrees = options.maxNormalFlipDegrees;
+    SimplifyResult simplified = simplifySurface(current, simplifyOptions, progress.sub(0.02, 0.2));
+    result.steps.push_back({"simplify", "Quadric error simplification to " + std::to_string(simplifyOptions.targetVertices) +
+                                            " vertices before the repair (the topology is unchanged by it).",
+                            simplified.verticesBefore, simplified.verticesAfter});
+    current = std::move(simplified.mesh);
+  }
+  if (!inputValid) {
+    GenusRepairResult repair = repairToGenus0(current, options.repair, progress.sub(0.2, 0.6));
     result.repairAttempts = repair.attempts;
     result.steps.push_back({"repair", "The input is not valid (" + joinProblems(result.inputReport) + ") " +
                                           repair.summary,
-                            mesh.vertexCount(), repair.mesh.vertexCount()});
+                            current.vertexCount(), repair.mesh.vertexCount()});
     current = std::move(repair.mesh);
   }
 

@@ -4,6 +4,8 @@
 //         -> close, clean and repair to genus 0 (genus_repair.h)
 //         -> isotropic remeshing to an edge length (optional) -> simplification to a vertex count
 //            (optional) -> final check; the deviation of the result from the input is measured.
+// An invalid but closed, manifold input that is to be simplified is simplified before the repair
+// (decimation keeps the topology; the repair is then faster) and once more after it.
 #include <optional>
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
 #include "core/topology/face_defects.h"
 
 #include <algorithm>
-#include <numeric>
+#include <array>
 
 #include "core/topology/mesh_edges.h"
 
@@ -18,16 +18,29 @@ std::vector<char> findDegenerateFaces(const TriangleMesh& mesh, double areaRelat
 }
 
 std::vector<char> findDuplicateFaces(const TriangleMesh& mesh) {
+  // Counting sort of the faces on their smallest vertex, then a sort of each small bucket on
+  // (middle, largest, face index): linear overall, and the earliest face of a group stays unmarked.
   const int faceCount = mesh.triangleCount();
+  std::vector<int> bucketBegin(mesh.vertices.size() + 1, 0);
   std::vector<Triangle> keys(mesh.triangles);
-  for (Triangle& t : keys) std::sort(t.begin(), t.end());
-  std::vector<int> order(static_cast<size_t>(faceCount));
-  std::iota(order.begin(), order.end(), 0);
-  // Ties broken by face index, so the earliest face of a group stays unmarked.
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+  for (Triangle& t : keys) {
+    std::sort(t.begin(), t.end());
+    ++bucketBegin[t[0] + 1];
+  }
+  for (size_t v = 1; v < bucketBegin.size(); ++v) bucketBegin[v] += bucketBegin[v - 1];
+  std::vector<std::array<int, 3>> bucketed(static_cast<size_t>(faceCount));  // (middle, largest, face)
+  {
+    std::vector<int> fill(bucketBegin.begin(), bucketBegin.end() - 1);
+    for (int f = 0; f < faceCount; ++f) bucketed[fill[keys[f][0]]++] = {keys[f][1], keys[f][2], f};
+  }
   std::vector<char> duplicate(static_cast<size_t>(faceCount), 0);
-  for (int i = 1; i < faceCount; ++i) {
-    if (keys[order[i]] == keys[order[i - 1]]) duplicate[order[i]] = 1;
+  for (size_t v = 0; v + 1 < bucketBegin.size(); ++v) {
+    const auto first = bucketed.begin() + bucketBegin[v];
+    const auto last = bucketed.begin() + bucketBegin[v + 1];
+    std::sort(first, last);
+    for (auto it = first; it != last; ++it) {
+      if (it != first && (*it)[0] == (*(it - 1))[0] && (*it)[1] == (*(it - 1))[1]) duplicate[(*it)[2]] = 1;
+    }
   }
   return duplicate;
 }

@@ -11,7 +11,7 @@ namespace ms {
 std::vector<char> findDegenerateFaces(const TriangleMesh& mesh, double areaRelative);
 
 // 1 for every face whose vertex set (in any order or orientation) equals that of an earlier face;
-// the first face of each group is not marked. O(n log n).
+// the first face of each group is not marked. Linear (bucketed on the smallest vertex).
 std::vector<char> findDuplicateFaces(const TriangleMesh& mesh);
 
 // 1 for vertices that no face refers to.

@@ -66,7 +66,7 @@ struct TopologyReport {
   std::vector<std::string> problems;  // readable sentences; empty exactly when validGenus0
 };
 
-// O(n log n) (duplicate search) and O(n) otherwise; self-intersections add CGAL's box search.
+// Linear in the mesh size (bucket sorts, union-find); self-intersections add CGAL's box search.
 // Throws InvalidInputError when a face refers to a vertex that does not exist.
 TopologyReport checkTopology(const TriangleMesh& mesh, const TopologyCheckOptions& options = {},
                              const Progress& progress = {});

@@ -76,12 +76,15 @@ ms::ShapeAnalysisInput generatedSample(int n) {
 void BM_AnalyzeShapes(benchmark::State& state) {
   const ms::ShapeAnalysisInput input = generatedSample(static_cast<int>(state.range(0)));
   ms::ShapeAnalysisTimings timings;
+  int iterations = 0;
   for (auto _ : state) {
     const ms::ShapeAnalysisResult result = ms::analyzeShapes(input);
     timings = result.timings;
+    iterations = result.procrustes.iterations;
     benchmark::DoNotOptimize(result.pca.eigenvalues.data());
   }
   state.counters["procrustes_s"] = timings.procrustes;
+  state.counters["procrustes_rounds"] = iterations;
   state.counters["pca_s"] = timings.pca;
   state.counters["comparison_s"] = timings.comparison;
   state.counters["peak_rss_MB"] = peakRssMegabytes();

@@ -32,6 +32,19 @@ void BM_SimplifyBrainTo20k(benchmark::State& state) {
 }
 BENCHMARK(BM_SimplifyBrainTo20k)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+void BM_SimplifyOnlyBrainTo20k(benchmark::State& state) {  // the decimation alone
+  const std::filesystem::path file = kData / "conformal-benchmark" / "brain.ply";
+  if (!std::filesystem::exists(file)) {
+    state.SkipWithError("missing ../shared/data/conformal-benchmark/brain.ply");
+    return;
+  }
+  const ms::TriangleMesh brain = ms::readMesh(file);
+  ms::SimplifyOptions options;
+  options.targetVertices = 20000;
+  for (auto _ : state) benchmark::DoNotOptimize(ms::simplifySurface(brain, options).mesh.vertices.data());
+}
+BENCHMARK(BM_SimplifyOnlyBrainTo20k)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 void BM_PrepareFinchSkullWithHandles(benchmark::State& state) {
   const std::filesystem::path file = kData / "finch-skulls" / "C.PallidusC.stl";  // 3 components, 2 handles
   if (!std::filesystem::exists(file)) {

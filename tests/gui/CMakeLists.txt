@@ -14,3 +14,17 @@ morphosphere_test(test_gui
 set_target_properties(test_gui PROPERTIES AUTOMOC ON)
 target_compile_definitions(test_gui PRIVATE MORPHOSPHERE_GUI_EXECUTABLE="$<TARGET_FILE:morphosphere>")
 add_dependencies(test_gui morphosphere)
+
+# After the discovered tests are defined at ctest time: the screenshot tests map real windows on
+# the shared X screen, where a second window would cover the first (no window manager), so they
+# run one at a time.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_gui_properties.cmake [=[
+if(test_gui_TESTS)
+  foreach(name IN LISTS test_gui_TESTS)
+    if(name MATCHES "^GuiScreenshot\\.")
+      set_tests_properties(${name} PROPERTIES RESOURCE_LOCK morphosphere_x_screen)
+    endif()
+  endforeach()
+endif()
+]=])
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/test_gui_properties.cmake)

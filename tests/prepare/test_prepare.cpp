@@ -235,6 +235,20 @@ TEST(PrepareSurface, SimplifiesAValidSurfaceWhenAsked) {
   EXPECT_TRUE(r.resultReport.validGenus0);
 }
 
+TEST(PrepareSurface, BigInvalidInputIsSimplifiedBeforeAndAfterTheRepair) {
+  PreparationOptions options;
+  options.targetVertices = 800;
+  const PreparationResult r = prepareSurface(makeTorus(1.0, 0.4, 96, 48), options);  // 4,608 vertices, genus 1
+  ASSERT_EQ(r.steps.size(), 3u);
+  EXPECT_EQ(r.steps[0].name, "simplify");
+  EXPECT_EQ(r.steps[0].verticesAfter, 800);
+  EXPECT_EQ(r.steps[1].name, "repair");
+  EXPECT_EQ(r.steps[2].name, "simplify");
+  EXPECT_EQ(r.verticesAfter, 800);
+  EXPECT_TRUE(r.resultReport.validGenus0);
+  EXPECT_LT(r.deviation.meanRelative(), 0.005);  // measured against the original input
+}
+
 TEST(PrepareSurface, RejectsEmptyInputAndBadTargets) {
   EXPECT_THROW(prepareSurface(TriangleMesh{}), InvalidInputError);
   PreparationOptions options;

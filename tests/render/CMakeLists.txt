@@ -1,3 +1,4 @@
 # Offscreen rendering needs an X display: run under xvfb-run (see docs). Without one the tests
 # skip, or fail when MORPHOSPHERE_REQUIRE_DISPLAY=1.
 morphosphere_test(test_render SOURCES test_render.cpp LIBS ms_viz_render ms_core_mesh LABELS "viz;render")
+

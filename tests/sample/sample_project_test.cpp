@@ -28,14 +28,16 @@ fs::path freshFolder(const std::string& name) {
   return folder;
 }
 
-// The sample written once for the tests that only read it.
-const fs::path& sampleFolder() {
-  static const fs::path folder = [] {
-    const fs::path f = freshFolder("shared");
-    ms::writeSampleProject(f);
-    return f;
-  }();
-  return folder;
+// The sample written once per test (ctest runs test cases as parallel processes: no shared folder).
+fs::path sampleFolder() {
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  static std::map<std::string, fs::path> written;
+  const std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+  if (!written.count(name)) {
+    written[name] = freshFolder(name);
+    ms::writeSampleProject(written[name]);
+  }
+  return written[name];
 }
 
 std::map<std::string, std::string> filesBelow(const fs::path& root) {
@@ -46,7 +48,7 @@ std::map<std::string, std::string> filesBelow(const fs::path& root) {
 }
 
 TEST(SampleProject, TwoRunsAreByteIdentical) {
-  const fs::path second = freshFolder("second");
+  const fs::path second = freshFolder("second_run");
   ms::writeSampleProject(second);
   const auto a = filesBelow(sampleFolder());
   const auto b = filesBelow(second);
