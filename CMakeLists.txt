@@ -76,6 +76,18 @@ function(morphosphere_test NAME)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
 endfunction()
 
+# The library targets of every module folder of a layer, e.g. ms_core_io, ms_core_mesh, ...
+function(morphosphere_layer_modules LAYER OUT_VAR)
+  file(GLOB module_lists ${PROJECT_SOURCE_DIR}/${LAYER}/*/CMakeLists.txt)
+  set(modules)
+  foreach(list_file IN LISTS module_lists)
+    get_filename_component(module_dir ${list_file} DIRECTORY)
+    get_filename_component(module ${module_dir} NAME)
+    list(APPEND modules ms_${LAYER}_${module})
+  endforeach()
+  set(${OUT_VAR} ${modules} PARENT_SCOPE)
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(viz)
 add_subdirectory(app)

@@ -1,11 +1,12 @@
 // morphosphere-cli run: the whole correspondence pipeline of a project (conformal maps, spherical
-// Procrustes, sphere LDDMM, icosphere remeshes) into one output folder.
+// Procrustes, sphere LDDMM, icosphere remeshes) and the shape analysis, into one output folder.
 #include <cstdio>
 #include <string>
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
 #include "core/pipeline/correspondence_pipeline.h"
+#include "core/pipeline/shape_analysis_stage.h"
 #include "core/project/project.h"
 #include "viz/io/mesh_loader.h"
 
@@ -17,8 +18,10 @@ constexpr const char* kUsage =
     "\n"
     "Maps every specimen to the sphere, aligns the landmark images (spherical Procrustes), matches them\n"
     "onto the consensus by a diffeomorphism of the sphere (LDDMM) and resamples every surface on the\n"
-    "icosphere of settings.sampling_level. Writes DIR/spheres/<id>.ply, DIR/remesh/<id>.ply,\n"
-    "DIR/consensus.csv and DIR/report.json; DIR appears only when the whole run succeeded.\n"
+    "icosphere of settings.sampling_level, then analyses the remeshes (unit volume, Procrustes, PCA,\n"
+    "group means, comparison of settings.compare or the first two groups, TPS). Writes DIR/spheres/,\n"
+    "DIR/remesh/, DIR/pca/, DIR/means/, DIR/compare/, DIR/consensus.csv, DIR/semilandmarks.csv,\n"
+    "DIR/landmarks_aligned.csv and DIR/report.json; DIR appears only when the whole run succeeded.\n"
     "  --out DIR        the output folder (new or empty)\n"
     "  --skip-invalid   leave out invalid specimens instead of stopping (also settings.skip_invalid)\n"
     "  --overwrite      replace a non-empty DIR\n"
@@ -44,6 +47,7 @@ int runRun(const Args& args) {
   if (arguments.has("--skip-invalid")) options.skipInvalid = true;
   options.overwrite = arguments.has("--overwrite");
   options.workers = static_cast<int>(workers);
+  options.analysis = shapeAnalysisStage(project.settings);
   const CorrespondenceRun run = runCorrespondencePipeline(project, out, options, stderrProgress(arguments.has("--quiet")));
 
   for (const SkippedSpecimen& s : run.skipped) {

@@ -7,6 +7,6 @@ namespace ms {
 
 // The point of triangle (a, b, c) nearest to p. Degenerate triangles are handled (the nearest
 // point of the segment or vertex they collapse to). A vertex region returns that vertex exactly.
-Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+Vec3 nearestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
 }  // namespace ms

@@ -19,7 +19,7 @@ std::vector<int> firstIncidentTriangles(const std::vector<Triangle>& triangles, 
   return first;
 }
 
-std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const TriangleBvh& target,
+std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const ClosestPointTree& target,
                                        const std::vector<int>& hintTriangles, const Progress& progress) {
   if (!hintTriangles.empty() && hintTriangles.size() != points.size()) {
     throw InvalidInputError("Closest-point distances: " + std::to_string(hintTriangles.size()) + " hints for " +
@@ -35,7 +35,7 @@ std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const Tr
 
 std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const std::vector<Vec3>& targetVertices,
                                        const std::vector<Triangle>& targetTriangles, const Progress& progress) {
-  const TriangleBvh tree(targetVertices, targetTriangles);
+  const ClosestPointTree tree(targetVertices, targetTriangles);
   std::vector<int> hints;
   if (points.size() == targetVertices.size()) hints = firstIncidentTriangles(targetTriangles, static_cast<int>(targetVertices.size()));
   return distancesToSurface(points, tree, hints, progress);

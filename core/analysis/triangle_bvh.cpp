@@ -34,7 +34,7 @@ void extendBox(Node& node, const Vec3& p) {
 
 }  // namespace
 
-TriangleBvh::TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles) {
+ClosestPointTree::ClosestPointTree(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles) {
   if (triangles.empty()) throw InvalidInputError("Closest-point search needs a surface with at least one triangle.");
   const int vertexCount = static_cast<int>(vertices.size());
   std::vector<Vec3> centroids(triangles.size());
@@ -83,7 +83,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Tr
 
 // Builds the subtree of order[begin, end) (median split on the widest axis of the centroids);
 // children get larger indices than their parent.
-int TriangleBvh::build(std::vector<int>& order, int begin, int end, const std::vector<Vec3>& centroids) {
+int ClosestPointTree::build(std::vector<int>& order, int begin, int end, const std::vector<Vec3>& centroids) {
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   if (end - begin <= kLeafSize) {
@@ -111,9 +111,9 @@ int TriangleBvh::build(std::vector<int>& order, int begin, int end, const std::v
   return index;
 }
 
-void TriangleBvh::testTriangle(const Vec3& q, int slot, ClosestPointResult& best) const {
+void ClosestPointTree::testTriangle(const Vec3& q, int slot, ClosestPointHit& best) const {
   const auto& c = corners_[slot];
-  const Vec3 point = closestPointOnTriangle(q, c[0], c[1], c[2]);
+  const Vec3 point = nearestPointOnTriangle(q, c[0], c[1], c[2]);
   const double d2 = (point - q).squaredNorm();
   if (d2 < best.squaredDistance) {
     best.squaredDistance = d2;
@@ -122,8 +122,8 @@ void TriangleBvh::testTriangle(const Vec3& q, int slot, ClosestPointResult& best
   }
 }
 
-ClosestPointResult TriangleBvh::closestPoint(const Vec3& q, int hintTriangle) const {
-  ClosestPointResult best;
+ClosestPointHit ClosestPointTree::closestPoint(const Vec3& q, int hintTriangle) const {
+  ClosestPointHit best;
   if (hintTriangle >= 0 && hintTriangle < triangleCount()) testTriangle(q, slotOfTriangle_[hintTriangle], best);
   // Depth-first, nearer child first; a subtree is skipped when its box is no nearer than the best so far.
   struct Entry {

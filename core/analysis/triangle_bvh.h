@@ -10,21 +10,21 @@
 
 namespace ms {
 
-struct ClosestPointResult {
+struct ClosestPointHit {
   Vec3 point = Vec3::Zero();
   double squaredDistance = std::numeric_limits<double>::infinity();
   int triangle = -1;
 };
 
-class TriangleBvh {
+class ClosestPointTree {
 public:
   // Copies the geometry. Throws InvalidInputError for an empty triangle list or bad indices.
-  TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles);
+  ClosestPointTree(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles);
 
   // The exact nearest point of the surface to q. hintTriangle (optional, ≥ 0) names a triangle that is
   // probably near q: its distance seeds the pruning bound, which only makes the search faster; the
   // distance found is the same exact minimum.
-  ClosestPointResult closestPoint(const Vec3& q, int hintTriangle = -1) const;
+  ClosestPointHit closestPoint(const Vec3& q, int hintTriangle = -1) const;
 
   int triangleCount() const { return static_cast<int>(corners_.size()); }
 
@@ -37,7 +37,7 @@ private:
     int right = -1;  // inner: index of the right child
   };
   int build(std::vector<int>& order, int begin, int end, const std::vector<Vec3>& centroids);  // returns the node index
-  void testTriangle(const Vec3& q, int slot, ClosestPointResult& best) const;
+  void testTriangle(const Vec3& q, int slot, ClosestPointHit& best) const;
 
   std::vector<Node> nodes_;
   std::vector<std::array<Vec3, 3>> corners_;  // triangle corners, in tree order

@@ -24,7 +24,7 @@ struct SpecimenEntry {
 
 struct ProjectSettings {
   int samplingLevel = 7;                    // "sampling_level": icosphere level 0..8
-  std::optional<double> kernelWidth;        // "kernel_width": > 0, in the units of the meshes
+  std::optional<double> kernelWidth;        // "kernel_width": > 0, LDDMM kernel width as a chordal distance on the unit sphere
   std::optional<std::string> compareFrom;   // "compare": {"from": group, "to": group}
   std::optional<std::string> compareTo;
   bool skipInvalid = false;                 // "skip_invalid": analyse the valid specimens only

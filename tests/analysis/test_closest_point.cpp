@@ -40,7 +40,7 @@ TEST(PointTriangleDistance, MatchesAnIndependentReferenceInEveryRegion) {
     const Vec3 b = test::randomVector(rng, 1.0);
     const Vec3 c = test::randomVector(rng, 1.0);
     const Vec3 p = test::randomVector(rng, 2.0);
-    const Vec3 mine = closestPointOnTriangle(p, a, b, c);
+    const Vec3 mine = nearestPointOnTriangle(p, a, b, c);
     const Vec3 reference = referenceClosest(p, a, b, c);
     EXPECT_NEAR((mine - p).norm(), (reference - p).norm(), 1e-12);
   }
@@ -48,28 +48,28 @@ TEST(PointTriangleDistance, MatchesAnIndependentReferenceInEveryRegion) {
 
 TEST(PointTriangleDistance, CornersAreReturnedExactlyAndDegenerateTrianglesWork) {
   const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
-  EXPECT_EQ(closestPointOnTriangle(b, a, b, c), b);
-  EXPECT_EQ(closestPointOnTriangle(Vec3(-1, -1, 5), a, b, c), a);
-  EXPECT_NEAR((closestPointOnTriangle(Vec3(0.25, 0.25, 3.0), a, b, c) - Vec3(0.25, 0.25, 0.0)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(nearestPointOnTriangle(b, a, b, c), b);
+  EXPECT_EQ(nearestPointOnTriangle(Vec3(-1, -1, 5), a, b, c), a);
+  EXPECT_NEAR((nearestPointOnTriangle(Vec3(0.25, 0.25, 3.0), a, b, c) - Vec3(0.25, 0.25, 0.0)).norm(), 0.0, 1e-15);
   // Collinear corners: nearest point of the segment.
-  EXPECT_NEAR((closestPointOnTriangle(Vec3(0.5, 1.0, 0.0), a, b, Vec3(2, 0, 0)) - Vec3(0.5, 0, 0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((nearestPointOnTriangle(Vec3(0.5, 1.0, 0.0), a, b, Vec3(2, 0, 0)) - Vec3(0.5, 0, 0)).norm(), 0.0, 1e-15);
 }
 
-TEST(TriangleBvh, AgreesWithBruteForceOverAllTriangles) {
+TEST(ClosestPointTree, AgreesWithBruteForceOverAllTriangles) {
   TriangleMesh mesh = test::ellipsoid(3, 1.5, 1.0, 0.7);
-  const TriangleBvh tree(mesh.vertices, mesh.triangles);
+  const ClosestPointTree tree(mesh.vertices, mesh.triangles);
   std::mt19937 rng(23);
   for (int q = 0; q < 300; ++q) {
     const Vec3 p = test::randomVector(rng, q < 150 ? 1.2 : 4.0);
     double brute = std::numeric_limits<double>::infinity();
     for (const Triangle& t : mesh.triangles) {
-      brute = std::min(brute, (closestPointOnTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]) - p).norm());
+      brute = std::min(brute, (nearestPointOnTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]) - p).norm());
     }
-    const ClosestPointResult found = tree.closestPoint(p);
+    const ClosestPointHit found = tree.closestPoint(p);
     EXPECT_EQ(std::sqrt(found.squaredDistance), brute);
     EXPECT_EQ(std::sqrt(tree.closestPoint(p, q % mesh.triangleCount()).squaredDistance), brute);  // hint: same answer
     const Triangle& t = mesh.triangles[found.triangle];
-    EXPECT_NEAR((closestPointOnTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]) - found.point).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((nearestPointOnTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]) - found.point).norm(), 0.0, 1e-15);
   }
 }
 

@@ -21,56 +21,12 @@
 #include <vector>
 
 #include "core/common/errors.h"
+#include "viz/io/vtk_output_capture.h"
 
 namespace ms::viz {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Collects what VTK would print to the console, so it can go into the error message instead.
-class CapturingOutputWindow : public vtkOutputWindow {
-public:
-  static CapturingOutputWindow* New();
-  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow)
-  void DisplayText(const char* text) override {
-    if (text != nullptr && captured.size() < 2000) captured += text;
-  }
-  std::string captured;
-};
-vtkStandardNewMacro(CapturingOutputWindow)
-
-// For one read: captures VTK's output window and mutes its stderr logger; restores both after.
-class OutputCapture {
-public:
-  OutputCapture()
-      : previous_(vtkOutputWindow::GetInstance()), previousVerbosity_(vtkLogger::GetCurrentVerbosityCutoff()) {
-    vtkOutputWindow::SetInstance(window_);
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  }
-  ~OutputCapture() {
-    vtkLogger::SetStderrVerbosity(previousVerbosity_);
-    vtkOutputWindow::SetInstance(previous_);
-  }
-  OutputCapture(const OutputCapture&) = delete;
-  OutputCapture& operator=(const OutputCapture&) = delete;
-  std::string text() const { return window_->captured; }
-
-private:
-  vtkSmartPointer<vtkOutputWindow> previous_;
-  vtkLogger::Verbosity previousVerbosity_;
-  vtkNew<CapturingOutputWindow> window_;
-};
-
-class ErrorObserver : public vtkCommand {
-public:
-  static ErrorObserver* New() { return new ErrorObserver; }
-  void Execute(vtkObject*, unsigned long, void* callData) override {
-    ++errors;
-    if (callData != nullptr && message.size() < 2000) message += static_cast<const char*>(callData);
-  }
-  int errors = 0;
-  std::string message;
-};
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });

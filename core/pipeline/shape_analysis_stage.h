@@ -1,0 +1,18 @@
+#pragma once
+// Step 7 appended to the `run` pipeline: the shape analysis of the consistent remeshes
+// (core/analysis/shape_analysis.h), its files written into the run's output folder and its
+// numbers into report.json under "analysis".
+#include "core/analysis/shape_analysis.h"
+#include "core/pipeline/correspondence_pipeline.h"
+#include "core/project/project.h"
+
+namespace ms {
+
+// The comparison comes from settings.compare {from, to}; without it, the first two groups in the
+// order the specimens list them.
+AnalysisStage shapeAnalysisStage(const ProjectSettings& settings, const ShapeAnalysisOptions& options = {});
+
+// The analysis input of a finished correspondence run (remeshes, groups, landmarks).
+ShapeAnalysisInput shapeAnalysisInput(const CorrespondenceRun& run, const ProjectSettings& settings);
+
+}  // namespace ms
