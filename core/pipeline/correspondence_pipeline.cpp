@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <iomanip>
-#include <mutex>
 #include <sstream>
 
 #include "core/common/atomic_file.h"
@@ -91,10 +90,9 @@ CorrespondenceRun runCorrespondencePipeline(const Project& project, const fs::pa
 
   // 2. Spherical conformal maps f_i and the landmark images f_i(l_ij).
   start = Clock::now();
-  std::mutex conformalLock;
   pipeline::forEachSpecimen(static_cast<int>(work.size()), workers, progress.sub(0.1, 0.55), "conformal maps",
                             [&](int i, const Progress& p) {
-                              pipeline::mapSpecimenToSphere(work[i], options.conformal, conformalLock, p);
+                              pipeline::mapSpecimenToSphere(work[i], options.conformal, p);
                             });
   stageSeconds.emplace_back("conformal_maps", since(start));
 

@@ -72,12 +72,10 @@ void loadAndCheckSpecimen(SpecimenWork& work, const LandmarkTemplate& landmarkTe
   progress.step(1.0, "checked " + entry.id);
 }
 
-void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions& options, std::mutex& conformalLock,
-                         const Progress& progress) {
+void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions& options, const Progress& progress) {
   const auto start = Clock::now();
   SphericalMapResult map;
   try {
-    const std::lock_guard<std::mutex> lock(conformalLock);
     map = computeSphericalConformalMap(work.surface, options, progress.sub(0.0, 0.95));
   } catch (const NumericalError& e) {
     throw NumericalError("Specimen '" + work.entry->id + "': " + e.what());

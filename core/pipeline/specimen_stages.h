@@ -1,7 +1,6 @@
 #pragma once
 // The per-specimen stages of the run pipeline (internal to core/pipeline).
 #include <filesystem>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -46,11 +45,9 @@ struct SpecimenWork {
 void loadAndCheckSpecimen(SpecimenWork& work, const LandmarkTemplate& landmarkTemplate, const MeshLoader& loader,
                           const Progress& progress);
 
-// Spherical conformal map and the landmark images on the sphere. `conformalLock` serializes the
-// conformal map itself: concurrent calls were seen to give different (and failing) results, see
-// docs/correspondence.md; everything else of the stage runs in parallel.
-void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions& options, std::mutex& conformalLock,
-                         const Progress& progress);
+// Spherical conformal map and the landmark images on the sphere. Safe to run for several specimens
+// at once (CHOLMOD with the reference BLAS keeps no shared state; see docs/correspondence.md).
+void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions& options, const Progress& progress);
 
 // g_i, the LDDMM d_i onto `consensus`, the fold check (NumericalError if any), spheres/<id>.ply,
 // resampling onto `samplingSphere` and remesh/<id>.ply, all under `stagingDir`.
