@@ -1,6 +1,6 @@
 #pragma once
-// Exact closest point of a triangle to a point, by Voronoi regions of the triangle's vertices, edges
-// and face (Ericson, Real-Time Collision Detection, 2005, sec. 5.1.5).
+// The closest point of a triangle as a position (core/mesh/closest_point_on_triangle.h gives its
+// barycentric weights; this is the form the distance computations of the analysis want).
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/landmarks/surface_point.h"
+#include "core/mesh/closest_point_on_triangle.h"  // closestPointOnTriangle
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms {
@@ -39,7 +40,5 @@ private:
 // One-off query (builds a tree each call; use TriangleBvh for many queries on the same mesh).
 ClosestPointResult closestSurfacePoint(const TriangleMesh& mesh, const Vec3& point);
 
-// Closest point to `query` on triangle (a, b, c) as barycentric weights of a, b, c.
-Eigen::Vector3d closestPointOnTriangle(const Vec3& query, const Vec3& a, const Vec3& b, const Vec3& c);
 
 }  // namespace ms

@@ -9,6 +9,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/errors.h"
+#include "core/common/text_location.h"
 #include "core/landmarks/landmark_io.h"
 #include "core/landmarks/landmark_text.h"
 
@@ -22,19 +23,6 @@ constexpr const char* kMarkupsSchema =
     "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/"
     "markups-schema-v1.0.3.json#";
 
-// Line and column of a byte offset, for JSON syntax errors.
-std::string locationOfByte(const std::string& text, size_t byte) {
-  int line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
 
 }  // namespace
 
@@ -44,7 +32,7 @@ LandmarkList readLandmarksMarkupsJson(const std::filesystem::path& path) {
   try {
     root = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw ParseError(path, locationOfByte(text, e.byte > 0 ? e.byte - 1 : 0), "invalid JSON (" + std::string(e.what()) + ").");
+    throw ParseError(path, lineAndColumnOfByte(text, e.byte > 0 ? e.byte - 1 : 0), "invalid JSON (" + std::string(e.what()) + ").");
   }
   if (!root.is_object() || !root.contains("markups") || !root["markups"].is_array())
     throw ParseError(path, "element /markups", "expected an object with a \"markups\" array.");

@@ -7,6 +7,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/errors.h"
+#include "core/common/text_location.h"
 #include "core/mesh/icosphere.h"
 
 namespace ms {
@@ -35,19 +36,6 @@ std::string relativeTo(const fs::path& folder, const fs::path& path) {
 
 std::string jsonTypeName(const nlohmann::json& value) { return value.type_name(); }
 
-// Line and column of a byte offset, for JSON syntax errors.
-std::string lineAndColumn(const std::string& text, size_t byte) {
-  int line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
 
 bool fileExists(const fs::path& path) {
   std::error_code error;
@@ -165,7 +153,7 @@ Project loadProject(const fs::path& path) {
   try {
     root = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throwProblems(path, {"invalid JSON at " + lineAndColumn(text, e.byte > 0 ? e.byte - 1 : 0) + " (" + e.what() + ")"});
+    throwProblems(path, {"invalid JSON at " + lineAndColumnOfByte(text, e.byte > 0 ? e.byte - 1 : 0) + " (" + e.what() + ")"});
   }
   std::vector<std::string> problems;
   if (!root.is_object()) throwProblems(path, {"the top level must be a JSON object, found " + jsonTypeName(root)});
