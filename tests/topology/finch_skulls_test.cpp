@@ -8,7 +8,7 @@
 
 #include "core/io/mesh_io.h"
 #include "core/topology/topology_check.h"
-#include "tests/topology/naive_topology.h"
+#include "tests/topology/expect_matches_naive.h"
 
 namespace ms {
 namespace {
@@ -96,16 +96,7 @@ TEST(FinchSkulls, CountsMatchANaiveComputationOnTheSmallestSkulls) {
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.filename().string());
     const TriangleMesh mesh = readMesh(file);
-    const TopologyReport r = checkTopology(mesh);
-    const testing::NaiveTopology n = testing::naiveTopology(mesh);
-    EXPECT_EQ(r.edges, n.edges);
-    EXPECT_EQ(r.boundaryEdges, n.boundaryEdges);
-    EXPECT_EQ(r.nonManifoldEdges, n.nonManifoldEdges);
-    EXPECT_EQ(r.nonManifoldVertices, n.nonManifoldVertices);
-    EXPECT_EQ(r.components, n.components);
-    EXPECT_EQ(r.eulerCharacteristic, n.eulerCharacteristic);
-    EXPECT_EQ(r.duplicateFaces, n.duplicateFaces);
-    EXPECT_EQ(r.inconsistentEdges, n.inconsistentEdges);
+    expectMatchesNaive(mesh);
   }
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/common/errors.h"
+#include "tests/topology/expect_matches_naive.h"
 #include "tests/topology/naive_topology.h"
 #include "tests/topology/test_meshes.h"
 
@@ -48,22 +49,6 @@ TriangleMesh moebiusStrip(int n = 10) {
     m.triangles.push_back({a, c, d});
   }
   return m;
-}
-
-// The counts that an independent naive computation must reproduce.
-void expectMatchesNaive(const TriangleMesh& mesh) {
-  const TopologyReport r = checkTopology(mesh);
-  const testing::NaiveTopology n = testing::naiveTopology(mesh);
-  EXPECT_EQ(r.edges, n.edges);
-  EXPECT_EQ(r.boundaryEdges, n.boundaryEdges);
-  EXPECT_EQ(r.nonManifoldEdges, n.nonManifoldEdges);
-  EXPECT_EQ(r.nonManifoldVertices, n.nonManifoldVertices);
-  EXPECT_EQ(r.components, n.components);
-  EXPECT_EQ(r.eulerCharacteristic, n.eulerCharacteristic);
-  EXPECT_EQ(r.duplicateFaces, n.duplicateFaces);
-  EXPECT_EQ(r.unreferencedVertices, n.unreferencedVertices);
-  EXPECT_EQ(r.inconsistentEdges, n.inconsistentEdges);
-  EXPECT_EQ(r.validGenus0, r.problems.empty());
 }
 
 bool hasProblem(const TopologyReport& r, const std::string& sentence) {
