@@ -9,7 +9,7 @@ set_target_properties(morphosphere PROPERTIES AUTOMOC ON)
 target_include_directories(morphosphere PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(morphosphere PRIVATE
   ms_viz_render ms_viz_io
-  ms_core_project ms_core_landmarks ms_core_topology ms_core_io ms_core_mesh ms_core_common
+  ms_core_project ms_core_prepare ms_core_landmarks ms_core_topology ms_core_io ms_core_mesh ms_core_common
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Concurrent Threads::Threads)
 morphosphere_warnings(morphosphere)
 vtk_module_autoinit(TARGETS morphosphere MODULES ${VTK_LIBRARIES})

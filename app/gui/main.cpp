@@ -1,6 +1,10 @@
 // morphosphere: the desktop application. A thin shell over the core and the viz facade.
 //   morphosphere [FILE...]                 open meshes and projects (.json)
 //   morphosphere --screenshot PATH FILE... open, render, save a grab of the window to PATH, quit
+//   morphosphere --screenshot PATH --prepare FILE   the same after Specimen > Prepare… on the file
+#include <functional>
+
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QPixmap>
@@ -60,6 +64,10 @@ int main(int argc, char** argv) {
                                                   "where they have it."),
                                    QStringLiteral("NAME"));
   parser.addOption(colorBy);
+  const QCommandLineOption prepare(QStringLiteral("prepare"),
+                                   QStringLiteral("With --screenshot: run Specimen > Prepare… on the current specimen "
+                                                  "once the files are open, and grab the window when it is done."));
+  parser.addOption(prepare);
   parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Meshes and projects (.json) to open."),
                                QStringLiteral("[FILE...]"));
   parser.process(app);
@@ -73,11 +81,28 @@ int main(int argc, char** argv) {
 
   if (batch) {
     const QString path = parser.value(screenshot);
-    auto whenIdle = [&window, path] { QTimer::singleShot(300, &window, [&window, path] { takeScreenshotAndQuit(window, path); }); };
-    if (window.tasks().busy()) {
-      QObject::connect(&window.tasks(), &ms::gui::TaskRunner::idle, &window, whenIdle, Qt::SingleShotConnection);
+    // Runs `then` once the background tasks are done.
+    auto afterTasks = [&window](std::function<void()> then) {
+      if (window.tasks().busy()) {
+        QObject::connect(&window.tasks(), &ms::gui::TaskRunner::idle, &window, then, Qt::SingleShotConnection);
+      } else {
+        then();
+      }
+    };
+    auto grab = [&window, path] { QTimer::singleShot(300, &window, [&window, path] { takeScreenshotAndQuit(window, path); }); };
+    if (parser.isSet(prepare)) {
+      afterTasks([&window, afterTasks, grab] {
+        QAction* action = window.findChild<QAction*>(QStringLiteral("actionPrepare"));
+        if (action == nullptr || !action->isEnabled()) {
+          std::fprintf(stderr, "morphosphere: --prepare: the current specimen does not need preparation.\n");
+          QApplication::exit(1);
+          return;
+        }
+        action->trigger();
+        afterTasks(grab);
+      });
     } else {
-      whenIdle();
+      afterTasks(grab);
     }
   }
   return QApplication::exec();

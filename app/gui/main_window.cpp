@@ -22,6 +22,7 @@
 #include <memory>
 
 #include "app/gui/check_report_html.h"
+#include "app/gui/prepare_reaction.h"
 #include "app/gui/reactions.h"
 #include "app/gui/specimen_commands.h"
 #include "app/gui/specimen_loading.h"
@@ -62,6 +63,13 @@ MainWindow::MainWindow(bool batch, QWidget* parent) : QMainWindow(parent), batch
   });
   connect(&model_, &QAbstractItemModel::rowsRemoved, this, [this](const QModelIndex&, int first, int) {
     selectRow(model_.count() == 0 ? -1 : std::min(first, model_.count() - 1));
+  });
+  // A specimen replaced in place (keep prepared surface, undo, redo): show it anew.
+  connect(&model_, &QAbstractItemModel::dataChanged, this, [this](const QModelIndex& topLeft, const QModelIndex&) {
+    if (topLeft.row() == currentRow_) {
+      showCurrentSpecimen(/*fitCamera=*/false);
+      emit currentSpecimenChanged(currentRow_);
+    }
   });
 }
 
@@ -133,6 +141,18 @@ void MainWindow::buildMenus() {
   QAction* remove = edit->addAction(tr("&Remove Specimen"));
   remove->setShortcut(QKeySequence::Delete);
   new RemoveSpecimenReaction(remove, *this);
+
+  QMenu* specimen = menuBar()->addMenu(tr("&Specimen"));
+  auto* preparation = new PreparationSession(this);
+  QAction* prepare = specimen->addAction(tr("&Prepare…"));
+  prepare->setObjectName(QStringLiteral("actionPrepare"));  // found by --prepare in main.cpp
+  new PrepareReaction(prepare, *this, *preparation);
+  QAction* keep = specimen->addAction(tr("&Keep Prepared Surface"));
+  new KeepPreparedReaction(keep, *this, *preparation);
+  QAction* savePrepared = specimen->addAction(tr("&Save Prepared Surface As…"));
+  new SavePreparedReaction(savePrepared, *this, *preparation);
+  specimenTable_->setContextMenuPolicy(Qt::ActionsContextMenu);
+  specimenTable_->addActions({prepare, keep, savePrepared});
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* reset = view->addAction(tr("&Reset Camera"));
@@ -335,6 +355,20 @@ void MainWindow::showCurrentSpecimen(bool fitCamera) {
   } else {
     meshInfo_->clear();
   }
+  scene_->refresh();
+}
+
+void MainWindow::showPreview(const QString& reportHtml, const TriangleMesh& mesh, const viz::ScalarColoring& coloring) {
+  viz::SceneView& view = scene_->view();
+  view.clear();
+  viz::SurfaceStyle style;
+  style.showEdges = showEdges_;
+  view.setScalars(view.addSurface(mesh, style), coloring);
+  if (currentRow_ >= 0 && currentRow_ < model_.count()) view.setLandmarks(model_.specimen(currentRow_).landmarks);
+  reportView_->setHtml(reportHtml);
+  meshInfo_->setText(tr("prepared: %1 vertices, %2 triangles")
+                         .arg(QLocale().toString(mesh.vertexCount()))
+                         .arg(QLocale().toString(mesh.triangleCount())));
   scene_->refresh();
 }
 

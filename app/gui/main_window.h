@@ -43,6 +43,8 @@ public:
   void setColorBy(const std::string& field);
   // The 3D view's rectangle in window coordinates (device-independent pixels).
   QRect sceneRectInWindow() const;
+  // Shows a surface that is not (yet) in the list, e.g. a prepared one, with its report.
+  void showPreview(const QString& reportHtml, const TriangleMesh& mesh, const viz::ScalarColoring& coloring);
 
 signals:
   void currentSpecimenChanged(int row);  // -1: none

@@ -28,6 +28,9 @@ struct Specimen {
 // Short status for the list: "valid genus 0", "genus 2", "3 components", "unreadable", ...
 std::string checkSummary(const Specimen& specimen);
 
+// True when the specimen has a surface that was checked and failed (what "Prepare…" is for).
+bool needsPreparation(const Specimen& specimen);
+
 // How a field is coloured: signed fields (values on both sides of zero) with the diverging map,
 // symmetric around zero; all others with the sequential map over their range.
 viz::ScalarColoring coloringFor(const ScalarField& field);

@@ -25,4 +25,11 @@ void RemoveSpecimenCommand::undo() {
   removed_.clear();
 }
 
+ReplaceSpecimenCommand::ReplaceSpecimenCommand(SpecimenModel& model, int row, Specimen replacement, const QString& text)
+    : QUndoCommand(text), model_(model), row_(row), held_(std::move(replacement)) {}
+
+void ReplaceSpecimenCommand::redo() { held_ = model_.replace(row_, std::move(held_)); }
+
+void ReplaceSpecimenCommand::undo() { held_ = model_.replace(row_, std::move(held_)); }
+
 }  // namespace ms::gui

@@ -34,4 +34,17 @@ private:
   std::vector<Specimen> removed_;
 };
 
+// Replaces one specimen (e.g. by its prepared surface); undo puts the original back unchanged.
+class ReplaceSpecimenCommand : public QUndoCommand {
+public:
+  ReplaceSpecimenCommand(SpecimenModel& model, int row, Specimen replacement, const QString& text);
+  void redo() override;
+  void undo() override;
+
+private:
+  SpecimenModel& model_;
+  int row_;
+  Specimen held_;  // the one not in the model: the replacement before redo, the original after it
+};
+
 }  // namespace ms::gui

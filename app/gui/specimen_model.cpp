@@ -5,6 +5,7 @@
 #include <QLocale>
 #include <QString>
 #include <QStringList>
+#include <utility>
 
 namespace ms::gui {
 namespace {
@@ -32,6 +33,8 @@ std::string checkSummary(const Specimen& s) {
   if (r.genus && *r.genus != 0) return "genus " + std::to_string(*r.genus);
   return std::to_string(r.problems.size()) + (r.problems.size() == 1 ? " problem" : " problems");
 }
+
+bool needsPreparation(const Specimen& s) { return s.mesh && s.report && !s.report->validGenus0; }
 
 viz::ScalarColoring coloringFor(const ScalarField& field) {
   viz::ScalarColoring coloring;
@@ -98,6 +101,12 @@ void SpecimenModel::insert(int row, std::vector<Specimen> specimens) {
   specimens_.insert(specimens_.begin() + row, std::make_move_iterator(specimens.begin()),
                     std::make_move_iterator(specimens.end()));
   endInsertRows();
+}
+
+Specimen SpecimenModel::replace(int row, Specimen specimen) {
+  std::swap(specimens_.at(static_cast<std::size_t>(row)), specimen);
+  emit dataChanged(index(row, 0), index(row, ColumnCount - 1));
+  return specimen;
 }
 
 std::vector<Specimen> SpecimenModel::take(int row, int n) {

@@ -24,6 +24,8 @@ public:
   // For the undo commands: insert at `row` (0..count) and take out again.
   void insert(int row, std::vector<Specimen> specimens);
   std::vector<Specimen> take(int row, int count);
+  // Puts `specimen` at `row` in place of the one there, which is returned.
+  Specimen replace(int row, Specimen specimen);
 
 private:
   std::vector<Specimen> specimens_;

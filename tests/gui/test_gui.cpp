@@ -195,4 +195,35 @@ TEST(GuiScreenshot, AnUnreadableFileIsReportedWithItsNameAndTheExitCode) {
   fs::remove_all(folder);
 }
 
+TEST(GuiScreenshot, PrepareIsRefusedForAValidSurface) {
+  REQUIRE_DISPLAY();
+  const fs::path folder = scratchFolder("prepare_valid");
+  const fs::path mesh = folder / "icosphere.ply";
+  ms::writePly(mesh, ms::makeIcosphere(3));
+  const RunResult run = runGui("--prepare --screenshot '" + (folder / "window.png").string() + "' '" + mesh.string() + "'");
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find("does not need preparation"), std::string::npos) << run.output;
+  fs::remove_all(folder);
+}
+
+TEST(GuiScreenshot, PreparesAGenus2SkullAndShowsTheDistanceToTheOriginal) {
+  REQUIRE_DISPLAY();
+  const fs::path skull = fs::path(MORPHOSPHERE_SOURCE_DIR) / ".." / "shared" / "data" / "finch-skulls" / "C.PallidusB.stl";
+  if (!fs::exists(skull)) GTEST_SKIP() << "../shared/data/finch-skulls is absent: no genus-2 skull to prepare.";
+  const fs::path folder = scratchFolder("prepare_skull");
+  const fs::path shot = folder / "window.png";
+  const RunResult run = runGui("--prepare --screenshot '" + shot.string() + "' '" + skull.string() + "'");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  int x = 0, y = 0, w = 0, h = 0;
+  ASSERT_TRUE(parseViewRect(run.output, x, y, w, h)) << run.output;
+  const QImage image = QImage(QString::fromStdString(shot.string())).convertToFormat(QImage::Format_RGB32);
+  ASSERT_FALSE(image.isNull());
+  // Handle cuts move only a few vertices: the braincase at the view centre is at distance ~0, the low
+  // end of viridis (68,1,84), purple, not the bone colour of an unprepared surface.
+  const QColor centre = image.pixelColor(x + w / 2, y + h / 2);
+  EXPECT_GT(centre.blue(), centre.green() + 20) << "centre is not the low end of viridis";
+  EXPECT_GT(centre.red(), centre.green()) << "centre is not the low end of viridis";
+  fs::remove_all(folder);
+}
+
 }  // namespace

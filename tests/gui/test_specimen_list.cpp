@@ -88,4 +88,66 @@ TEST(SpecimenList, CheckColumnSummarisesTheTopologyReport) {
             ms::icosphereVertexCount(1));
 }
 
+TEST(SpecimenList, PreparedSurfaceReplacesAnInvalidSpecimenUndoably) {
+  // "Prepare…" is offered only for a surface that was read, checked and failed the check.
+  Specimen valid = specimen("valid");
+  Specimen holed = specimen("holed");
+  holed.report->validGenus0 = false;
+  holed.report->boundaryEdges = 3;
+  holed.report->boundaryLoops = 1;
+  Specimen unchecked = specimen("unchecked");
+  unchecked.report.reset();
+  Specimen unreadable = specimen("unreadable");
+  unreadable.mesh.reset();
+  unreadable.report.reset();
+  EXPECT_FALSE(ms::gui::needsPreparation(valid));
+  EXPECT_TRUE(ms::gui::needsPreparation(holed));
+  EXPECT_FALSE(ms::gui::needsPreparation(unchecked));
+  EXPECT_FALSE(ms::gui::needsPreparation(unreadable));
+
+  SpecimenModel model;
+  QUndoStack stack;
+  stack.push(new ms::gui::AddSpecimensCommand(model, {valid, holed}, "open"));
+  const std::shared_ptr<const ms::TriangleMesh> original = model.specimen(1).mesh;
+  const std::vector<ms::Vec3> originalVertices = original->vertices;
+  const auto originalTriangles = original->triangles;
+  int changedRows = 0;
+  QObject::connect(&model, &QAbstractItemModel::dataChanged, [&changedRows](const QModelIndex& topLeft, const QModelIndex&) {
+    EXPECT_EQ(topLeft.row(), 1);
+    ++changedRows;
+  });
+
+  // What the reaction keeps: the specimen with the prepared surface, its report and the distances.
+  Specimen prepared = model.specimen(1);
+  prepared.mesh = std::make_shared<const ms::TriangleMesh>(ms::makeIcosphere(2));
+  prepared.report->validGenus0 = true;
+  prepared.report->boundaryEdges = 0;
+  prepared.report->boundaryLoops = 0;
+  prepared.scalars = {{"distance_to_original", std::vector<double>(prepared.mesh->vertices.size(), 0.25)}};
+  const ms::TriangleMesh* preparedSurface = prepared.mesh.get();
+  stack.push(new ms::gui::ReplaceSpecimenCommand(model, 1, prepared, "Prepare holed"));
+  ASSERT_EQ(model.count(), 2);
+  EXPECT_EQ(model.specimen(1).mesh.get(), preparedSurface);
+  EXPECT_FALSE(ms::gui::needsPreparation(model.specimen(1)));
+  EXPECT_EQ(ms::gui::checkSummary(model.specimen(1)), "valid, genus 0");
+  EXPECT_EQ(stack.undoText().toStdString(), "Prepare holed");
+  EXPECT_EQ(changedRows, 1);
+
+  stack.undo();
+  ASSERT_EQ(model.count(), 2);
+  EXPECT_EQ(model.specimen(1).id, "holed");
+  EXPECT_EQ(model.specimen(1).mesh, original);  // the very same surface back, not a copy
+  EXPECT_EQ(model.specimen(1).mesh->vertices, originalVertices);
+  EXPECT_EQ(model.specimen(1).mesh->triangles, originalTriangles);
+  EXPECT_TRUE(model.specimen(1).scalars.empty());
+  EXPECT_TRUE(ms::gui::needsPreparation(model.specimen(1)));
+  EXPECT_EQ(model.specimen(0).id, "valid");
+  EXPECT_EQ(changedRows, 2);
+
+  stack.redo();
+  EXPECT_EQ(model.specimen(1).mesh.get(), preparedSurface);
+  ASSERT_EQ(model.specimen(1).scalars.size(), 1u);
+  EXPECT_EQ(model.specimen(1).scalars.front().name, "distance_to_original");
+}
+
 }  // namespace
