@@ -16,21 +16,13 @@
 
 #include "core/io/mesh_io.h"
 #include "core/mesh/icosphere.h"
+#include "tests/render/require_display.h"
 #include "viz/render/scene_view.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-#define REQUIRE_DISPLAY()                                                         \
-  do {                                                                            \
-    const std::string reason = ms::viz::renderingUnavailableReason();             \
-    if (!reason.empty()) {                                                        \
-      const char* required = std::getenv("MORPHOSPHERE_REQUIRE_DISPLAY");         \
-      if (required != nullptr && std::string(required) == "1") FAIL() << reason; \
-      GTEST_SKIP() << reason;                                                     \
-    }                                                                             \
-  } while (false)
 
 struct RunResult {
   int exitCode = -1;

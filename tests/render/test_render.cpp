@@ -14,6 +14,7 @@
 
 #include "core/common/errors.h"
 #include "core/mesh/icosphere.h"
+#include "tests/render/require_display.h"
 #include "tests/render/test_meshes.h"
 #include "viz/render/color_map.h"
 #include "viz/render/scene_view.h"
@@ -25,16 +26,6 @@ using ms::viz::Rgb;
 using ms::viz::RgbImage;
 using ms::viz::SceneView;
 
-// Tests need an X display; without one they skip, or fail when MORPHOSPHERE_REQUIRE_DISPLAY=1.
-#define REQUIRE_DISPLAY()                                                                  \
-  do {                                                                                     \
-    const std::string reason = ms::viz::renderingUnavailableReason();                      \
-    if (!reason.empty()) {                                                                 \
-      const char* required = std::getenv("MORPHOSPHERE_REQUIRE_DISPLAY");                  \
-      if (required != nullptr && std::string(required) == "1") FAIL() << reason;          \
-      GTEST_SKIP() << reason;                                                              \
-    }                                                                                      \
-  } while (false)
 
 std::array<int, 3> bytes(const Rgb& c) {
   return {static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
