@@ -49,6 +49,28 @@ bool parseViewRect(const std::string& output, int& x, int& y, int& w, int& h) {
   return static_cast<bool>(in >> x >> y >> w >> h);
 }
 
+// A --screenshot run: the grabbed window (RGB32) and where its 3D view lies in it.
+struct Screenshot {
+  RunResult run;
+  QImage image;
+  int x = 0, y = 0, w = 0, h = 0;
+  std::string problem;  // empty when the run exited 0 and both the image and the view were read
+};
+
+Screenshot takeScreenshot(const std::string& options, const fs::path& shot, const fs::path& file) {
+  Screenshot s;
+  s.run = runGui(options + " --screenshot '" + shot.string() + "' '" + file.string() + "'");
+  if (s.run.exitCode != 0) {
+    s.problem = "exit code " + std::to_string(s.run.exitCode) + ":\n" + s.run.output;
+  } else if (!parseViewRect(s.run.output, s.x, s.y, s.w, s.h)) {
+    s.problem = "no view rectangle in the output:\n" + s.run.output;
+  } else {
+    s.image = QImage(QString::fromStdString(shot.string())).convertToFormat(QImage::Format_RGB32);
+    if (s.image.isNull()) s.problem = "cannot read the screenshot " + shot.string();
+  }
+  return s;
+}
+
 fs::path scratchFolder(const std::string& name) {
   const fs::path folder = fs::temp_directory_path() / ("morphosphere_test_gui_" + name);
   fs::remove_all(folder);
@@ -63,13 +85,10 @@ TEST(GuiScreenshot, ShowsTheOpenedSphereInsideThe3DView) {
   ms::writePly(mesh, ms::makeIcosphere(3));
   const fs::path shot = folder / "window.png";
 
-  const RunResult run = runGui("--screenshot '" + shot.string() + "' '" + mesh.string() + "'");
-  ASSERT_EQ(run.exitCode, 0) << run.output;
-  int x = 0, y = 0, w = 0, h = 0;
-  ASSERT_TRUE(parseViewRect(run.output, x, y, w, h)) << run.output;
-  QImage image(QString::fromStdString(shot.string()));
-  ASSERT_FALSE(image.isNull()) << shot;
-  image = image.convertToFormat(QImage::Format_RGB32);
+  const Screenshot screenshot = takeScreenshot("", shot, mesh);
+  ASSERT_TRUE(screenshot.problem.empty()) << screenshot.problem;
+  const QImage& image = screenshot.image;
+  const int x = screenshot.x, y = screenshot.y, w = screenshot.w, h = screenshot.h;
   ASSERT_GE(w, 320);
   ASSERT_GE(h, 240);
   ASSERT_LE(x + w, image.width());
@@ -115,13 +134,10 @@ TEST(GuiScreenshot, ColoursBySequentialVertexFieldWithAScalarBar) {
   attributes.scalars.push_back(height);
   ms::writePly(folder / "field.ply", sphere, attributes);
   const fs::path shot = folder / "window.png";
-  const RunResult run =
-      runGui("--color-by height --screenshot '" + shot.string() + "' '" + (folder / "field.ply").string() + "'");
-  ASSERT_EQ(run.exitCode, 0) << run.output;
-  int x = 0, y = 0, w = 0, h = 0;
-  ASSERT_TRUE(parseViewRect(run.output, x, y, w, h)) << run.output;
-  const QImage image = QImage(QString::fromStdString(shot.string())).convertToFormat(QImage::Format_RGB32);
-  ASSERT_FALSE(image.isNull());
+  const Screenshot screenshot = takeScreenshot("--color-by height", shot, folder / "field.ply");
+  ASSERT_TRUE(screenshot.problem.empty()) << screenshot.problem;
+  const QImage& image = screenshot.image;
+  const int x = screenshot.x, y = screenshot.y, w = screenshot.w, h = screenshot.h;
   // The +z pole faces the camera: the field's maximum, viridis yellow (253,231,37) shaded by light.
   const QColor centre = image.pixelColor(x + w / 2, y + h / 2);
   EXPECT_LT(centre.blue() * 2, centre.red()) << "centre is not viridis yellow";
@@ -158,12 +174,10 @@ TEST(GuiScreenshot, OpensAProjectAndShowsTheFirstSpecimensLandmarks) {
                                   "landmarks": "coarse_ball.csv"}]})";
   }
   const fs::path shot = folder / "window.png";
-  const RunResult run = runGui("--screenshot '" + shot.string() + "' '" + (folder / "study.json").string() + "'");
-  ASSERT_EQ(run.exitCode, 0) << run.output;
-  int x = 0, y = 0, w = 0, h = 0;
-  ASSERT_TRUE(parseViewRect(run.output, x, y, w, h)) << run.output;
-  const QImage image = QImage(QString::fromStdString(shot.string())).convertToFormat(QImage::Format_RGB32);
-  ASSERT_FALSE(image.isNull());
+  const Screenshot screenshot = takeScreenshot("", shot, folder / "study.json");
+  ASSERT_TRUE(screenshot.problem.empty()) << screenshot.problem;
+  const QImage& image = screenshot.image;
+  const int x = screenshot.x, y = screenshot.y, w = screenshot.w, h = screenshot.h;
   // The camera looks down -z at the first specimen: the "pole" landmark (red) sits at the centre,
   // the surface (bone) right beside it.
   const QColor centre = image.pixelColor(x + w / 2, y + h / 2);
@@ -204,12 +218,10 @@ TEST(GuiScreenshot, PreparesAGenus2SkullAndShowsTheDistanceToTheOriginal) {
   if (!fs::exists(skull)) GTEST_SKIP() << "../shared/data/finch-skulls is absent: no genus-2 skull to prepare.";
   const fs::path folder = scratchFolder("prepare_skull");
   const fs::path shot = folder / "window.png";
-  const RunResult run = runGui("--prepare --screenshot '" + shot.string() + "' '" + skull.string() + "'");
-  ASSERT_EQ(run.exitCode, 0) << run.output;
-  int x = 0, y = 0, w = 0, h = 0;
-  ASSERT_TRUE(parseViewRect(run.output, x, y, w, h)) << run.output;
-  const QImage image = QImage(QString::fromStdString(shot.string())).convertToFormat(QImage::Format_RGB32);
-  ASSERT_FALSE(image.isNull());
+  const Screenshot screenshot = takeScreenshot("--prepare", shot, skull);
+  ASSERT_TRUE(screenshot.problem.empty()) << screenshot.problem;
+  const QImage& image = screenshot.image;
+  const int x = screenshot.x, y = screenshot.y, w = screenshot.w, h = screenshot.h;
   // Handle cuts move only a few vertices: the braincase at the view centre is at distance ~0, the low
   // end of viridis (68,1,84), purple, not the bone colour of an unprepared surface.
   const QColor centre = image.pixelColor(x + w / 2, y + h / 2);
