@@ -13,7 +13,7 @@
 #include "app/gui/specimen_commands.h"
 #include "core/common/errors.h"
 #include "core/io/mesh_io.h"
-#include "core/landmarks/closest_point.h"
+#include "core/mesh/triangle_bvh.h"
 #include "core/prepare/prepare_surface.h"
 
 namespace ms::gui {
@@ -88,7 +88,7 @@ void PrepareReaction::onTriggered() {
     for (std::size_t i = 0; i < distances.size(); ++i) {
       if (i % 4096 == 0) progress.step(0.9 + 0.1 * static_cast<double>(i) / static_cast<double>(distances.size()),
                                        "Measuring the distance to the original surface");
-      distances[i] = original.closest(result->mesh.vertices[i]).distance;
+      distances[i] = original.closest(result->mesh.vertices[i]).distance();
     }
     return TaskRunner::Apply([this, result, source, row, id, distances = std::move(distances)]() mutable {
       // The specimen may have been removed or replaced meanwhile: then the result is stale.

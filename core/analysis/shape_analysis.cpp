@@ -6,11 +6,11 @@
 #include "core/analysis/group_means.h"
 #include "core/analysis/morph.h"
 #include "core/analysis/shared_connectivity.h"
-#include "core/analysis/triangle_bvh.h"
 #include "core/analysis/unit_volume.h"
 #include <Eigen/Geometry>
 
 #include "core/common/errors.h"
+#include "core/mesh/triangle_bvh.h"
 
 namespace ms {
 namespace {
@@ -110,7 +110,7 @@ GroupComparison compareGroups(const ComparePair& pair, const ShapeAnalysisResult
   comparison.tpsWarped = warpPoints(spline, from.positions, progress.sub(0.1, 0.2));
 
   // One tree over the to-mean serves both distance passes.
-  const ClosestPointTree targetTree(to.positions, result.triangles);
+  const TriangleBvh targetTree(to.positions, result.triangles);
   const std::vector<int> hints = firstIncidentTriangles(result.triangles, static_cast<int>(to.positions.size()));
   comparison.tpsToTarget = summarizeDistances(distancesToSurface(comparison.tpsWarped, targetTree, hints, progress.sub(0.2, 0.9)));
   const std::vector<Vec3> morphEnd = morphPositions(from.positions, to.positions, 1.0);

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "core/analysis/triangle_bvh.h"
 #include "core/common/errors.h"
+#include "core/mesh/triangle_bvh.h"
 
 namespace ms {
 
@@ -19,7 +19,7 @@ std::vector<int> firstIncidentTriangles(const std::vector<Triangle>& triangles, 
   return first;
 }
 
-std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const ClosestPointTree& target,
+std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const TriangleBvh& target,
                                        const std::vector<int>& hintTriangles, const Progress& progress) {
   if (!hintTriangles.empty() && hintTriangles.size() != points.size()) {
     throw InvalidInputError("Closest-point distances: " + std::to_string(hintTriangles.size()) + " hints for " +
@@ -28,14 +28,14 @@ std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const Cl
   std::vector<double> distances(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
     if (k % 8192 == 0) progress.step(static_cast<double>(k) / static_cast<double>(points.size()), "Closest-point distances");
-    distances[k] = std::sqrt(target.closestPoint(points[k], hintTriangles.empty() ? -1 : hintTriangles[k]).squaredDistance);
+    distances[k] = std::sqrt(target.squaredDistance(points[k], hintTriangles.empty() ? -1 : hintTriangles[k]));
   }
   return distances;
 }
 
 std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const std::vector<Vec3>& targetVertices,
                                        const std::vector<Triangle>& targetTriangles, const Progress& progress) {
-  const ClosestPointTree tree(targetVertices, targetTriangles);
+  const TriangleBvh tree(targetVertices, targetTriangles);
   std::vector<int> hints;
   if (points.size() == targetVertices.size()) hints = firstIncidentTriangles(targetTriangles, static_cast<int>(targetVertices.size()));
   return distancesToSurface(points, tree, hints, progress);

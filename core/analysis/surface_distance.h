@@ -15,7 +15,7 @@ struct DistanceStatistics {
   double max = 0.0;
 };
 
-class ClosestPointTree;
+class TriangleBvh;
 
 // d_k = min over the target's triangles of |points_k − closest point|. When the points are a surface
 // with the target's connectivity (same vertex count), vertex k's incident triangle seeds the search;
@@ -25,7 +25,7 @@ std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const st
 
 // The same against a tree built once (for several point sets against one target). hintTriangles is
 // empty or holds one triangle index (or −1) per point.
-std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const ClosestPointTree& target,
+std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const TriangleBvh& target,
                                        const std::vector<int>& hintTriangles, const Progress& progress = {});
 
 // For each vertex, the first triangle (in list order) that uses it; −1 for an unused vertex.

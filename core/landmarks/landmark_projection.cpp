@@ -39,7 +39,7 @@ LandmarkProjectionResult projectLandmarks(const TriangleMesh& mesh, const Landma
       report.missing = true;
       continue;
     }
-    const ClosestPointResult closest = tree.closest(*aligned[i]);
+    const ClosestPointResult closest = closestSurfacePoint(tree, *aligned[i]);
     result.landmarks.entries[i] = PlacedLandmark{closest.surface, closest.position};
     report.distance = closest.distance;
     report.relativeDistance = diagonal > 0.0 ? closest.distance / diagonal : 0.0;

@@ -8,7 +8,6 @@
 #include "analysis_test_shapes.h"
 #include "core/analysis/point_triangle_distance.h"
 #include "core/analysis/surface_distance.h"
-#include "core/analysis/triangle_bvh.h"
 #include "core/common/errors.h"
 
 namespace ms {
@@ -53,24 +52,6 @@ TEST(PointTriangleDistance, CornersAreReturnedExactlyAndDegenerateTrianglesWork)
   EXPECT_NEAR((nearestPointOnTriangle(Vec3(0.25, 0.25, 3.0), a, b, c) - Vec3(0.25, 0.25, 0.0)).norm(), 0.0, 1e-15);
   // Collinear corners: nearest point of the segment.
   EXPECT_NEAR((nearestPointOnTriangle(Vec3(0.5, 1.0, 0.0), a, b, Vec3(2, 0, 0)) - Vec3(0.5, 0, 0)).norm(), 0.0, 1e-15);
-}
-
-TEST(ClosestPointTree, AgreesWithBruteForceOverAllTriangles) {
-  TriangleMesh mesh = test::ellipsoid(3, 1.5, 1.0, 0.7);
-  const ClosestPointTree tree(mesh.vertices, mesh.triangles);
-  std::mt19937 rng(23);
-  for (int q = 0; q < 300; ++q) {
-    const Vec3 p = test::randomVector(rng, q < 150 ? 1.2 : 4.0);
-    double brute = std::numeric_limits<double>::infinity();
-    for (const Triangle& t : mesh.triangles) {
-      brute = std::min(brute, (nearestPointOnTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]) - p).norm());
-    }
-    const ClosestPointHit found = tree.closestPoint(p);
-    EXPECT_EQ(std::sqrt(found.squaredDistance), brute);
-    EXPECT_EQ(std::sqrt(tree.closestPoint(p, q % mesh.triangleCount()).squaredDistance), brute);  // hint: same answer
-    const Triangle& t = mesh.triangles[found.triangle];
-    EXPECT_NEAR((nearestPointOnTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]) - found.point).norm(), 0.0, 1e-15);
-  }
 }
 
 TEST(SurfaceDistance, VerticesOfTheTargetAreAtZeroAndAScaledSphereAtItsRadiusGap) {

@@ -1,0 +1,209 @@
+#include "core/mesh/triangle_bvh.h"
+
+#include <algorithm>
+#include <string>
+
+#include "core/common/errors.h"
+#include "core/mesh/closest_point_on_triangle.h"
+
+namespace ms {
+namespace {
+
+constexpr int kLeafSize = 4;
+constexpr int kMaxDepth = 128;  // the median split halves every range: depth ~ log2(n / kLeafSize) + 1
+
+// The boxes are enlarged by this fraction of the largest corner coordinate: a point evaluated from
+// barycentric weights (a few roundings) then still lies inside the box of its triangle, so the
+// computed box distance never exceeds the computed triangle distance and pruning never drops a
+// triangle that brute force would pick.
+constexpr double kBoxSlack = 1e-12;
+
+template <typename Node>
+inline double squaredDistanceToBox(const Node& node, const Vec3& q) {
+  double sum = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double outside = q[axis] < node.lo[axis] ? node.lo[axis] - q[axis]
+                                                   : (q[axis] > node.hi[axis] ? q[axis] - node.hi[axis] : 0.0);
+    sum += outside * outside;
+  }
+  return sum;
+}
+
+template <typename Node>
+inline void extendBox(Node& node, const Vec3& p) {
+  for (int axis = 0; axis < 3; ++axis) {
+    node.lo[axis] = std::min(node.lo[axis], p[axis]);
+    node.hi[axis] = std::max(node.hi[axis], p[axis]);
+  }
+}
+
+}  // namespace
+
+struct TriangleBvh::Best {
+  double squaredDistance = std::numeric_limits<double>::infinity();
+  int triangle = std::numeric_limits<int>::max();  // input index; the maximum so that any tie replaces it
+  Eigen::Vector3d barycentric = Eigen::Vector3d(1.0, 0.0, 0.0);
+  Vec3 point = Vec3::Zero();
+
+  // The brute-force step for one triangle; the tree only decides which triangles get here.
+  template <bool kLowestIndex>
+  void consider(const std::array<Vec3, 3>& c, int index, const Vec3& q) {
+    const Eigen::Vector3d w = closestPointOnTriangle(q, c[0], c[1], c[2]);
+    const Vec3 p = w[0] * c[0] + w[1] * c[1] + w[2] * c[2];
+    const double d2 = (p - q).squaredNorm();
+    if (d2 < squaredDistance || (kLowestIndex && d2 == squaredDistance && index < triangle)) {
+      squaredDistance = d2;
+      triangle = index;
+      barycentric = w;
+      point = p;
+    }
+  }
+};
+
+TriangleBvh::TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles) {
+  if (triangles.empty()) throw InvalidInputError("Closest-point search needs a surface with at least one triangle.");
+  const int vertexCount = static_cast<int>(vertices.size());
+  std::vector<Vec3> centroids(triangles.size());
+  double largestCoordinate = 0.0;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    for (int corner : triangles[t]) {
+      if (corner < 0 || corner >= vertexCount) {
+        throw InvalidInputError("Closest-point search: triangle " + std::to_string(t) + " names vertex " +
+                                std::to_string(corner) + " but the surface has " + std::to_string(vertexCount) +
+                                " vertices.");
+      }
+      if (!vertices[corner].allFinite()) {
+        throw InvalidInputError("Closest-point search: vertex " + std::to_string(corner) + " of triangle " +
+                                std::to_string(t) + " has a non-finite coordinate.");
+      }
+      largestCoordinate = std::max(largestCoordinate, vertices[corner].cwiseAbs().maxCoeff());
+    }
+    centroids[t] = (vertices[triangles[t][0]] + vertices[triangles[t][1]] + vertices[triangles[t][2]]) / 3.0;
+  }
+  std::vector<int> order(triangles.size());
+  for (std::size_t t = 0; t < order.size(); ++t) order[t] = static_cast<int>(t);
+  nodes_.reserve(2 * triangles.size() / kLeafSize + 2);
+  build(order, 0, static_cast<int>(order.size()), centroids);
+
+  corners_.resize(order.size());
+  originalIndex_ = order;
+  slotOfTriangle_.resize(order.size());
+  for (std::size_t slot = 0; slot < order.size(); ++slot) {
+    const Triangle& t = triangles[order[slot]];
+    corners_[slot] = {vertices[t[0]], vertices[t[1]], vertices[t[2]]};
+    slotOfTriangle_[order[slot]] = static_cast<int>(slot);
+  }
+  // Boxes bottom-up: children always come after their parent, so a reverse sweep suffices.
+  const double slack = kBoxSlack * largestCoordinate;
+  for (int i = static_cast<int>(nodes_.size()) - 1; i >= 0; --i) {
+    Node& node = nodes_[i];
+    for (int axis = 0; axis < 3; ++axis) {
+      node.lo[axis] = std::numeric_limits<double>::infinity();
+      node.hi[axis] = -std::numeric_limits<double>::infinity();
+    }
+    if (node.count > 0) {
+      for (int slot = node.first; slot < node.first + node.count; ++slot) {
+        for (const Vec3& corner : corners_[slot]) extendBox(node, corner);
+      }
+      for (int axis = 0; axis < 3; ++axis) {
+        node.lo[axis] -= slack;
+        node.hi[axis] += slack;
+      }
+    } else {
+      for (const Node* child : {&nodes_[node.first], &nodes_[node.right]}) {
+        extendBox(node, Vec3(child->lo[0], child->lo[1], child->lo[2]));
+        extendBox(node, Vec3(child->hi[0], child->hi[1], child->hi[2]));
+      }
+    }
+  }
+}
+
+// Builds the subtree of order[begin, end) (median split on the widest axis of the centroids);
+// children get larger indices than their parent.
+int TriangleBvh::build(std::vector<int>& order, int begin, int end, const std::vector<Vec3>& centroids) {
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  if (end - begin <= kLeafSize) {
+    nodes_[index].first = begin;
+    nodes_[index].count = end - begin;
+    return index;
+  }
+  Vec3 lo = centroids[order[begin]], hi = lo;
+  for (int i = begin + 1; i < end; ++i) {
+    lo = lo.cwiseMin(centroids[order[i]]);
+    hi = hi.cwiseMax(centroids[order[i]]);
+  }
+  const Vec3 extent = hi - lo;
+  int axis = 0;
+  if (extent[1] > extent[axis]) axis = 1;
+  if (extent[2] > extent[axis]) axis = 2;
+  const int middle = begin + (end - begin) / 2;
+  // Ties are broken by triangle index: a strict total order, so the split is unique.
+  std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end, [&](int a, int b) {
+    const double ca = centroids[a][axis];
+    const double cb = centroids[b][axis];
+    return ca < cb || (ca == cb && a < b);
+  });
+  const int left = build(order, begin, middle, centroids);
+  const int right = build(order, middle, end, centroids);
+  nodes_[index].first = left;
+  nodes_[index].right = right;
+  nodes_[index].count = 0;
+  return index;
+}
+
+// Depth-first, nearer child first. A subtree is skipped when its box is farther than the best so far
+// (kLowestIndex: it could still hold a tie with a lower index, so only strictly farther) or no nearer
+// (distance only: a tie cannot change the distance).
+template <bool kLowestIndex>
+void TriangleBvh::search(const Vec3& q, int hintTriangle, Best& best) const {
+  if (!q.allFinite()) throw InvalidInputError("Closest-point search: the query point has a non-finite coordinate.");
+  const auto prunable = [&best](double boxDistance) {
+    return kLowestIndex ? boxDistance > best.squaredDistance : boxDistance >= best.squaredDistance;
+  };
+  if (hintTriangle >= 0 && hintTriangle < triangleCount())
+    best.consider<kLowestIndex>(corners_[slotOfTriangle_[hintTriangle]], hintTriangle, q);
+  struct Entry {
+    int node;
+    double squaredDistance;
+  };
+  Entry stack[kMaxDepth];
+  int top = 0;
+  stack[top++] = {0, squaredDistanceToBox(nodes_[0], q)};
+  while (top > 0) {
+    const Entry entry = stack[--top];
+    if (prunable(entry.squaredDistance)) continue;
+    const Node& node = nodes_[entry.node];
+    if (node.count > 0) {
+      for (int slot = node.first; slot < node.first + node.count; ++slot)
+        best.consider<kLowestIndex>(corners_[slot], originalIndex_[slot], q);
+      continue;
+    }
+    const Entry left{node.first, squaredDistanceToBox(nodes_[node.first], q)};
+    const Entry right{node.right, squaredDistanceToBox(nodes_[node.right], q)};
+    // Push the farther child first so the nearer one is searched first.
+    const Entry& nearer = left.squaredDistance <= right.squaredDistance ? left : right;
+    const Entry& farther = left.squaredDistance <= right.squaredDistance ? right : left;
+    if (!prunable(farther.squaredDistance)) stack[top++] = farther;
+    if (!prunable(nearer.squaredDistance)) stack[top++] = nearer;
+  }
+}
+
+TriangleHit TriangleBvh::closest(const Vec3& q, int hintTriangle) const {
+  Best best;
+  search<true>(q, hintTriangle, best);
+  TriangleHit hit;
+  hit.triangle = best.triangle;
+  hit.barycentric = best.barycentric;
+  hit.point = best.point;
+  hit.squaredDistance = best.squaredDistance;
+  return hit;
+}
+
+double TriangleBvh::squaredDistance(const Vec3& q, int hintTriangle) const {
+  Best best;
+  search<false>(q, hintTriangle, best);
+  return best.squaredDistance;
+}
+
+}  // namespace ms
