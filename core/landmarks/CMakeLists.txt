@@ -1,1 +1,2 @@
 morphosphere_core_module(landmarks DEPENDS ms_core_mesh nlohmann_json::nlohmann_json)
+morphosphere_fuzzed_module(ms_core_landmarks)

@@ -13,10 +13,10 @@ namespace ms {
 
 using namespace landmark_text;
 
-LandmarkList readLandmarksCsv(const std::filesystem::path& path) {
-  const std::vector<std::string> lines = splitLines(readWholeFile(path));
+LandmarkList landmark_text::parseCsv(const std::string& text, const std::filesystem::path& path) {
+  const std::vector<std::string> lines = splitLines(text);
   LandmarkList landmarks;
-  std::vector<std::string> seen;
+  std::set<std::string> seen;
   int nameColumn = -1;
   std::array<int, 3> coordinateColumns{-1, -1, -1};
   bool haveHeader = false;
@@ -73,6 +73,8 @@ LandmarkList readLandmarksCsv(const std::filesystem::path& path) {
   if (!haveHeader) throw ParseError(path, "line 1", "empty file; expected a header name,x,y,z.");
   return landmarks;
 }
+
+LandmarkList readLandmarksCsv(const std::filesystem::path& path) { return parseCsv(readWholeFile(path), path); }
 
 void writeLandmarksCsv(const std::filesystem::path& path, const LandmarkList& landmarks) {
   std::string text = "name,x,y,z\n";

@@ -38,13 +38,13 @@ std::string valueAfterEquals(const std::string& line) {
 
 }  // namespace
 
-LandmarkList readLandmarksFcsv(const std::filesystem::path& path) {
-  const std::vector<std::string> lines = splitLines(readWholeFile(path));
+LandmarkList landmark_text::parseFcsv(const std::string& text, const std::filesystem::path& path) {
+  const std::vector<std::string> lines = splitLines(text);
   std::string version;
   std::optional<bool> ras;  // coordinate system once known
   std::map<std::string, int> columns;
   LandmarkList landmarks;
-  std::vector<std::string> seen;
+  std::set<std::string> seen;
   for (size_t i = 0; i < lines.size(); ++i) {
     const int lineNumber = static_cast<int>(i) + 1;
     const std::string& line = lines[i];
@@ -115,6 +115,8 @@ LandmarkList readLandmarksFcsv(const std::filesystem::path& path) {
   }
   return landmarks;
 }
+
+LandmarkList readLandmarksFcsv(const std::filesystem::path& path) { return parseFcsv(readWholeFile(path), path); }
 
 void writeLandmarksFcsv(const std::filesystem::path& path, const LandmarkList& landmarks) {
   std::string text =

@@ -53,6 +53,20 @@ LandmarkList readLandmarks(const std::filesystem::path& path) {
   unknownFormat(path);
 }
 
+LandmarkList readLandmarksFromText(const std::string& text, LandmarkFormat format,
+                                   const std::filesystem::path& sourceName) {
+  switch (format) {
+    case LandmarkFormat::Csv: return landmark_text::parseCsv(text, sourceName);
+    case LandmarkFormat::Fcsv: return landmark_text::parseFcsv(text, sourceName);
+    case LandmarkFormat::MarkupsJson: return landmark_text::parseMarkupsJson(text, sourceName);
+    case LandmarkFormat::Pts: return landmark_text::parsePts(text, sourceName);
+    case LandmarkFormat::Nts: return landmark_text::parseNts(text, sourceName);
+    case LandmarkFormat::Stv: return landmark_text::parseStv(text, sourceName);
+    case LandmarkFormat::Unknown: break;
+  }
+  throw InvalidInputError(sourceName.string() + ": no landmark format given for the text.");
+}
+
 void writeLandmarks(const std::filesystem::path& path, const LandmarkList& landmarks) {
   switch (landmarkFormatFromPath(path)) {
     case LandmarkFormat::Csv: return writeLandmarksCsv(path, landmarks);

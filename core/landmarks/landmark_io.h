@@ -35,6 +35,10 @@ std::string landmarkFormatName(LandmarkFormat format);
 
 // Dispatch by extension; an unknown extension is a FileError naming the supported ones.
 LandmarkList readLandmarks(const std::filesystem::path& path);
+// The reader of `format` on text already in memory (what the path readers run after reading the
+// file); `sourceName` stands for the file in messages. Unknown format: InvalidInputError.
+LandmarkList readLandmarksFromText(const std::string& text, LandmarkFormat format,
+                                   const std::filesystem::path& sourceName);
 void writeLandmarks(const std::filesystem::path& path, const LandmarkList& landmarks);
 
 LandmarkList readLandmarksCsv(const std::filesystem::path& path);

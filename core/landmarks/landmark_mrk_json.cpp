@@ -5,6 +5,8 @@
 // We read the file's single "Fiducial" markup. A control point is missing when its positionStatus is
 // anything but "defined" (Slicer writes "position": "" then). LPS is kept, RAS converted to LPS
 // (x, y negated); the schema's default is LPS. We write LPS, missing points as Slicer does.
+#include <set>
+
 #include <nlohmann/json.hpp>
 
 #include "core/common/atomic_file.h"
@@ -23,23 +25,35 @@ constexpr const char* kMarkupsSchema =
     "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/"
     "markups-schema-v1.0.3.json#";
 
+// Slicer files nest about 5 levels; deeper input is refused before anything recurses over it.
+constexpr int kMaxJsonDepth = 64;
+struct TooDeep {};
+bool rejectDeepNesting(int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+  if (depth > kMaxJsonDepth) throw TooDeep{};
+  return true;
+}
 
 }  // namespace
 
-LandmarkList readLandmarksMarkupsJson(const std::filesystem::path& path) {
-  const std::string text = readWholeFile(path);
+LandmarkList landmark_text::parseMarkupsJson(const std::string& text, const std::filesystem::path& path) {
   nlohmann::json root;
   try {
-    root = nlohmann::json::parse(text);
+    root = nlohmann::json::parse(text, rejectDeepNesting);
   } catch (const nlohmann::json::parse_error& e) {
     throw ParseError(path, lineAndColumnOfByte(text, e.byte > 0 ? e.byte - 1 : 0), "invalid JSON (" + std::string(e.what()) + ").");
+  } catch (const nlohmann::json::exception& e) {  // e.g. out_of_range 406 for a number like 1e999
+    throw ParseError(path, "", "invalid JSON (" + std::string(e.what()) + ").");
+  } catch (const TooDeep&) {
+    throw ParseError(path, "", "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels.");
   }
   if (!root.is_object() || !root.contains("markups") || !root["markups"].is_array())
     throw ParseError(path, "element /markups", "expected an object with a \"markups\" array.");
   int fiducialIndex = -1;
   const nlohmann::json& markups = root["markups"];
   for (size_t i = 0; i < markups.size(); ++i) {
-    if (!markups[i].is_object() || markups[i].value("type", "") != "Fiducial") continue;
+    if (!markups[i].is_object()) continue;
+    const auto type = markups[i].find("type");
+    if (type == markups[i].end() || *type != "Fiducial") continue;
     if (fiducialIndex >= 0)
       throw ParseError(path, "element /markups/" + std::to_string(i),
                        "more than one Fiducial markup; one specimen's landmarks are one point list.");
@@ -56,7 +70,7 @@ LandmarkList readLandmarksMarkupsJson(const std::filesystem::path& path) {
   if (!markup.contains("controlPoints")) return landmarks;
   const nlohmann::json& points = markup["controlPoints"];
   if (!points.is_array()) throw ParseError(path, base + "/controlPoints", "expected an array.");
-  std::vector<std::string> seen;
+  std::set<std::string> seen;
   for (size_t i = 0; i < points.size(); ++i) {
     const std::string where = base + "/controlPoints/" + std::to_string(i);
     const nlohmann::json& point = points[i];
@@ -65,9 +79,8 @@ LandmarkList readLandmarksMarkupsJson(const std::filesystem::path& path) {
       throw ParseError(path, where + "/label", "every control point needs a non-empty label (the landmark name).");
     NamedLandmark landmark;
     landmark.name = point["label"].get<std::string>();
-    if (std::find(seen.begin(), seen.end(), landmark.name) != seen.end())
+    if (!seen.insert(landmark.name).second)
       throw ParseError(path, where + "/label", "landmark '" + landmark.name + "' appears twice.");
-    seen.push_back(landmark.name);
     const nlohmann::json status = point.value("positionStatus", nlohmann::json("defined"));
     if (!status.is_string() ||
         (status != "defined" && status != "preview" && status != "undefined" && status != "missing"))
@@ -85,6 +98,8 @@ LandmarkList readLandmarksMarkupsJson(const std::filesystem::path& path) {
   }
   return landmarks;
 }
+
+LandmarkList readLandmarksMarkupsJson(const std::filesystem::path& path) { return parseMarkupsJson(readWholeFile(path), path); }
 
 void writeLandmarksMarkupsJson(const std::filesystem::path& path, const LandmarkList& landmarks) {
   nlohmann::ordered_json points = nlohmann::ordered_json::array();

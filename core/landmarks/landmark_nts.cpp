@@ -50,8 +50,8 @@ Dimension parseDimension(const Token& token, const std::filesystem::path& path, 
 
 }  // namespace
 
-LandmarkList readLandmarksNts(const std::filesystem::path& path) {
-  const std::vector<std::string> lines = splitLines(readWholeFile(path));
+LandmarkList landmark_text::parseNts(const std::string& text, const std::filesystem::path& path) {
+  const std::vector<std::string> lines = splitLines(text);
   std::vector<Token> header;
   std::vector<Token> body;
   bool haveHeader = false;
@@ -76,8 +76,10 @@ LandmarkList readLandmarksNts(const std::filesystem::path& path) {
   std::optional<double> missingValue;
   size_t next = 4;
   if (*missingFlag == 1) {
-    missingValue = parseNumber(header[4].text);
-    if (!missingValue)
+    // A NaN / NA code needs no comparison: isMissingToken catches those tokens below.
+    const bool missingToken = isMissingToken(header[4].text);
+    if (!missingToken) missingValue = parseNumber(header[4].text);
+    if (!missingToken && !missingValue)
       throw ParseError(path, lineLocation(headerLine), "the missing-value code '" + header[4].text + "' is not a number.");
     next = 5;
   }
@@ -99,6 +101,12 @@ LandmarkList readLandmarksNts(const std::filesystem::path& path) {
                      "expected one specimen: one row per landmark with 3 columns, or 1 row of 3 x landmarks columns.");
   }
 
+  // Every landmark needs three values: refuse impossible counts before allocating for them.
+  if (static_cast<unsigned long>(landmarkCount) > body.size() / 3)
+    throw ParseError(path, lineLocation(body.empty() ? headerLine : body.back().line),
+                     "the file ends before all coordinates were read (the parameter line announces " +
+                         std::to_string(landmarkCount) + " landmarks, the file holds " + std::to_string(body.size()) +
+                         " values).");
   size_t cursor = 0;
   auto take = [&](const char* what) -> const Token& {
     if (cursor >= body.size())
@@ -107,7 +115,7 @@ LandmarkList readLandmarksNts(const std::filesystem::path& path) {
     return body[cursor++];
   };
   std::vector<std::string> names;
-  std::vector<std::string> seen;
+  std::set<std::string> seen;
   if (rows.labelled)
     for (long r = 0; r < rows.count; ++r) {
       const Token& label = take("row labels");
@@ -145,6 +153,8 @@ LandmarkList readLandmarksNts(const std::filesystem::path& path) {
                                                                  std::to_string(landmarkCount) + " landmarks.");
   return landmarks;
 }
+
+LandmarkList readLandmarksNts(const std::filesystem::path& path) { return parseNts(readWholeFile(path), path); }
 
 void writeLandmarksNts(const std::filesystem::path& path, const LandmarkList& landmarks) {
   requireWhitespaceFreeNames(landmarks, ".nts", path);

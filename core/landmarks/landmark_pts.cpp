@@ -15,8 +15,8 @@ namespace {
 constexpr double kPtsMissingValue = 9999.0;
 }
 
-LandmarkList readLandmarksPts(const std::filesystem::path& path) {
-  const std::vector<std::string> lines = splitLines(readWholeFile(path));
+LandmarkList landmark_text::parsePts(const std::string& text, const std::filesystem::path& path) {
+  const std::vector<std::string> lines = splitLines(text);
   size_t i = 0;
   auto nextContentLine = [&]() -> int {
     while (i < lines.size() && trim(lines[i]).empty()) ++i;
@@ -33,7 +33,7 @@ LandmarkList readLandmarksPts(const std::filesystem::path& path) {
     throw ParseError(path, lineLocation(countLine < 0 ? versionLine + 2 : countLine + 1),
                      "expected the number of landmarks on the second line.");
   LandmarkList landmarks;
-  std::vector<std::string> seen;
+  std::set<std::string> seen;
   while (true) {
     const int index = nextContentLine();
     if (index < 0) break;
@@ -72,6 +72,8 @@ LandmarkList readLandmarksPts(const std::filesystem::path& path) {
                          std::to_string(landmarks.size()) + ".");
   return landmarks;
 }
+
+LandmarkList readLandmarksPts(const std::filesystem::path& path) { return parsePts(readWholeFile(path), path); }
 
 void writeLandmarksPts(const std::filesystem::path& path, const LandmarkList& landmarks) {
   requireWhitespaceFreeNames(landmarks, ".pts", path);

@@ -16,10 +16,10 @@ namespace ms {
 
 using namespace landmark_text;
 
-LandmarkList readLandmarksStv(const std::filesystem::path& path) {
-  const std::vector<std::string> lines = splitLines(readWholeFile(path));
+LandmarkList landmark_text::parseStv(const std::string& text, const std::filesystem::path& path) {
+  const std::vector<std::string> lines = splitLines(text);
   LandmarkList landmarks;
-  std::vector<std::string> seen;
+  std::set<std::string> seen;
   bool sawNormalBlock = false;
   size_t i = 0;
   while (i < lines.size()) {
@@ -68,6 +68,8 @@ LandmarkList readLandmarksStv(const std::filesystem::path& path) {
   if (!sawNormalBlock) throw ParseError(path, "line 1", "no block of normal landmarks (type 0).");
   return landmarks;
 }
+
+LandmarkList readLandmarksStv(const std::filesystem::path& path) { return parseStv(readWholeFile(path), path); }
 
 void writeLandmarksStv(const std::filesystem::path& path, const LandmarkList& landmarks) {
   requireWhitespaceFreeNames(landmarks, ".stv", path);

@@ -4,7 +4,6 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <limits>
 
 #include "core/common/errors.h"
 
@@ -66,10 +65,9 @@ std::optional<double> parseNumber(std::string_view text) {
   text = trim(text);
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
   if (text.empty()) return std::nullopt;
-  if (toLower(text) == "nan") return std::numeric_limits<double>::quiet_NaN();
   double value = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || std::isinf(value)) return std::nullopt;
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
   return value;
 }
 
@@ -149,12 +147,10 @@ void requireWhitespaceFreeNames(const LandmarkList& landmarks, const std::string
   }
 }
 
-void checkNewName(std::vector<std::string>& seen, const std::string& name, const std::filesystem::path& path,
+void checkNewName(std::set<std::string>& seen, const std::string& name, const std::filesystem::path& path,
                   int line) {
   if (name.empty()) throw ParseError(path, lineLocation(line), "empty landmark name.");
-  if (std::find(seen.begin(), seen.end(), name) != seen.end())
-    throw ParseError(path, lineLocation(line), "landmark '" + name + "' appears twice.");
-  seen.push_back(name);
+  if (!seen.insert(name).second) throw ParseError(path, lineLocation(line), "landmark '" + name + "' appears twice.");
 }
 
 std::string lineLocation(int line) { return "line " + std::to_string(line); }

@@ -2,6 +2,7 @@
 // Text helpers shared by the landmark file readers and writers (internal to core/landmarks).
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,7 +18,8 @@ std::vector<std::string> splitWhitespace(std::string_view line);
 std::string toLower(std::string_view text);
 bool startsWithIgnoringCase(std::string_view text, std::string_view prefix);
 
-// A finite or NaN number in C locale syntax (leading '+' allowed); nullopt for anything else.
+// A finite number in C locale syntax (leading '+' allowed); nullopt for anything else, including
+// NaN and infinity in any spelling ("nan", "-nan", "inf", "1e999"): callers test isMissingToken first.
 std::optional<double> parseNumber(std::string_view text);
 // True for the tokens that mean "no value": empty, NA, NaN (any case).
 bool isMissingToken(std::string_view text);
@@ -34,10 +36,18 @@ std::string quoteCsvField(const std::string& field, char separator = ',');
 // InvalidInputError when a name is empty or contains whitespace (formats that split on whitespace).
 void requireWhitespaceFreeNames(const LandmarkList& landmarks, const std::string& formatName,
                                 const std::filesystem::path& path);
-// ParseError at `line` when `name` was already seen in this file.
-void checkNewName(std::vector<std::string>& seen, const std::string& name, const std::filesystem::path& path,
+// ParseError at `line` when `name` is empty or was already seen in this file.
+void checkNewName(std::set<std::string>& seen, const std::string& name, const std::filesystem::path& path,
                   int line);
 
 std::string lineLocation(int line);
+
+// The readers on text in memory (landmark_<format>.cpp); `path` names the source in messages.
+LandmarkList parseCsv(const std::string& text, const std::filesystem::path& path);
+LandmarkList parseFcsv(const std::string& text, const std::filesystem::path& path);
+LandmarkList parseMarkupsJson(const std::string& text, const std::filesystem::path& path);
+LandmarkList parsePts(const std::string& text, const std::filesystem::path& path);
+LandmarkList parseNts(const std::string& text, const std::filesystem::path& path);
+LandmarkList parseStv(const std::string& text, const std::filesystem::path& path);
 
 }  // namespace ms::landmark_text

@@ -1,1 +1,2 @@
 morphosphere_core_module(project DEPENDS ms_core_landmarks ms_core_mesh nlohmann_json::nlohmann_json)
+morphosphere_fuzzed_module(ms_core_project)

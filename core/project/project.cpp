@@ -1,6 +1,7 @@
 #include "core/project/project.h"
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <system_error>
@@ -36,6 +37,26 @@ std::string relativeTo(const fs::path& folder, const fs::path& path) {
 
 std::string jsonTypeName(const nlohmann::json& value) { return value.type_name(); }
 
+// A value for a message: numbers and (shortened) strings as JSON text, anything else by its type.
+std::string describe(const nlohmann::json& value) {
+  if (value.is_number() || value.is_boolean() || value.is_null()) return value.dump();
+  if (!value.is_string()) return "a JSON " + jsonTypeName(value);
+  const std::string& text = value.get_ref<const std::string&>();
+  constexpr size_t kMaxShown = 60;
+  if (text.size() <= kMaxShown) return value.dump();
+  const nlohmann::json start(text.substr(0, kMaxShown));  // may cut a UTF-8 sequence: dump replaces it
+  return start.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + " (shortened)";
+}
+
+// Project files nest 4 levels (plus what unknown settings hold); deeper input is refused before
+// anything recurses over it (copying, dumping).
+constexpr int kMaxJsonDepth = 64;
+struct TooDeep {};
+bool rejectDeepNesting(int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+  if (depth > kMaxJsonDepth) throw TooDeep{};
+  return true;
+}
+
 
 bool fileExists(const fs::path& path) {
   std::error_code error;
@@ -44,15 +65,22 @@ bool fileExists(const fs::path& path) {
 
 // Reads one settings object into `settings` and `extra`; type problems go to `problems`.
 void readSettings(const nlohmann::json& json, ProjectSettings& settings, nlohmann::json& extra,
-                  std::vector<std::string>& problems) {
+                  std::vector<std::string>& problems, bool& compareTypeReported) {
   if (!json.is_object()) {
     problems.push_back("\"settings\" must be an object, found " + jsonTypeName(json));
     return;
   }
   for (const auto& [key, value] : json.items()) {
     if (key == "sampling_level") {
-      if (value.is_number_integer()) settings.samplingLevel = value.get<int>();
-      else problems.push_back("setting \"sampling_level\" must be an integer 0.." + std::to_string(kMaxIcosphereLevel) +
+      if (value.is_number_integer()) {
+        // Range-check before narrowing: 4294967303 must not become 7.
+        const bool fits = value.is_number_unsigned()
+                              ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(kMaxIcosphereLevel)
+                              : value.get<std::int64_t>() >= 0 && value.get<std::int64_t>() <= kMaxIcosphereLevel;
+        if (fits) settings.samplingLevel = value.get<int>();
+        else problems.push_back("setting \"sampling_level\" is " + value.dump() + ", outside 0.." +
+                                std::to_string(kMaxIcosphereLevel));
+      } else problems.push_back("setting \"sampling_level\" must be an integer 0.." + std::to_string(kMaxIcosphereLevel) +
                               ", found " + jsonTypeName(value));
     } else if (key == "kernel_width") {
       if (value.is_number()) settings.kernelWidth = value.get<double>();
@@ -61,15 +89,18 @@ void readSettings(const nlohmann::json& json, ProjectSettings& settings, nlohman
       if (!value.is_object()) {
         problems.push_back("setting \"compare\" must be an object {\"from\": group, \"to\": group}, found " +
                            jsonTypeName(value));
+        compareTypeReported = true;
         continue;
       }
       for (const auto& [side, group] : value.items()) {
         if (side != "from" && side != "to") {
+          compareTypeReported = true;
           problems.push_back("setting \"compare\" has the unknown key \"" + side + "\" (expected \"from\" and \"to\")");
           continue;
         }
         if (!group.is_string()) {
           problems.push_back("setting \"compare\"/\"" + side + "\" must be a group name, found " + jsonTypeName(group));
+          compareTypeReported = true;
           continue;
         }
         (side == "from" ? settings.compareFrom : settings.compareTo) = group.get<std::string>();
@@ -83,14 +114,23 @@ void readSettings(const nlohmann::json& json, ProjectSettings& settings, nlohman
   }
 }
 
-// A string member of `object`, or "" when absent; a present non-string is a problem.
-std::string stringMember(const nlohmann::json& object, const char* key, const std::string& owner,
-                         std::vector<std::string>& problems) {
-  if (!object.contains(key) || object[key].is_null()) return "";
+// A string member of `object`, or "" when absent; a present non-string is a problem (nullopt).
+std::optional<std::string> stringMember(const nlohmann::json& object, const char* key, const std::string& owner,
+                                        std::vector<std::string>& problems) {
+  if (!object.contains(key) || object[key].is_null()) return std::string();
   if (object[key].is_string()) return object[key].get<std::string>();
   problems.push_back(owner + ": \"" + key + "\" must be a string, found " + jsonTypeName(object[key]));
-  return "";
+  return std::nullopt;
 }
+
+// Values already reported as having the wrong type: validation does not report them again as
+// empty or incomplete (a numeric id is one problem, not also "an empty id").
+struct ReportedTypes {
+  std::set<size_t> id, mesh, landmarks;  // specimen indices
+  bool compare = false;
+};
+
+std::vector<std::string> validate(const Project& project, bool checkFiles, const ReportedTypes& reported);
 
 [[noreturn]] void throwProblems(const fs::path& file, const std::vector<std::string>& problems) {
   std::string message = file.string() + ": the project has " + std::to_string(problems.size()) + " problem" +
@@ -102,6 +142,12 @@ std::string stringMember(const nlohmann::json& object, const char* key, const st
 }  // namespace
 
 std::vector<std::string> validateProject(const Project& project, bool checkFiles) {
+  return validate(project, checkFiles, {});
+}
+
+namespace {
+
+std::vector<std::string> validate(const Project& project, bool checkFiles, const ReportedTypes& reported) {
   std::vector<std::string> problems;
   std::map<std::string, int> nameCounts;
   for (size_t i = 0; i < project.landmarks.names.size(); ++i) {
@@ -114,15 +160,21 @@ std::vector<std::string> validateProject(const Project& project, bool checkFiles
   for (size_t i = 0; i < project.specimens.size(); ++i) {
     const SpecimenEntry& specimen = project.specimens[i];
     const std::string label = specimenLabel(i, specimen.id);
-    if (specimen.id.empty()) problems.push_back(label + " has an empty id");
+    if (specimen.id.empty()) {
+      if (reported.id.count(i) == 0) problems.push_back(label + " has an empty id");
+    }
     else if (++idCounts[specimen.id] == 2) problems.push_back("specimen id " + quoted(specimen.id) + " is used more than once");
     if (specimen.id.find_first_of("/\\") != std::string::npos || specimen.id == "." || specimen.id == "..")
       problems.push_back(label + ": the id must not contain path separators or be '.' or '..'");
     groups.insert(specimen.group);
-    if (specimen.mesh.empty()) problems.push_back(label + " has no mesh file");
+    if (specimen.mesh.empty()) {
+      if (reported.mesh.count(i) == 0) problems.push_back(label + " has no mesh file");
+    }
     else if (checkFiles && !fileExists(specimen.mesh))
       problems.push_back(label + ": mesh file " + specimen.mesh.string() + " does not exist");
-    if (specimen.landmarks.empty()) problems.push_back(label + " has no landmark file");
+    if (specimen.landmarks.empty()) {
+      if (reported.landmarks.count(i) == 0) problems.push_back(label + " has no landmark file");
+    }
     else if (checkFiles && !fileExists(specimen.landmarks))
       problems.push_back(label + ": landmark file " + specimen.landmarks.string() + " does not exist");
   }
@@ -138,29 +190,37 @@ std::vector<std::string> validateProject(const Project& project, bool checkFiles
   }
   if (settings.compareFrom && settings.compareTo && *settings.compareFrom == *settings.compareTo)
     problems.push_back("setting \"compare\" compares the group " + quoted(*settings.compareFrom) + " with itself");
-  if (settings.compareFrom.has_value() != settings.compareTo.has_value())
+  if (settings.compareFrom.has_value() != settings.compareTo.has_value() && !reported.compare)
     problems.push_back("setting \"compare\" needs both \"from\" and \"to\"");
   if (!project.extraSettings.is_object()) problems.push_back("the extra settings must be a JSON object");
   return problems;
 }
 
-Project loadProject(const fs::path& path) {
+}  // namespace
+
+Project loadProject(const fs::path& path) { return parseProject(readWholeFile(path), path, true); }
+
+Project parseProject(const std::string& text, const fs::path& path, bool checkFiles) {
   Project project;
   project.file = fs::absolute(path).lexically_normal();
   const fs::path folder = project.file.parent_path();
-  const std::string text = readWholeFile(path);
   nlohmann::json root;
   try {
-    root = nlohmann::json::parse(text);
+    root = nlohmann::json::parse(text, rejectDeepNesting);
   } catch (const nlohmann::json::parse_error& e) {
     throwProblems(path, {"invalid JSON at " + lineAndColumnOfByte(text, e.byte > 0 ? e.byte - 1 : 0) + " (" + e.what() + ")"});
+  } catch (const nlohmann::json::exception& e) {  // e.g. out_of_range 406 for a number like 1e999
+    throwProblems(path, {std::string("invalid JSON (") + e.what() + ")"});
+  } catch (const TooDeep&) {
+    throwProblems(path, {"invalid JSON: nested deeper than " + std::to_string(kMaxJsonDepth) + " levels"});
   }
   std::vector<std::string> problems;
+  ReportedTypes reported;
   if (!root.is_object()) throwProblems(path, {"the top level must be a JSON object, found " + jsonTypeName(root)});
 
   if (!root.contains("format")) problems.push_back("\"format\" is missing (expected \"" + std::string(kProjectFormatName) + "\")");
   else if (root["format"] != kProjectFormatName)
-    problems.push_back("\"format\" is " + root["format"].dump() + ", expected \"" + kProjectFormatName + "\"");
+    problems.push_back("\"format\" is " + describe(root["format"]) + ", expected \"" + kProjectFormatName + "\"");
   if (!root.contains("version")) problems.push_back("\"version\" is missing (expected " + std::to_string(kProjectFormatVersion) + ")");
   else if (!root["version"].is_number_integer())
     problems.push_back("\"version\" must be an integer, found " + jsonTypeName(root["version"]));
@@ -191,20 +251,28 @@ Project loadProject(const fs::path& path) {
           continue;
         }
         SpecimenEntry specimen;
-        specimen.id = stringMember(item, "id", specimenLabel(i, ""), problems);
+        const std::optional<std::string> id = stringMember(item, "id", specimenLabel(i, ""), problems);
+        specimen.id = id.value_or("");
         const std::string owner = specimenLabel(i, specimen.id);
-        specimen.mesh = resolveAgainst(folder, stringMember(item, "mesh", owner, problems));
-        specimen.group = stringMember(item, "group", owner, problems);
-        specimen.landmarks = resolveAgainst(folder, stringMember(item, "landmarks", owner, problems));
+        const std::optional<std::string> mesh = stringMember(item, "mesh", owner, problems);
+        const std::optional<std::string> group = stringMember(item, "group", owner, problems);
+        const std::optional<std::string> landmarks = stringMember(item, "landmarks", owner, problems);
+        specimen.mesh = resolveAgainst(folder, mesh.value_or(""));
+        specimen.group = group.value_or("");
+        specimen.landmarks = resolveAgainst(folder, landmarks.value_or(""));
+        if (!id) reported.id.insert(i);
+        if (!mesh) reported.mesh.insert(i);
+        if (!landmarks) reported.landmarks.insert(i);
         project.specimens.push_back(specimen);
       }
   } else {
     problems.push_back("\"specimens\" is missing");
   }
 
-  if (root.contains("settings")) readSettings(root["settings"], project.settings, project.extraSettings, problems);
+  if (root.contains("settings"))
+    readSettings(root["settings"], project.settings, project.extraSettings, problems, reported.compare);
 
-  const std::vector<std::string> semantic = validateProject(project, true);
+  const std::vector<std::string> semantic = validate(project, checkFiles, reported);
   problems.insert(problems.end(), semantic.begin(), semantic.end());
   if (!problems.empty()) throwProblems(path, problems);
   return project;

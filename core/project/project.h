@@ -45,6 +45,11 @@ struct Project {
 // FileError when the file cannot be read.
 Project loadProject(const std::filesystem::path& path);
 
+// What loadProject does after reading the file: `text` is the file's content, `path` names the file
+// in messages and its folder resolves relative paths; mesh and landmark files are checked on disk
+// only when checkFiles is true. JSON nested deeper than 64 levels is refused (as a problem).
+Project parseProject(const std::string& text, const std::filesystem::path& path, bool checkFiles = true);
+
 // Checks a project the same way loadProject does (without touching the disk when checkFiles is false)
 // and returns the problems as sentences; empty when the project is valid.
 std::vector<std::string> validateProject(const Project& project, bool checkFiles = true);

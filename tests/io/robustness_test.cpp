@@ -26,7 +26,10 @@ std::vector<Seed> seeds() {
       {"fuzz_ply", MeshFormat::Ply}, {"fuzz_obj", MeshFormat::Obj}, {"fuzz_stl", MeshFormat::Stl}, {"fuzz_off", MeshFormat::Off}};
   for (const auto& [folder, format] : targets) {
     if (!std::filesystem::is_directory(kCorpus / folder)) continue;
-    for (const auto& entry : std::filesystem::directory_iterator(kCorpus / folder)) all.push_back({entry.path(), format});
+    // The hand-written seeds carry an extension; the fuzzer's own finds (hash names) are replayed
+    // by tests/fuzz/replay_test.cpp.
+    for (const auto& entry : std::filesystem::directory_iterator(kCorpus / folder))
+      if (entry.path().has_extension()) all.push_back({entry.path(), format});
   }
   std::sort(all.begin(), all.end(), [](const Seed& a, const Seed& b) { return a.path < b.path; });
   return all;

@@ -248,4 +248,60 @@ TEST(LandmarkStv, ReadsMorphoDigBlocksSkippingCurves) {
   expectParseError(ms::test::writeText(folder / "d.stv", "0 1\nL1: 1 y 3 1 2 4\n"), "line 2", "'y'");
 }
 
+// Inputs that once got past the readers (found by reading the code for the fuzz targets of
+// tests/fuzz): each must now be a ParseError naming the file and the problem.
+TEST(LandmarkReaders, RefuseNonFiniteSpellingsOfNumbers) {
+  const auto folder = ms::test::scratchFolder();
+  // from_chars reads "-nan", "nan(1)", "inf" and "infinity"; a present landmark must be finite.
+  expectParseError(ms::test::writeText(folder / "a.csv", "name,x,y,z\nn1,-nan,2,3\n"), "line 2", "'-nan'");
+  expectParseError(ms::test::writeText(folder / "b.pts", "Version 1.0\n1\nS0 1 nan(1) 3\n"), "line 3", "'nan(1)'");
+  expectParseError(ms::test::writeText(folder / "c.fcsv", "F-1,infinity,2,3,1,1\n"), "line 1", "'infinity'");
+  expectParseError(ms::test::writeText(folder / "d.nts", "1 1 3 0 DIM=3\n1 -inf 3\n"), "line 2", "'-inf'");
+  expectParseError(ms::test::writeText(folder / "e.stv", "0 1\nL1: 1 2 1e999 1 2 4\n"), "line 2", "'1e999'");
+  // "nan" itself stays the missing marker of the formats that have one.
+  const LandmarkList list = ms::readLandmarks(ms::test::writeText(folder / "f.csv", "name,x,y,z\nn1,nan,NaN,NA\n"));
+  ASSERT_EQ(list.size(), 1u);
+  EXPECT_FALSE(list[0].position);
+}
+
+TEST(LandmarkNts, RefusesCountsTheFileCannotHoldBeforeAllocating) {
+  const auto folder = ms::test::scratchFolder();
+  // 10^17 landmarks announced, six values present: refused at once, not after naming 10^17 landmarks.
+  expectParseError(ms::test::writeText(folder / "a.nts", "1 1L 300000000000000000 0 DIM=3\nspec\n1 2 3 4 5 6\n"),
+                   "line 3", "announces 100000000000000000 landmarks");
+  expectParseError(ms::test::writeText(folder / "b.nts", "1 9223372036854775807 3 0 DIM=3\n"), "line 1",
+                   "ends before all coordinates");
+  // A NaN missing-value code is accepted: NaN tokens are missing anyway.
+  const LandmarkList list = ms::readLandmarks(ms::test::writeText(folder / "c.nts", "1 2 3 1 NaN DIM=3\n1 2 3\nNaN 5 6\n"));
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(*list[0].position, Vec3(1, 2, 3));
+  EXPECT_FALSE(list[1].position);
+}
+
+TEST(LandmarkMarkupsJson, RefusesJsonTheParserAloneDoesNotCatch) {
+  const auto folder = ms::test::scratchFolder();
+  // A non-string "type" made nlohmann's value() throw type_error instead of a ParseError.
+  expectParseError(ms::test::writeText(folder / "a.mrk.json", R"({"markups": [{"type": 5}]})"), "element /markups",
+                   "no markup of type");
+  // A number too large for a double is nlohmann's out_of_range, not a parse_error.
+  expectParseError(ms::test::writeText(folder / "b.mrk.json",
+                                       R"({"markups": [{"type": "Fiducial", "controlPoints": [{"label": "a", "position": [1e999, 0, 0]}]}]})"),
+                   "", "number overflow");
+  // Nesting is bounded, so nothing recurses over hostile depth later.
+  expectParseError(ms::test::writeText(folder / "c.mrk.json", std::string(100, '[') + std::string(100, ']')), "",
+                   "nested deeper than 64 levels");
+}
+
+TEST(LandmarkReaders, TextEntryPointMatchesTheFileReader) {
+  const auto folder = ms::test::scratchFolder();
+  for (const char* extension : {".csv", ".fcsv", ".mrk.json", ".pts", ".nts", ".stv"}) {
+    const std::filesystem::path file = folder / (std::string("s") + extension);
+    ms::writeLandmarks(file, awkwardList());
+    const LandmarkList fromText =
+        ms::readLandmarksFromText(ms::readWholeFile(file), ms::landmarkFormatFromPath(file), file);
+    expectSameList(ms::readLandmarks(file), fromText);
+  }
+  EXPECT_THROW(ms::readLandmarksFromText("name,x,y,z\n", ms::LandmarkFormat::Unknown, "t"), ms::InvalidInputError);
+}
+
 }  // namespace

@@ -1,6 +1,0 @@
-// libFuzzer target: Obj via readMeshFromMemory.
-#include "tests/fuzz/fuzz_mesh_reader.h"
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return ms::fuzz::readAs(data, size, ms::MeshFormat::Obj);
-}
