@@ -14,6 +14,7 @@ namespace ms::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;  // the input was read but the job could not be done (e.g. not genus 0)
 constexpr int kExitUsage = 2;    // bad arguments or unreadable input
+constexpr int kExitPartial = 3;  // the output was written but leaves out some inputs (listed in the report)
 
 class UsageError : public std::runtime_error {
 public:

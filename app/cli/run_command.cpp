@@ -21,10 +21,19 @@ constexpr const char* kUsage =
     "icosphere of settings.sampling_level, then analyses the remeshes (unit volume, Procrustes, PCA,\n"
     "group means, comparison of settings.compare or the first two groups, TPS). Writes DIR/spheres/,\n"
     "DIR/remesh/, DIR/pca/, DIR/means/, DIR/compare/, DIR/consensus.csv, DIR/semilandmarks.csv,\n"
-    "DIR/landmarks_aligned.csv and DIR/report.json; DIR appears only when the whole run succeeded.\n"
+    "DIR/landmarks_aligned.csv and DIR/report.json. DIR appears only when the run finished; a failed or\n"
+    "cancelled run leaves no DIR (and an existing one untouched).\n"
+    "\n"
+    "Failures: invalid specimens (unreadable, not genus 0, unusable landmarks) stop the run before any\n"
+    "mapping, unless --skip-invalid. A specimen whose mapping fails (conformal map, landmark matching,\n"
+    "folds, resampling) is left out and the others are mapped and analysed. Skipped and failed specimens\n"
+    "are listed on stdout and in report.json (\"skipped\", \"failed\" with id, stage and message,\n"
+    "\"status\": \"partial\"). Exit code 0: every specimen is in DIR; 3: DIR holds a partial result;\n"
+    "1: the run failed (then no DIR; e.g. fewer than two specimens could be mapped); 2: bad arguments\n"
+    "or unreadable input.\n"
     "  --out DIR        the output folder (new or empty)\n"
     "  --skip-invalid   leave out invalid specimens instead of stopping (also settings.skip_invalid)\n"
-    "  --overwrite      replace a non-empty DIR\n"
+    "  --overwrite      replace a non-empty DIR (only once the new run has finished)\n"
     "  --workers N      threads over specimens (default 2)\n"
     "  --quiet          no progress on stderr\n";
 
@@ -50,15 +59,29 @@ int runRun(const Args& args) {
   options.analysis = shapeAnalysisStage(project.settings);
   const CorrespondenceRun run = runCorrespondencePipeline(project, out, options, stderrProgress(arguments.has("--quiet")));
 
-  for (const SkippedSpecimen& s : run.skipped) {
-    std::fprintf(stderr, "skipped %s:\n", s.id.c_str());
-    for (const std::string& r : s.reasons) std::fprintf(stderr, "  %s\n", r.c_str());
+  // Specimens that are not in the output go to stdout, before the summary, so that nobody misses
+  // them; the exit code is non-zero unless every specimen of the project was mapped.
+  if (!run.failed.empty()) {
+    std::printf("FAILED: %zu of %zu specimens could not be mapped and are not in the output:\n", run.failed.size(),
+                project.specimens.size());
+    for (const FailedSpecimen& f : run.failed) std::printf("  %s [%s]: %s\n", f.id.c_str(), f.stage.c_str(), f.message.c_str());
+  }
+  if (!run.skipped.empty()) {
+    std::printf("SKIPPED: %zu of %zu specimens are invalid and are not in the output:\n", run.skipped.size(),
+                project.specimens.size());
+    for (const SkippedSpecimen& s : run.skipped)
+      for (const std::string& r : s.reasons) std::printf("  %s: %s\n", s.id.c_str(), r.c_str());
   }
   const auto& totals = run.report["totals"];
-  std::printf("Wrote %s: %zu specimens (%zu skipped), max landmark error %.3g rad, %d folded triangles, %.2f s.\n",
-              run.outputDir.string().c_str(), run.specimens.size(), run.skipped.size(),
-              totals["max_landmark_residual_rad"].get<double>(), totals["folded_triangles"].get<int>(),
+  std::printf("Wrote %s: %zu of %zu specimens mapped and analysed (%zu failed, %zu skipped), max landmark error %.3g rad, "
+              "%d folded triangles, %.2f s.\n",
+              run.outputDir.string().c_str(), run.specimens.size(), project.specimens.size(), run.failed.size(),
+              run.skipped.size(), totals["max_landmark_residual_rad"].get<double>(), totals["folded_triangles"].get<int>(),
               totals["seconds"]["wall"].get<double>());
+  if (!run.complete()) {
+    std::printf("The result is partial (report.json: \"status\": \"partial\"); exit code %d.\n", kExitPartial);
+    return kExitPartial;
+  }
   return kExitOk;
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -215,6 +216,28 @@ int solveShooting(const Shooting& shooting, int steps, Eigen::VectorXd& u, const
   return options.maxShootingIterations;
 }
 
+// When two landmarks (as sources or as targets) are much closer than the kernel width, the smooth
+// field cannot move them differently without huge momenta: the likely cause of a step-count
+// failure. Names the closest pair and the kernel width that would resolve it; empty otherwise.
+std::string closeLandmarksHint(const Points& sources, const Points& targets, const std::vector<std::string>& names,
+                               double kernelWidth) {
+  double closest = std::numeric_limits<double>::infinity();
+  size_t a = 0, b = 0;
+  for (size_t k = 0; k < sources.size(); ++k)
+    for (size_t l = k + 1; l < sources.size(); ++l) {
+      const double d = std::min((sources[k] - sources[l]).norm(), (targets[k] - targets[l]).norm());
+      if (d < closest) closest = d, a = k, b = l;
+    }
+  if (!(4.0 * closest < kernelWidth)) return "";
+  std::ostringstream hint;
+  hint << std::setprecision(3) << " Landmarks " << landmarkName(names, a) << " and " << landmarkName(names, b)
+       << " are only " << closest << " apart (chordal, on the unit sphere), far closer than the kernel width "
+       << kernelWidth << ": a field that smooth cannot move them differently. A kernel_width of about "
+       << 4.0 * closest << " (4 x their distance) resolves them; a width between that and " << kernelWidth
+       << " gives a smoother map where it still does.";
+  return hint.str();
+}
+
 }  // namespace
 
 void requireDistinctLandmarks(const std::vector<Vec3>& points, const std::vector<std::string>& names,
@@ -297,7 +320,8 @@ SphereLddmmResult shootSphereLandmarks(const std::vector<Vec3>& sources, const s
       throw NumericalError("LDDMM on the sphere: " + options.context + " needs more than " +
                            std::to_string(options.maxSteps) + " time steps (the deformation is too large for kernel width " +
                            std::to_string(result.kernelWidth) + "; the largest landmark move is " +
-                           std::to_string(largestMove) + " rad).");
+                           std::to_string(largestMove) + " rad)." +
+                           closeLandmarksHint(sources, targets, options.landmarkNames, result.kernelWidth));
     iterations += solveShooting(shooting, steps, u, options, progress.sub(0.0, 0.9));
     const Integration check = integrate(shooting.kernel, steps, sources, shooting.momenta(u), nullptr);
     if (check.maxStepDeformation <= options.maxStepDeformation * (1.0 + 1e-9) || refinement >= 4) break;

@@ -1,5 +1,6 @@
 #include "core/pipeline/correspondence_pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <sstream>
@@ -41,6 +42,44 @@ std::string consensusCsv(const std::vector<std::string>& names, const std::vecto
   for (size_t j = 0; j < names.size(); ++j)
     out << names[j] << ',' << consensus[j].x() << ',' << consensus[j].y() << ',' << consensus[j].z() << '\n';
   return out.str();
+}
+
+// Moves the specimens whose stage failed from `work` to `failed` (project order is kept in both),
+// removes whatever they wrote into the staging folder, and refuses to go on with fewer than two.
+void separateFailures(std::vector<pipeline::SpecimenWork>& work, std::vector<FailedSpecimen>& failed,
+                      const fs::path& staging, const Project& project) {
+  std::vector<pipeline::SpecimenWork> survivors;
+  for (pipeline::SpecimenWork& w : work) {
+    if (!w.failure) {
+      survivors.push_back(std::move(w));
+      continue;
+    }
+    for (const char* folder : {"spheres", "remesh"}) {
+      std::error_code ignored;
+      fs::remove(staging / folder / (w.entry->id + ".ply"), ignored);
+    }
+    failed.push_back(*w.failure);
+  }
+  work = std::move(survivors);
+  std::sort(failed.begin(), failed.end(), [&](const FailedSpecimen& a, const FailedSpecimen& b) {
+    auto index = [&](const std::string& id) {
+      for (size_t i = 0; i < project.specimens.size(); ++i)
+        if (project.specimens[i].id == id) return i;
+      return project.specimens.size();
+    };
+    return index(a.id) < index(b.id);
+  });
+  if (work.size() >= 2) return;
+  std::string message = "Project " + project.file.string() + ": " + std::to_string(work.size()) + " of " +
+                        std::to_string(project.specimens.size()) +
+                        " specimens could be mapped; a consensus needs at least two (nothing was written).";
+  bool numerical = false;
+  for (const FailedSpecimen& f : failed) {
+    message += "\n  " + f.id + " (" + f.stage + "): " + f.message;
+    numerical = numerical || f.numerical;
+  }
+  if (numerical) throw NumericalError(message);
+  throw InvalidInputError(message);
 }
 
 }  // namespace
@@ -90,10 +129,17 @@ CorrespondenceRun runCorrespondencePipeline(const Project& project, const fs::pa
 
   // 2. Spherical conformal maps f_i and the landmark images f_i(l_ij).
   start = Clock::now();
+  // A specimen whose own computation fails from here on is left out and listed; the others go on.
+  std::vector<FailedSpecimen> failed;
+  SphericalConformalMapOptions conformal = options.conformal;
+  if (workers > 1 && conformal.threads == 0) conformal.threads = 1;  // the workers already fill the cores
   pipeline::forEachSpecimen(static_cast<int>(work.size()), workers, progress.sub(0.1, 0.55), "conformal maps",
                             [&](int i, const Progress& p) {
-                              pipeline::mapSpecimenToSphere(work[i], options.conformal, p);
+                              pipeline::isolateSpecimenFailure(work[i], [&] {
+                                pipeline::mapSpecimenToSphere(work[i], names, conformal, p);
+                              });
                             });
+  separateFailures(work, failed, output.staging(), project);
   stageSeconds.emplace_back("conformal_maps", since(start));
 
   // 3. Spherical Procrustes: rotations g_i and the canonically oriented consensus c_j.
@@ -106,6 +152,10 @@ CorrespondenceRun runCorrespondencePipeline(const Project& project, const fs::pa
     gpaOptions.specimenNames.push_back(w.entry->id);
   }
   const SphericalProcrustesResult gpa = alignSphericalLandmarks(sets, gpaOptions, progress.sub(0.55, 0.56));
+  for (size_t i = 0; i < work.size(); ++i) {
+    work[i].rotation = gpa.rotations[i];
+    work[i].gpaResidual = gpa.specimenResidual[i];
+  }
   stageSeconds.emplace_back("spherical_procrustes", since(start));
 
   // 4-6. LDDMM d_i, h_i = d_i o g_i o f_i, spheres/ and remesh/ outputs.
@@ -124,9 +174,14 @@ CorrespondenceRun runCorrespondencePipeline(const Project& project, const fs::pa
   }
   pipeline::forEachSpecimen(static_cast<int>(work.size()), workers, progress.sub(0.56, 0.97), "correspondence",
                             [&](int i, const Progress& p) {
-                              pipeline::correspondSpecimen(work[i], gpa.rotations[i], gpa.consensus, names, lddmm,
-                                                           samplingSphere, output.staging(), p);
+                              pipeline::isolateSpecimenFailure(work[i], [&] {
+                                pipeline::correspondSpecimen(work[i], work[i].rotation, gpa.consensus, names, lddmm,
+                                                             samplingSphere, output.staging(), p);
+                              });
                             });
+  // The consensus stays the one of every specimen that reached the Procrustes stage (report.json:
+  // gpa.specimens): the survivors are still mapped onto one common target.
+  separateFailures(work, failed, output.staging(), project);
   stageSeconds.emplace_back("correspondence", since(start));
 
   CorrespondenceRun run;
@@ -135,6 +190,7 @@ CorrespondenceRun runCorrespondencePipeline(const Project& project, const fs::pa
   run.samplingLevel = samplingLevel;
   run.kernelWidth = kernelWidth;
   run.skipped = skipped;
+  run.failed = failed;
   run.outputDir = output.target();
   for (size_t i = 0; i < work.size(); ++i) {
     SpecimenCorrespondence s;
@@ -142,7 +198,7 @@ CorrespondenceRun runCorrespondencePipeline(const Project& project, const fs::pa
     s.group = work[i].entry->group;
     s.remesh = std::move(work[i].remesh);
     s.landmarks = work[i].landmarkPositions;
-    s.rotation = gpa.rotations[i];
+    s.rotation = work[i].rotation;
     run.specimens.push_back(std::move(s));
   }
 
@@ -150,13 +206,14 @@ CorrespondenceRun runCorrespondencePipeline(const Project& project, const fs::pa
   facts.project = &project;
   facts.landmarkNames = names;
   facts.gpa = &gpa;
+  facts.gpaSpecimens = gpaOptions.specimenNames;
   facts.kernelWidth = kernelWidth;
   facts.kernelWidthFromSettings = widthFromSettings;
   facts.samplingLevel = samplingLevel;
   facts.samplingVertices = samplingSphere.vertexCount();
   facts.workers = workers;
   facts.stageSeconds = stageSeconds;
-  run.report = pipeline::buildRunReport(facts, work, skipped);
+  run.report = pipeline::buildRunReport(facts, work, skipped, failed);
 
   // ---- Analysis stage (shape analysis issue): appended here, on the remeshes + landmarks. ----
   if (options.analysis) {

@@ -41,11 +41,24 @@ struct SkippedSpecimen {
   std::vector<std::string> reasons;  // sentences
 };
 
+// A valid specimen whose computation failed (its map, its landmark matching, ...): left out of the
+// output, while the others are still mapped (docs/correspondence.md, "Failures").
+struct FailedSpecimen {
+  std::string id;
+  std::string stage;    // "conformal_map", "landmark_images", "lddmm", "folds" or "resampling"
+  std::string message;  // the error's sentence(s)
+  bool numerical = true;  // NumericalError (else InvalidInputError)
+};
+
 struct CorrespondenceRun {
   std::vector<std::string> landmarkNames;
   std::vector<Vec3> consensus;                   // c_j on S^2, canonically oriented
   std::vector<SpecimenCorrespondence> specimens; // the analysed ones, in project order
   std::vector<SkippedSpecimen> skipped;          // invalid specimens left out (skip_invalid)
+  std::vector<FailedSpecimen> failed;            // valid specimens whose computation failed, project order
+  // True when every specimen of the project is in the output (nothing skipped or failed);
+  // report.json says "status": "complete" or "partial".
+  bool complete() const { return skipped.empty() && failed.empty(); }
   int samplingLevel = 7;
   double kernelWidth = 0.0;
   nlohmann::json report;                         // what report.json holds
@@ -69,9 +82,14 @@ struct CorrespondencePipelineOptions {
 };
 
 // Runs the pipeline on `project` and writes `outDir`. Throws InvalidInputError naming every invalid
-// specimen with its reasons (before any mapping) unless skipping, or when too few specimens remain;
-// NumericalError when a map folds or a tolerance is missed (naming the specimen); CancelledError.
-// On any failure no `outDir` is created and the staging folder is removed.
+// specimen with its reasons (before any mapping) unless skipping. A specimen whose own computation
+// fails later (conformal map, landmark images, LDDMM, folds, resampling: an InvalidInputError or
+// NumericalError of that specimen) is recorded in `failed` and the others go on; the output then
+// holds the survivors and report.json lists the failed ones ("status": "partial"). Fewer than two
+// survivors: NumericalError (InvalidInputError if every failure was one) naming every failure.
+// CancelledError, FileError and errors of the whole sample (Procrustes, analysis) stop the run.
+// On any exception no `outDir` is created (an existing one is left untouched) and the staging
+// folder is removed.
 CorrespondenceRun runCorrespondencePipeline(const Project& project, const std::filesystem::path& outDir,
                                             const CorrespondencePipelineOptions& options = {},
                                             const Progress& progress = {});

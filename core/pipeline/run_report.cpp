@@ -14,12 +14,15 @@ nlohmann::json secondsObject(const std::vector<std::pair<std::string, double>>& 
 }  // namespace
 
 nlohmann::json buildRunReport(const RunFacts& facts, const std::vector<SpecimenWork>& specimens,
-                              const std::vector<SkippedSpecimen>& skipped) {
+                              const std::vector<SkippedSpecimen>& skipped, const std::vector<FailedSpecimen>& failed) {
   using nlohmann::json;
   json report;
   report["format"] = "morphosphere-run-report";
   report["version"] = 1;
   report["project"] = facts.project->file.string();
+  // "complete": every specimen of the project is in the output; "partial": some were skipped as
+  // invalid or failed (listed under "skipped" and "failed").
+  report["status"] = skipped.empty() && failed.empty() ? "complete" : "partial";
   report["landmarks"] = facts.landmarkNames;
   report["sampling_level"] = facts.samplingLevel;
   report["remesh_vertices"] = facts.samplingVertices;
@@ -32,6 +35,7 @@ nlohmann::json buildRunReport(const RunFacts& facts, const std::vector<SpecimenW
   report["gpa"] = {{"residual_mean_rad", gpa.residual},
                    {"residual_max_rad", gpa.maxResidual},
                    {"iterations", gpa.iterations},
+                   {"specimens", facts.gpaSpecimens},
                    {"canonical_orientation",
                     {{"to_plus_z", facts.landmarkNames[gpa.canonicalFirst]},
                      {"to_xz_half_plane_x_positive",
@@ -59,7 +63,7 @@ nlohmann::json buildRunReport(const RunFacts& facts, const std::vector<SpecimenW
           {"folded_triangles", q.foldedTriangles},
           {"mass_centre_norm", q.massCentreNorm},
           {"notes", s.conformalNotes}}},
-        {"gpa_residual_rad", gpa.specimenResidual[i]},
+        {"gpa_residual_rad", s.gpaResidual},
         {"lddmm",
          {{"energy", s.lddmm.energy},
           {"landmark_residual_rad", s.lddmm.landmarkResidual},
@@ -87,8 +91,13 @@ nlohmann::json buildRunReport(const RunFacts& facts, const std::vector<SpecimenW
   json skippedList = json::array();
   for (const SkippedSpecimen& s : skipped) skippedList.push_back({{"id", s.id}, {"reasons", s.reasons}});
   report["skipped"] = skippedList;
+  json failedList = json::array();
+  for (const FailedSpecimen& f : failed)
+    failedList.push_back({{"id", f.id}, {"stage", f.stage}, {"message", f.message}});
+  report["failed"] = failedList;
   report["totals"] = {{"specimens", specimens.size()},
                       {"skipped", skipped.size()},
+                      {"failed", failed.size()},
                       {"max_landmark_residual_rad", maxResidual},
                       {"max_mesh_landmark_residual_rad", maxMeshResidual},
                       {"min_area_ratio", minAreaRatio},

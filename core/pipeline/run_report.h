@@ -13,6 +13,7 @@ struct RunFacts {
   const Project* project = nullptr;
   std::vector<std::string> landmarkNames;
   const SphericalProcrustesResult* gpa = nullptr;
+  std::vector<std::string> gpaSpecimens;  // ids of the specimens the consensus was computed from
   double kernelWidth = 0.0;
   bool kernelWidthFromSettings = false;
   int samplingLevel = 7;
@@ -21,7 +22,9 @@ struct RunFacts {
   std::vector<std::pair<std::string, double>> stageSeconds;
 };
 
+// `specimens`: the mapped ones; `skipped`: invalid, left out before mapping; `failed`: their
+// computation failed (report "failed": [{id, stage, message}], "status": "partial").
 nlohmann::json buildRunReport(const RunFacts& facts, const std::vector<SpecimenWork>& specimens,
-                              const std::vector<SkippedSpecimen>& skipped);
+                              const std::vector<SkippedSpecimen>& skipped, const std::vector<FailedSpecimen>& failed);
 
 }  // namespace ms::pipeline

@@ -72,8 +72,24 @@ void loadAndCheckSpecimen(SpecimenWork& work, const LandmarkTemplate& landmarkTe
   progress.step(1.0, "checked " + entry.id);
 }
 
-void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions& options, const Progress& progress) {
+void isolateSpecimenFailure(SpecimenWork& work, const std::function<void()>& job) {
+  try {
+    job();
+  } catch (const CancelledError&) {
+    throw;
+  } catch (const FileError&) {
+    throw;
+  } catch (const InvalidInputError& e) {
+    work.failure = FailedSpecimen{work.entry->id, work.stage, e.what(), false};
+  } catch (const NumericalError& e) {
+    work.failure = FailedSpecimen{work.entry->id, work.stage, e.what(), true};
+  }
+}
+
+void mapSpecimenToSphere(SpecimenWork& work, const std::vector<std::string>& landmarkNames,
+                         const SphericalConformalMapOptions& options, const Progress& progress) {
   const auto start = Clock::now();
+  work.stage = "conformal_map";
   SphericalMapResult map;
   try {
     map = computeSphericalConformalMap(work.surface, options, progress.sub(0.0, 0.95));
@@ -83,20 +99,46 @@ void mapSpecimenToSphere(SpecimenWork& work, const SphericalConformalMapOptions&
     throw InvalidInputError("Specimen '" + work.entry->id + "': " + e.what());
   }
   work.sphere = std::move(map.sphere.vertices);
+  for (size_t v = 0; v < work.sphere.size(); ++v)
+    if (!work.sphere[v].allFinite())
+      throw NumericalError("Specimen '" + work.entry->id + "': the conformal map sends vertex " + std::to_string(v) +
+                           " to a point that is not finite.");
   work.conformalQuality = map.quality;
   work.conformalNotes = map.notes;
   // f_i(l_ij): the landmark's barycentric weights applied to the sphere images of its triangle's
   // corners, pushed radially onto S^2 (the inverse of the point location used for resampling).
-  for (const auto& point : work.landmarkPoints) {
+  work.stage = "landmark_images";
+  std::vector<Vec3> images;
+  std::vector<std::string> imageNames;
+  for (size_t j = 0; j < work.landmarkPoints.size(); ++j) {
+    const auto& point = work.landmarkPoints[j];
     if (!point) {
       work.sphereLandmarks.push_back(std::nullopt);
       continue;
     }
     const Triangle& t = work.surface.triangles[point->triangle];
     const Vec3& b = point->barycentric;
-    work.sphereLandmarks.push_back(
-        Vec3(b[0] * work.sphere[t[0]] + b[1] * work.sphere[t[1]] + b[2] * work.sphere[t[2]]).normalized());
+    const Vec3 sum = b[0] * work.sphere[t[0]] + b[1] * work.sphere[t[1]] + b[2] * work.sphere[t[2]];
+    if (!sum.allFinite() || !(sum.norm() > 1e-300))
+      throw NumericalError("Specimen '" + work.entry->id + "': the conformal map sends landmark '" +
+                           landmarkNames[j] + "' to no point of the sphere (the images of its triangle's corners " +
+                           "cancel or are not finite).");
+    work.sphereLandmarks.push_back(sum.normalized());
+    images.push_back(work.sphereLandmarks.back()->normalized());
+    imageNames.push_back(landmarkNames[j]);
   }
+  // Two landmarks that the map sends to one point of the sphere cannot be separated by d_i (and
+  // would leave the specimen's rotation undetermined): this specimen fails, the others go on.
+  requireDistinctLandmarks(images, imageNames,
+                           "specimen '" + work.entry->id + "' (their images under the conformal map)");
+  // The spherical Procrustes needs two images that are neither equal nor antipodal (the rule of
+  // core/correspondence/spherical_procrustes.cpp); checked here so that only this specimen fails.
+  bool independent = false;
+  for (size_t k = 1; k < images.size() && !independent; ++k) independent = images[0].cross(images[k]).norm() > 1e-6;
+  if (!independent)
+    throw InvalidInputError("Specimen '" + work.entry->id +
+                            "': the conformal map sends all its landmarks to one point or its antipode "
+                            "(|l_0 x l_k| <= 1e-6), so its rotation cannot be fitted.");
   work.seconds.emplace_back("conformal_map", since(start));
   progress.step(1.0, "mapped " + work.entry->id);
 }
@@ -107,6 +149,7 @@ void correspondSpecimen(SpecimenWork& work, const Eigen::Matrix3d& rotation, con
                         const Progress& progress) {
   const std::string& id = work.entry->id;
   auto start = Clock::now();
+  work.stage = "lddmm";
   // Present landmarks only: a missing landmark is neither a source nor a target of d_i.
   std::vector<Vec3> sources, targets;
   std::vector<std::string> names;
@@ -128,6 +171,11 @@ void correspondSpecimen(SpecimenWork& work, const Eigen::Matrix3d& rotation, con
   std::vector<Vec3> mapped = rotated;
   flowOnSphere(work.lddmm.flow, mapped, progress.sub(0.1, 0.6));
   work.lddmm.flow = {};  // the recorded field is no longer needed
+  for (size_t v = 0; v < mapped.size(); ++v)
+    if (!mapped[v].allFinite())
+      throw NumericalError("The landmark-matching map of specimen '" + id + "' sends vertex " + std::to_string(v) +
+                           " to a point that is not finite.");
+  work.stage = "folds";
   work.folds = measureSphereFolds(work.surface.triangles, rotated, mapped);
   work.seconds.emplace_back("lddmm_flow", since(start));
   if (work.folds.foldedTriangles > 0)
@@ -152,6 +200,7 @@ void correspondSpecimen(SpecimenWork& work, const Eigen::Matrix3d& rotation, con
   work.seconds.emplace_back("write_sphere", since(start));
 
   start = Clock::now();
+  work.stage = "resampling";
   SphereResamplingResult resampled = resampleOnSphere(work.surface, mapped, samplingSphere, {}, progress.sub(0.65, 0.9));
   work.resamplingFallbacks = resampled.fallbackPoints;
   work.resamplingMaxFallbackDistance = resampled.maxFallbackDistance;

@@ -17,4 +17,12 @@ std::vector<char> findDuplicateFaces(const TriangleMesh& mesh);
 // 1 for vertices that no face refers to.
 std::vector<char> findUnreferencedVertices(const TriangleMesh& mesh);
 
+// 1 for vertices with a coordinate that is NaN or infinite.
+std::vector<char> findNonFiniteVertices(const TriangleMesh& mesh);
+
+// 1 for every referenced, finite vertex at exactly the position of a referenced vertex with a lower
+// index (separate indices, one point: an unwelded seam or a surface touching itself). Sorts the
+// positions: O(V log V).
+std::vector<char> findCoincidentVertices(const TriangleMesh& mesh);
+
 }  // namespace ms

@@ -165,6 +165,8 @@ TopologyReport checkTopology(const TriangleMesh& mesh, const TopologyCheckOption
   for (char d : findDegenerateFaces(mesh, options.degenerateAreaRelative)) report.degenerateFaces += d;
   for (char d : findDuplicateFaces(mesh)) report.duplicateFaces += d;
   for (char u : findUnreferencedVertices(mesh)) report.unreferencedVertices += u;
+  for (char n : findNonFiniteVertices(mesh)) report.nonFiniteVertices += n;
+  for (char c : findCoincidentVertices(mesh)) report.coincidentVertices += c;
   report.area = surfaceArea(mesh);
   report.signedVolume = signedVolume(mesh);
   report.outwardOriented = report.signedVolume > 0.0;

@@ -51,6 +51,11 @@ struct TopologyReport {
   int degenerateFaces = 0;
   int duplicateFaces = 0;
   int unreferencedVertices = 0;
+  int nonFiniteVertices = 0;     // a coordinate is NaN or infinite (area, volume, orientation unknown)
+  // Referenced vertices at exactly the position of another one (separate indices). Named in the
+  // problems when the surface is open or in several components (an unwelded seam is the usual
+  // cause); on an otherwise valid surface it is a self-contact, left to the self-intersection search.
+  int coincidentVertices = 0;
   bool consistentlyOriented = false;  // every two-face edge is run over in opposite directions
   int inconsistentEdges = 0;     // two-face edges run over twice in the same direction
   int facesAgainstNeighbours = 0;  // fewest faces whose flip makes the orientation consistent
@@ -61,7 +66,8 @@ struct TopologyReport {
   BoundingBox bounds;
   std::optional<int> selfIntersectingFaces;  // set when findSelfIntersections was asked
   // One closed, manifold, consistently and outward oriented genus-0 component (χ = 2) without
-  // degenerate or duplicate faces, unreferenced vertices or (when searched) self-intersections.
+  // degenerate or duplicate faces, unreferenced or non-finite vertices or (when searched)
+  // self-intersections.
   bool validGenus0 = false;
   std::vector<std::string> problems;  // readable sentences; empty exactly when validGenus0
 };

@@ -22,6 +22,11 @@ std::string countOf(long count, const std::string& singular, const std::string& 
 std::vector<std::string> describeTopologyProblems(const TopologyReport& r) {
   std::vector<std::string> problems;
   if (r.faces == 0) problems.push_back("the mesh has no faces.");
+  if (r.nonFiniteVertices > 0) {
+    problems.push_back(countOf(r.nonFiniteVertices, "vertex has", "vertices have") +
+                       " a coordinate that is not a finite number (NaN or infinity): the surface has no "
+                       "defined shape there.");
+  }
   if (r.components > 1) {
     int largest = 0;
     for (const ComponentTopology& c : r.componentDetails) largest = std::max(largest, c.faces);
@@ -52,11 +57,16 @@ std::vector<std::string> describeTopologyProblems(const TopologyReport& r) {
                        "); 'repair --orient' makes the orientation consistent.");
   }
   if (r.faces > 0 && r.boundaryEdges == 0 && r.nonManifoldEdges == 0 && r.orientable && r.consistentlyOriented &&
-      !r.outwardOriented) {
+      !r.outwardOriented && r.nonFiniteVertices == 0) {
     char volume[64];
     std::snprintf(volume, sizeof volume, "%.4g", r.signedVolume);
     problems.push_back(std::string("the faces point inward (signed volume ") + volume +
                        " is not positive); 'repair --orient' turns them outward.");
+  }
+  if (r.coincidentVertices > 0 && (r.boundaryEdges > 0 || r.components > 1)) {
+    problems.push_back(countOf(r.coincidentVertices, "vertex sits", "vertices sit") +
+                       " exactly on another vertex with a separate index: the faces around them are not "
+                       "joined there (an unwelded seam); welding coincident vertices may close the surface.");
   }
   if (r.genus && *r.genus > 0) {
     if (r.components == 1) {

@@ -1,5 +1,5 @@
 morphosphere_test(test_pipeline
-  SOURCES test_pipeline.cpp test_shape_analysis_stage.cpp
+  SOURCES test_pipeline.cpp test_shape_analysis_stage.cpp test_failure_isolation.cpp
   LIBS ms_core_pipeline ms_core_analysis ms_core_sample ms_core_correspondence ms_core_conformal ms_core_project ms_core_landmarks
        ms_core_topology ms_core_io ms_core_mesh ms_core_common
   LABELS "core;pipeline")
@@ -8,3 +8,10 @@ morphosphere_test(test_pipeline_realdata
   LIBS ms_core_pipeline ms_core_correspondence ms_core_conformal ms_core_project ms_core_landmarks
        ms_core_topology ms_core_io ms_core_mesh ms_core_common
   LABELS "core;pipeline;realdata")
+
+# morphosphere-cli run on a project with a failing specimen: stdout, report.json, exit code.
+morphosphere_test(test_run_cli
+  SOURCES test_run_cli.cpp
+  LIBS ms_core_sample ms_core_project ms_core_landmarks ms_core_io ms_core_mesh ms_core_common nlohmann_json::nlohmann_json
+  LABELS "app;pipeline")
+add_dependencies(test_run_cli morphosphere-cli)

@@ -9,12 +9,13 @@
 
 #include "core/common/errors.h"
 #include "core/io/mesh_io.h"
-#include "core/landmarks/closest_point.h"
 #include "core/landmarks/landmark_io.h"
 #include "core/mesh/icosphere.h"
+#include "core/mesh/triangle_bvh.h"
 #include "core/pipeline/correspondence_pipeline.h"
 #include "core/project/project.h"
 #include "core/sample/sample_project.h"
+#include "tests/pipeline/pipeline_test_support.h"
 #include "tests/pipeline/pose_copies.h"
 
 namespace ms {
@@ -29,20 +30,9 @@ fs::path freshFolder(const std::string& name) {
 }
 
 // A small sample: 2 + 2 specimens of 2,562 vertices, resampled at level 4.
-Project smallSample(const fs::path& dir) {
-  SampleOptions options;
-  options.specimensPerGroup = 2;
-  options.meshLevel = 4;
-  Project project = loadProject(writeSampleProject(dir, options).projectFile);
-  project.settings.samplingLevel = 4;
-  return project;
-}
+Project smallSample(const fs::path& dir) { return test::smallSample(dir, 4); }
 
-bool hasHiddenLeftovers(const fs::path& folder) {
-  for (const auto& entry : fs::directory_iterator(folder))
-    if (entry.path().filename().string().rfind(".", 0) == 0) return true;
-  return false;
-}
+using test::hasHiddenLeftovers;
 
 TEST(Pipeline, EndToEndOnTheBundledSampleLandsEveryLandmarkWithoutFolds) {
   const fs::path root = freshFolder("sample");
@@ -69,7 +59,7 @@ TEST(Pipeline, EndToEndOnTheBundledSampleLandsEveryLandmarkWithoutFolds) {
     // Every remesh vertex lies on the specimen's surface.
     const TriangleBvh bvh(surface);
     const double diagonal = boundingBox(surface).diagonal();
-    for (const Vec3& p : remesh.vertices) ASSERT_LE(bvh.closest(p).distance, 1e-12 * diagonal);
+    for (const Vec3& p : remesh.vertices) ASSERT_LE(bvh.closest(p).distance(), 1e-12 * diagonal);
     EXPECT_EQ(run.specimens[i].remesh.vertices, remesh.vertices);
   }
   // The consensus file holds the template's landmarks on the sphere, canonically oriented.
