@@ -28,7 +28,7 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 add_library(morphosphere_cholmod INTERFACE)
 target_include_directories(morphosphere_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(morphosphere_cholmod INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+target_link_libraries(morphosphere_cholmod INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} ${CMAKE_DL_LIBS})
 
 # Warnings for the project's own targets only (third-party headers come in as SYSTEM).
 function(morphosphere_warnings target)
@@ -51,6 +51,15 @@ function(morphosphere_core_module NAME)
   target_compile_features(${target} PUBLIC cxx_std_17)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   morphosphere_warnings(${target})
+endfunction()
+
+# Modules whose readers the libFuzzer targets (tests/fuzz) exercise: with MORPHOSPHERE_FUZZ, coverage
+# feedback and sanitizers inside the readers themselves.
+function(morphosphere_fuzzed_module target)
+  if(MORPHOSPHERE_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+    target_link_options(${target} INTERFACE -fsanitize=address,undefined)
+  endif()
 endfunction()
 
 # A GoogleTest executable registered with ctest, one ctest entry per test case.

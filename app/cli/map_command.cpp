@@ -7,6 +7,7 @@
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
 #include "core/common/errors.h"
+#include "core/conformal/blas_policy.h"
 #include "core/conformal/spherical_conformal_map.h"
 #include "core/io/mesh_io.h"
 #include "viz/io/mesh_loader.h"
@@ -23,7 +24,7 @@ constexpr const char* kUsage =
     "  --out FILE                  the spherical mesh (.ply)\n"
     "  --report FILE               the quality report as JSON\n"
     "  --refinement-iterations N   conformal-energy descent steps (default 3; 0 = FLASH only)\n"
-    "  --south-fixed-fraction F    vertices held in the south-pole Beltrami step (default 0.8)\n"
+    "  --south-fixed-fraction F    vertices held in the south-pole Beltrami step (default 0.9)\n"
     "  --quiet                     no progress lines on stderr\n"
     "Exit status: 0 done, 1 the mesh is not a closed genus-0 surface (or the map failed),\n"
     "2 bad arguments or unreadable input.\n";
@@ -73,6 +74,7 @@ int runMap(const Args& args) {
   for (size_t k = 0; k < result.stageSeconds.size(); ++k)
     std::printf("%s%s %.3f", k ? ", " : "", result.stageSeconds[k].first.c_str(), result.stageSeconds[k].second);
   std::printf(")\n");
+  std::printf("  BLAS               %s\n", sparseSolverBlasDescription().c_str());
   for (const std::string& note : result.notes) std::printf("  note: %s\n", note.c_str());
 
   if (const auto report = arguments.value("--report")) {
@@ -90,6 +92,7 @@ int runMap(const Args& args) {
            {"mass_centre_norm", q.massCentreNorm},
            {"seconds", result.seconds},
            {"stage_seconds", stages},
+           {"blas", sparseSolverBlasDescription()},
            {"notes", result.notes}};
     writeTextFileAtomically(*report, j.dump(2) + "\n");
   }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/common/errors.h"
+#include "core/common/parallel_for.h"
 #include "core/conformal/mobius_centring.h"
 #include "core/conformal/spherical_conformal_map.h"
 
@@ -28,27 +29,50 @@ ConformalQuality measureConformalQuality(const TriangleMesh& surface, const Tria
   ConformalQuality quality;
   const int triangles = surface.triangleCount();
   if (triangles == 0) return quality;
-  const double surfaceTotal = surfaceArea(surface), sphereTotal = surfaceArea(sphere);
-  double sumAbs = 0.0, sumSquares = 0.0, sumLogArea = 0.0;
+  const int threads = hardwareThreadCount();
+  const double surfaceTotal = parallelSum(triangles, threads, [&](std::int64_t t) { return triangleArea(surface, static_cast<int>(t)); });
+  const double sphereTotal = parallelSum(triangles, threads, [&](std::int64_t t) { return triangleArea(sphere, static_cast<int>(t)); });
+  struct Sums {
+    double abs = 0.0, squares = 0.0, logArea = 0.0, max = 0.0;
+    int folds = 0;
+  };
   constexpr double kDegrees = 180.0 / 3.14159265358979323846;
-  for (int t = 0; t < triangles; ++t) {
-    const Triangle& tri = surface.triangles[t];
-    const Vec3& a = sphere.vertices[tri[0]];
-    const Vec3& b = sphere.vertices[tri[1]];
-    const Vec3& c = sphere.vertices[tri[2]];
-    const auto onSurface = cornerAngles(surface.vertices[tri[0]], surface.vertices[tri[1]], surface.vertices[tri[2]]);
-    const auto onSphere = cornerAngles(a, b, c);
-    for (int k = 0; k < 3; ++k) {
-      const double difference = std::abs(onSphere[k] - onSurface[k]) * kDegrees;
-      sumAbs += difference;
-      sumSquares += difference * difference;
-      if (difference > quality.angleDistortionMaxDeg) quality.angleDistortionMaxDeg = difference;
-    }
-    const double sphereShare = triangleArea(sphere, t) / sphereTotal;
-    const double surfaceShare = triangleArea(surface, t) / surfaceTotal;
-    sumLogArea += std::abs(std::log(sphereShare / surfaceShare));
-    if (a.dot(b.cross(c)) <= 0.0) ++quality.foldedTriangles;
-  }
+  const Sums sums = parallelReduce(
+      triangles, threads, Sums{},
+      [&](std::int64_t begin, std::int64_t end) {
+        Sums partial;
+        for (std::int64_t t = begin; t < end; ++t) {
+          const Triangle& tri = surface.triangles[t];
+          const Vec3& a = sphere.vertices[tri[0]];
+          const Vec3& b = sphere.vertices[tri[1]];
+          const Vec3& c = sphere.vertices[tri[2]];
+          const auto onSurface =
+              cornerAngles(surface.vertices[tri[0]], surface.vertices[tri[1]], surface.vertices[tri[2]]);
+          const auto onSphere = cornerAngles(a, b, c);
+          for (int k = 0; k < 3; ++k) {
+            const double difference = std::abs(onSphere[k] - onSurface[k]) * kDegrees;
+            partial.abs += difference;
+            partial.squares += difference * difference;
+            partial.max = std::max(partial.max, difference);
+          }
+          const double sphereShare = triangleArea(sphere, static_cast<int>(t)) / sphereTotal;
+          const double surfaceShare = triangleArea(surface, static_cast<int>(t)) / surfaceTotal;
+          partial.logArea += std::abs(std::log(sphereShare / surfaceShare));
+          if (a.dot(b.cross(c)) <= 0.0) ++partial.folds;
+        }
+        return partial;
+      },
+      [](Sums total, const Sums& part) {
+        total.abs += part.abs;
+        total.squares += part.squares;
+        total.logArea += part.logArea;
+        total.max = std::max(total.max, part.max);
+        total.folds += part.folds;
+        return total;
+      });
+  const double sumAbs = sums.abs, sumSquares = sums.squares, sumLogArea = sums.logArea;
+  quality.angleDistortionMaxDeg = sums.max;
+  quality.foldedTriangles = sums.folds;
   const double corners = 3.0 * triangles;
   quality.angleDistortionMeanDeg = sumAbs / corners;
   const double variance = std::max(sumSquares / corners - quality.angleDistortionMeanDeg * quality.angleDistortionMeanDeg, 0.0);

@@ -18,6 +18,7 @@ struct ConformalRefinementOptions {
   int iterations = 6;               // preconditioned steps at most
   double relativeDecrease = 1e-4;   // stop when a step lowers E_C by less than this fraction
   int maxHalvings = 12;             // line-search backtracking steps
+  int threads = 0;                  // loop threads; 0: the hardware's. Results do not depend on it.
 };
 
 struct ConformalRefinementResult {

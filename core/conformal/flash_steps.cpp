@@ -160,11 +160,7 @@ SouthPoleStepResult flashSouthPoleStep(const TriangleMesh& surface, const Closed
   };
   std::vector<PlanePoint> plane(n);
   for (int v = 0; v < n; ++v) plane[v] = PlanePoint(sphere[v].x(), sphere[v].y()) / (1.0 + sphere[v].z());
-  std::vector<std::complex<double>> mu = beltramiCoefficients(plane, surface);
-  for (std::complex<double>& m : mu)
-    if (!(std::abs(m) <= kMaxBeltramiNorm)) m = std::isfinite(std::abs(m)) ? m * (kMaxBeltramiNorm / std::abs(m)) : 0.0;
   std::vector<double> values;
-  linearBeltramiValues(plane, surface.triangles, mu, graph, values);
   SouthPoleStepResult result;
 
   int count = std::clamp(static_cast<int>(std::lround(fixedFraction * n)), 3, n - 1);
@@ -175,6 +171,19 @@ SouthPoleStepResult flashSouthPoleStep(const TriangleMesh& surface, const Closed
     std::vector<int> freeIndex(n, -1);
     std::vector<char> isFixed(n, 0);
     for (int k = 0; k < count; ++k) isFixed[order[k]] = 1;
+    // Only triangles with a free vertex enter the reduced system: mu and the stiffness are needed
+    // on the cap alone.
+    std::vector<int> capTriangles;
+    for (int t = 0; t < surface.triangleCount(); ++t) {
+      const Triangle& tri = surface.triangles[t];
+      if (!isFixed[tri[0]] || !isFixed[tri[1]] || !isFixed[tri[2]]) capTriangles.push_back(t);
+    }
+    std::vector<std::complex<double>> mu = beltramiCoefficients(plane, surface, capTriangles);
+    for (const int t : capTriangles) {
+      std::complex<double>& m = mu[t];
+      if (!(std::abs(m) <= kMaxBeltramiNorm)) m = std::isfinite(std::abs(m)) ? m * (kMaxBeltramiNorm / std::abs(m)) : 0.0;
+    }
+    linearBeltramiValues(plane, surface.triangles, mu, graph, capTriangles, values);
     std::vector<int> freeVertices;
     freeVertices.reserve(n - count);
     for (int v = 0; v < n; ++v)

@@ -1,13 +1,34 @@
 #include "core/conformal/linear_beltrami.h"
 
 #include <cmath>
+#include <numeric>
 
 namespace ms {
+namespace {
+
+std::vector<int> allTriangles(size_t count) {
+  std::vector<int> ids(count);
+  std::iota(ids.begin(), ids.end(), 0);
+  return ids;
+}
+
+}  // namespace
 
 std::vector<std::complex<double>> beltramiCoefficients(const std::vector<PlanePoint>& plane,
                                                        const TriangleMesh& target) {
+  return beltramiCoefficients(plane, target, allTriangles(target.triangles.size()));
+}
+
+void linearBeltramiValues(const std::vector<PlanePoint>& plane, const std::vector<Triangle>& triangles,
+                          const std::vector<std::complex<double>>& mu, const ClosedSurfaceGraph& graph,
+                          std::vector<double>& values) {
+  linearBeltramiValues(plane, triangles, mu, graph, allTriangles(triangles.size()), values);
+}
+
+std::vector<std::complex<double>> beltramiCoefficients(const std::vector<PlanePoint>& plane, const TriangleMesh& target,
+                                                       const std::vector<int>& triangleIds) {
   std::vector<std::complex<double>> mu(target.triangles.size());
-  for (size_t t = 0; t < target.triangles.size(); ++t) {
+  for (const int t : triangleIds) {
     const Triangle& tri = target.triangles[t];
     const PlanePoint& p0 = plane[tri[0]];
     const PlanePoint& p1 = plane[tri[1]];
@@ -32,9 +53,9 @@ std::vector<std::complex<double>> beltramiCoefficients(const std::vector<PlanePo
 
 void linearBeltramiValues(const std::vector<PlanePoint>& plane, const std::vector<Triangle>& triangles,
                           const std::vector<std::complex<double>>& mu, const ClosedSurfaceGraph& graph,
-                          std::vector<double>& values) {
+                          const std::vector<int>& triangleIds, std::vector<double>& values) {
   values.assign(graph.rowIndex.size(), 0.0);
-  for (size_t t = 0; t < triangles.size(); ++t) {
+  for (const int t : triangleIds) {
     const Triangle& tri = triangles[t];
     const PlanePoint& p0 = plane[tri[0]];
     const PlanePoint& p1 = plane[tri[1]];

@@ -16,6 +16,9 @@ using PlanePoint = Eigen::Vector2d;
 // coordinates: mu = (E - G + 2iF) / (E + G + 2 sqrt(EG - F^2)), so |mu| < 1.
 std::vector<std::complex<double>> beltramiCoefficients(const std::vector<PlanePoint>& plane,
                                                        const TriangleMesh& target);
+// The same for the listed triangles only (the others are left 0).
+std::vector<std::complex<double>> beltramiCoefficients(const std::vector<PlanePoint>& plane, const TriangleMesh& target,
+                                                       const std::vector<int>& triangleIds);
 
 // Stiffness matrix of the linear Beltrami solver: the P1 discretization of div(A grad u) = 0 with
 // A = 1/(1-|mu|^2) [[(1-rho)^2 + tau^2, -2 tau], [-2 tau, (1+rho)^2 + tau^2]], mu = rho + i tau
@@ -23,5 +26,9 @@ std::vector<std::complex<double>> beltramiCoefficients(const std::vector<PlanePo
 void linearBeltramiValues(const std::vector<PlanePoint>& plane, const std::vector<Triangle>& triangles,
                           const std::vector<std::complex<double>>& mu, const ClosedSurfaceGraph& graph,
                           std::vector<double>& values);
+// The same, assembled from the listed triangles only.
+void linearBeltramiValues(const std::vector<PlanePoint>& plane, const std::vector<Triangle>& triangles,
+                          const std::vector<std::complex<double>>& mu, const ClosedSurfaceGraph& graph,
+                          const std::vector<int>& triangleIds, std::vector<double>& values);
 
 }  // namespace ms

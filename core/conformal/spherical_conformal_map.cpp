@@ -10,6 +10,7 @@
 #include "core/conformal/closed_surface_graph.h"
 #include "core/conformal/conformal_refinement.h"
 #include "core/conformal/flash_steps.h"
+#include "core/conformal/fold_untangling.h"
 #include "core/conformal/mobius_centring.h"
 #include "core/conformal/sparse_spd_solver.h"
 
@@ -29,13 +30,6 @@ private:
   std::vector<std::pair<std::string, double>>& stages_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
-
-int countSphericalFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere) {
-  int folds = 0;
-  for (const Triangle& t : triangles)
-    if (!(sphere[t[0]].dot(sphere[t[1]].cross(sphere[t[2]])) > 0.0)) ++folds;
-  return folds;
-}
 
 std::string formatNumber(double value) {
   char buffer[32];
@@ -104,11 +98,26 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     clock.finish("mobius_centring");
   }
 
+  const FoldUntanglingOptions untangling;
+  if (countBadSphericalTriangles(surface.triangles, sphere, untangling.minShapeQuality) > 0) {
+    // The refinement never creates a fold, so a fold-free start gives a fold-free result.
+    const FoldUntanglingResult untangled = untangleSphericalMap(surface.triangles, sphere, untangling);
+    result.notes.push_back("Untangling: " + std::to_string(untangled.initialFolds) + " folded and " +
+                           std::to_string(untangled.initialDegenerate) +
+                           " degenerate spherical triangles after the FLASH steps; " +
+                           std::to_string(untangled.movedVertices) + " vertex moves in " +
+                           std::to_string(untangled.sweeps) + " sweeps left " + std::to_string(untangled.finalFolds) +
+                           " folded and " + std::to_string(untangled.finalDegenerate) + " degenerate.");
+    if (options.centreMass) centreOnSphere(sphere, areas, centring);
+    clock.finish("untangling");
+  }
+
   if (options.refinementIterations > 0) {
     progress.step(0.65, "refining the conformal map");
     ConformalRefinementOptions refine;
     refine.iterations = options.refinementIterations;
     refine.relativeDecrease = options.refinementRelativeDecrease;
+    refine.threads = options.threads;
     const Triangle& big = surface.triangles[north.bigTriangle];
     const std::vector<int> pinned(big.begin(), big.end());
     // `solver` still holds the north-step factorization: the preconditioner costs no new factor.

@@ -21,11 +21,11 @@ namespace ms {
 
 struct SphericalConformalMapOptions {
   // FLASH south-pole step: fraction of the vertices nearest the south pole held fixed in the
-  // linear Beltrami solve. The reference code fixes 1/10 and solves for the rest; holding 4/5 fixed
-  // solves only the cap around the puncture (a system of a fifth the size), and the refinement
+  // linear Beltrami solve. The reference code fixes 1/10 and solves for the rest; holding 9/10 fixed
+  // solves only the cap around the puncture (a system of a tenth the size), and the refinement
   // reaches the same energy minimum from either start. Set 0.1 and refinementIterations = 0 to
   // reproduce FLASH.
-  double southPoleFixedFraction = 0.8;
+  double southPoleFixedFraction = 0.9;
   // Refinement iterations of the conformal-energy descent (0: FLASH + centring only).
   int refinementIterations = 3;
   // The refinement stops early when an iteration lowers the conformal energy by less than this
@@ -35,6 +35,8 @@ struct SphericalConformalMapOptions {
   bool centreMass = true;
   double massCentreTolerance = 1e-10;
   int massCentreMaxIterations = 100;
+  // Threads for the data-parallel loops (0: the hardware's). The output does not depend on it.
+  int threads = 0;
 };
 
 struct ConformalQuality {

@@ -63,4 +63,27 @@ inline double rotationResidual(const std::vector<Vec3>& a, const std::vector<Vec
   return worst;
 }
 
+// Splits triangle t = (a, b, c) at p = m + eps (c - m), m the midpoint of ab: (a, b, p) is a cap
+// sliver (angles ~eps at a and b, ~pi at p). p is in the plane of abc: the surface is unchanged.
+inline void insertCapSliver(TriangleMesh& mesh, int t, double eps) {
+  const Triangle f = mesh.triangles[t];
+  const Vec3 m = 0.5 * (mesh.vertices[f[0]] + mesh.vertices[f[1]]);
+  mesh.vertices.push_back(m + eps * (mesh.vertices[f[2]] - m));
+  const int p = mesh.vertexCount() - 1;
+  mesh.triangles[t] = {f[0], f[1], p};
+  mesh.triangles.push_back({f[1], f[2], p});
+  mesh.triangles.push_back({f[2], f[0], p});
+}
+
+// Splits triangle t at q = a + eps (centroid - a): two needles with an angle ~eps at b and at c.
+inline void insertNeedle(TriangleMesh& mesh, int t, double eps) {
+  const Triangle f = mesh.triangles[t];
+  const Vec3 centroid = (mesh.vertices[f[0]] + mesh.vertices[f[1]] + mesh.vertices[f[2]]) / 3.0;
+  mesh.vertices.push_back(mesh.vertices[f[0]] + eps * (centroid - mesh.vertices[f[0]]));
+  const int q = mesh.vertexCount() - 1;
+  mesh.triangles[t] = {f[0], f[1], q};
+  mesh.triangles.push_back({f[1], f[2], q});
+  mesh.triangles.push_back({f[2], f[0], q});
+}
+
 }  // namespace ms::test

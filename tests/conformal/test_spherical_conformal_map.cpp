@@ -100,6 +100,19 @@ TEST(SphericalConformalMap, IsDeterministicBitForBit) {
   EXPECT_EQ(std::memcmp(a.sphere.vertices.data(), b.sphere.vertices.data(), a.sphere.vertices.size() * sizeof(Vec3)), 0);
 }
 
+TEST(SphericalConformalMap, SameBitsWithAnyNumberOfThreads) {
+  // Level 5: 20,480 triangles, five chunks of the parallel loops, so the threads really share work.
+  const TriangleMesh surface = test::bumpySphere(5, 0.15);
+  SphericalConformalMapOptions one, three;
+  one.threads = 1;
+  three.threads = 3;
+  const SphericalMapResult a = computeSphericalConformalMap(surface, one);
+  const SphericalMapResult b = computeSphericalConformalMap(surface, three);
+  ASSERT_EQ(a.sphere.vertices.size(), b.sphere.vertices.size());
+  EXPECT_EQ(std::memcmp(a.sphere.vertices.data(), b.sphere.vertices.data(), a.sphere.vertices.size() * sizeof(Vec3)), 0);
+  EXPECT_EQ(a.quality.angleDistortionMeanDeg, b.quality.angleDistortionMeanDeg);
+}
+
 TEST(SphericalConformalMap, ReportsStageTimes) {
   const SphericalMapResult result = computeSphericalConformalMap(makeIcosphere(2));
   ASSERT_GE(result.stageSeconds.size(), 4u);

@@ -1,0 +1,18 @@
+#pragma once
+// How the sparse solvers call the system BLAS (whatever libblas.so.3 Debian's alternatives select).
+// OpenBLAS is set to one thread per call: its own pool would make results depend on its thread
+// count and oversubscribe the cores that the pipeline already fills with one map per core. Its
+// sequential build is not safe to call from two threads at once, so calls are then serialized.
+#include <mutex>
+#include <optional>
+#include <string>
+
+namespace ms {
+
+// Applies the policy (once per process) and describes the BLAS, e.g. for the map report.
+const std::string& sparseSolverBlasDescription();
+
+// Hold the returned lock (if any) around every call that reaches BLAS.
+std::optional<std::unique_lock<std::mutex>> lockBlasIfNeeded();
+
+}  // namespace ms
