@@ -1,5 +1,5 @@
 #pragma once
-// Helpers shared by the landmark tests: a scratch folder and file writing.
+// Helpers shared by the landmark and project tests: a scratch folder and file writing.
 #include <gtest/gtest.h>
 
 #include <filesystem>

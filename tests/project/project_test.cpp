@@ -9,18 +9,13 @@
 #include "core/landmarks/landmark_io.h"
 #include "core/project/project.h"
 #include "core/project/specimen_landmarks.h"
+#include "tests/landmarks/landmark_test_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratchFolder() {
-  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path folder = fs::path(::testing::TempDir()) / "morphosphere_project" / info->name();
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
+using ms::test::scratchFolder;
 
 void touch(const fs::path& path, const std::string& text = "x") {
   fs::create_directories(path.parent_path());
