@@ -1,29 +1,8 @@
 #include "core/conformal/linear_beltrami.h"
 
 #include <cmath>
-#include <numeric>
 
 namespace ms {
-namespace {
-
-std::vector<int> allTriangles(size_t count) {
-  std::vector<int> ids(count);
-  std::iota(ids.begin(), ids.end(), 0);
-  return ids;
-}
-
-}  // namespace
-
-std::vector<std::complex<double>> beltramiCoefficients(const std::vector<PlanePoint>& plane,
-                                                       const TriangleMesh& target) {
-  return beltramiCoefficients(plane, target, allTriangles(target.triangles.size()));
-}
-
-void linearBeltramiValues(const std::vector<PlanePoint>& plane, const std::vector<Triangle>& triangles,
-                          const std::vector<std::complex<double>>& mu, const ClosedSurfaceGraph& graph,
-                          std::vector<double>& values) {
-  linearBeltramiValues(plane, triangles, mu, graph, allTriangles(triangles.size()), values);
-}
 
 std::vector<std::complex<double>> beltramiCoefficients(const std::vector<PlanePoint>& plane, const TriangleMesh& target,
                                                        const std::vector<int>& triangleIds) {

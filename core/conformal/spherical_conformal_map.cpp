@@ -130,6 +130,11 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     clock.finish("refinement");
   }
 
+  // Postcondition for every caller: a map with a non-finite vertex is a failure, never an output.
+  for (size_t v = 0; v < sphere.size(); ++v)
+    if (!sphere[v].allFinite())
+      throw NumericalError("The spherical map sends vertex " + std::to_string(v) + " to a point that is not finite.");
+
   progress.step(0.95, "measuring distortion");
   result.sphere.vertices = std::move(sphere);
   result.sphere.triangles = surface.triangles;

@@ -31,7 +31,9 @@ Eigen::Matrix3d fitSpecimen(const std::vector<std::optional<Vec3>>& points, cons
   return bestRotation(from, to);
 }
 
-bool hasTwoIndependent(const std::vector<std::optional<Vec3>>& points) {
+}  // namespace
+
+bool hasTwoIndependentLandmarks(const std::vector<std::optional<Vec3>>& points) {
   const Vec3* first = nullptr;
   for (const auto& p : points) {
     if (!p) continue;
@@ -40,6 +42,8 @@ bool hasTwoIndependent(const std::vector<std::optional<Vec3>>& points) {
   }
   return false;
 }
+
+namespace {
 
 std::vector<std::optional<Vec3>> consensusOf(const SphericalLandmarkSets& sets, const std::vector<Eigen::Matrix3d>& rotations,
                                              const SphericalProcrustesOptions& options) {
@@ -86,7 +90,7 @@ SphericalProcrustesResult alignSphericalLandmarks(const SphericalLandmarkSets& l
                                 " of " + specimen + " is not a unit vector on the sphere.");
       *sets[i][j] = sets[i][j]->normalized();
     }
-    if (!hasTwoIndependent(sets[i]))
+    if (!hasTwoIndependentLandmarks(sets[i]))
       throw InvalidInputError("Spherical Procrustes: " + specimen +
                               " needs at least two present landmarks that are neither equal nor antipodal.");
   }
@@ -112,7 +116,7 @@ SphericalProcrustesResult alignSphericalLandmarks(const SphericalLandmarkSets& l
     std::vector<std::optional<Vec3>> common(n);
     for (size_t j = 0; j < n; ++j)
       if (sets[i][j] && sets[reference][j]) common[j] = sets[i][j];
-    if (i != reference && hasTwoIndependent(common)) rotations[i] = fitSpecimen(sets[i], sets[reference]);
+    if (i != reference && hasTwoIndependentLandmarks(common)) rotations[i] = fitSpecimen(sets[i], sets[reference]);
   }
 
   SphericalProcrustesResult result;

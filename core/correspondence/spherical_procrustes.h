@@ -57,4 +57,8 @@ SphericalProcrustesResult alignSphericalLandmarks(const SphericalLandmarkSets& l
 // The rotation R (det +1) minimizing sum_k |R from_k - to_k|^2 (Kabsch without centring).
 Eigen::Matrix3d bestRotation(const std::vector<Vec3>& from, const std::vector<Vec3>& to);
 
+// The condition each specimen must meet: two present landmarks with |l_a x l_b| > 1e-6 (neither
+// equal nor antipodal), else its rotation is undetermined.
+bool hasTwoIndependentLandmarks(const std::vector<std::optional<Vec3>>& points);
+
 }  // namespace ms

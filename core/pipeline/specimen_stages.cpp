@@ -4,6 +4,7 @@
 
 #include "core/common/errors.h"
 #include "core/correspondence/sphere_geometry.h"
+#include "core/correspondence/spherical_procrustes.h"
 #include "core/correspondence/sphere_resampling.h"
 #include "core/project/specimen_landmarks.h"
 #include "core/topology/topology_check.h"
@@ -99,10 +100,6 @@ void mapSpecimenToSphere(SpecimenWork& work, const std::vector<std::string>& lan
     throw InvalidInputError("Specimen '" + work.entry->id + "': " + e.what());
   }
   work.sphere = std::move(map.sphere.vertices);
-  for (size_t v = 0; v < work.sphere.size(); ++v)
-    if (!work.sphere[v].allFinite())
-      throw NumericalError("Specimen '" + work.entry->id + "': the conformal map sends vertex " + std::to_string(v) +
-                           " to a point that is not finite.");
   work.conformalQuality = map.quality;
   work.conformalNotes = map.notes;
   // f_i(l_ij): the landmark's barycentric weights applied to the sphere images of its triangle's
@@ -124,18 +121,16 @@ void mapSpecimenToSphere(SpecimenWork& work, const std::vector<std::string>& lan
                            landmarkNames[j] + "' to no point of the sphere (the images of its triangle's corners " +
                            "cancel or are not finite).");
     work.sphereLandmarks.push_back(sum.normalized());
-    images.push_back(work.sphereLandmarks.back()->normalized());
+    images.push_back(*work.sphereLandmarks.back());
     imageNames.push_back(landmarkNames[j]);
   }
   // Two landmarks that the map sends to one point of the sphere cannot be separated by d_i (and
   // would leave the specimen's rotation undetermined): this specimen fails, the others go on.
   requireDistinctLandmarks(images, imageNames,
                            "specimen '" + work.entry->id + "' (their images under the conformal map)");
-  // The spherical Procrustes needs two images that are neither equal nor antipodal (the rule of
-  // core/correspondence/spherical_procrustes.cpp); checked here so that only this specimen fails.
-  bool independent = false;
-  for (size_t k = 1; k < images.size() && !independent; ++k) independent = images[0].cross(images[k]).norm() > 1e-6;
-  if (!independent)
+  // The spherical Procrustes needs two images that are neither equal nor antipodal; checked here,
+  // with its own rule, so that only this specimen fails.
+  if (!hasTwoIndependentLandmarks(work.sphereLandmarks))
     throw InvalidInputError("Specimen '" + work.entry->id +
                             "': the conformal map sends all its landmarks to one point or its antipode "
                             "(|l_0 x l_k| <= 1e-6), so its rotation cannot be fitted.");
