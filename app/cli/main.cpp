@@ -7,6 +7,7 @@
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
 #include "core/common/errors.h"
+#include "core/conformal/blas_policy.h"
 
 namespace {
 
@@ -35,6 +36,7 @@ void printUsage(std::FILE* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ms::applyBlasPolicy();
   if (argc < 2) {
     printUsage(stderr);
     return ms::cli::kExitUsage;

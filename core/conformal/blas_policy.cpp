@@ -5,6 +5,19 @@
 namespace ms {
 namespace {
 
+// CHOLMOD's supernodal factorization wraps small loops (one per supernode) in OpenMP regions with a
+// compiled-in num_threads(4) that OMP_NUM_THREADS cannot lower. On a 2-core machine that is four
+// spinning threads per region: a quarter of the brain map went into futex wake-ups and yields. With
+// max-active-levels 0 every region runs on the calling thread (the loops are tiny, and the result
+// is the same). libgomp is only there through CHOLMOD, so it is reached without linking OpenMP.
+bool keepOpenMpRegionsSerial() {
+  using SetMaxActiveLevels = void (*)(int);
+  const auto setLevels = reinterpret_cast<SetMaxActiveLevels>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+  if (setLevels == nullptr) return false;
+  setLevels(0);
+  return true;
+}
+
 struct BlasPolicy {
   std::string description;
   bool serializeCalls = false;
@@ -13,21 +26,27 @@ struct BlasPolicy {
 const BlasPolicy& blasPolicy() {
   static const BlasPolicy policy = [] {
     BlasPolicy result;
+    const std::string openMp = keepOpenMpRegionsSerial() ? "; CHOLMOD's OpenMP regions serial" : "";
     using GetParallel = int (*)();
     using SetThreads = void (*)(int);
     using GetConfig = const char* (*)();
     const auto getParallel = reinterpret_cast<GetParallel>(dlsym(RTLD_DEFAULT, "openblas_get_parallel"));
     if (getParallel == nullptr) {
-      result.description = "system BLAS (not OpenBLAS)";
+      result.description = "system BLAS (not OpenBLAS)" + openMp;
       return result;
     }
     if (const auto setThreads = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
       setThreads(1);
+    // With one thread per call the pool that OpenBLAS started at load time is never used, but it
+    // spins in sched_yield for its first ~0.1 s: a second core lost at the start of every map. A
+    // one-thread call never restarts it (only a later set_num_threads above 1 would).
+    using Shutdown = int (*)();
+    if (const auto shutdown = reinterpret_cast<Shutdown>(dlsym(RTLD_DEFAULT, "blas_thread_shutdown_"))) shutdown();
     const auto getConfig = reinterpret_cast<GetConfig>(dlsym(RTLD_DEFAULT, "openblas_get_config"));
     const int parallel = getParallel();
     result.serializeCalls = parallel == 0;
     result.description = std::string(getConfig != nullptr ? getConfig() : "OpenBLAS") +
-                         (parallel == 0 ? " (sequential build: calls serialized)" : " (1 thread per call)");
+                         (parallel == 0 ? " (sequential build: calls serialized)" : " (1 thread per call)") + openMp;
     return result;
   }();
   return policy;

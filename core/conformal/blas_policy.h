@@ -12,6 +12,10 @@ namespace ms {
 // Applies the policy (once per process) and describes the BLAS, e.g. for the map report.
 const std::string& sparseSolverBlasDescription();
 
+// Applies the policy now. The first solve would do it anyway; programs call this first thing in
+// main so OpenBLAS's unused thread pool stops spinning before the input is even read.
+inline void applyBlasPolicy() { sparseSolverBlasDescription(); }
+
 // Hold the returned lock (if any) around every call that reaches BLAS.
 std::optional<std::unique_lock<std::mutex>> lockBlasIfNeeded();
 
