@@ -7,15 +7,23 @@ namespace {
 
 // CHOLMOD's supernodal factorization wraps small loops (one per supernode) in OpenMP regions with a
 // compiled-in num_threads(4) that OMP_NUM_THREADS cannot lower. On a 2-core machine that is four
-// spinning threads per region: a quarter of the brain map went into futex wake-ups and yields. With
-// max-active-levels 0 every region runs on the calling thread (the loops are tiny, and the result
-// is the same). libgomp is only there through CHOLMOD, so it is reached without linking OpenMP.
-bool keepOpenMpRegionsSerial() {
-  using SetMaxActiveLevels = void (*)(int);
-  const auto setLevels = reinterpret_cast<SetMaxActiveLevels>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
-  if (setLevels == nullptr) return false;
-  setLevels(0);
-  return true;
+// threads waking and spinning per region: a quarter of the brain map went into futex wake-ups and
+// yields. With max-active-levels 0 every region runs on the calling thread (the loops are tiny, and
+// the result is the same). GCC 12's libgomp keeps that setting per thread (a new std::thread starts
+// from the defaults), so it is applied in every thread that calls CHOLMOD. libgomp is only there
+// through CHOLMOD, so it is reached without linking OpenMP.
+using SetMaxActiveLevels = void (*)(int);
+
+SetMaxActiveLevels openMpSetMaxActiveLevels() {
+  static const auto function = reinterpret_cast<SetMaxActiveLevels>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+  return function;
+}
+
+void keepThisThreadsOpenMpRegionsSerial() {
+  thread_local bool applied = false;
+  if (applied) return;
+  if (const SetMaxActiveLevels setLevels = openMpSetMaxActiveLevels()) setLevels(0);
+  applied = true;
 }
 
 struct BlasPolicy {
@@ -26,7 +34,7 @@ struct BlasPolicy {
 const BlasPolicy& blasPolicy() {
   static const BlasPolicy policy = [] {
     BlasPolicy result;
-    const std::string openMp = keepOpenMpRegionsSerial() ? "; CHOLMOD's OpenMP regions serial" : "";
+    const std::string openMp = openMpSetMaxActiveLevels() != nullptr ? "; CHOLMOD's OpenMP regions serial" : "";
     using GetParallel = int (*)();
     using SetThreads = void (*)(int);
     using GetConfig = const char* (*)();
@@ -56,7 +64,8 @@ const BlasPolicy& blasPolicy() {
 
 const std::string& sparseSolverBlasDescription() { return blasPolicy().description; }
 
-std::optional<std::unique_lock<std::mutex>> lockBlasIfNeeded() {
+std::optional<std::unique_lock<std::mutex>> prepareBlasCall() {
+  keepThisThreadsOpenMpRegionsSerial();
   static std::mutex blasMutex;
   if (!blasPolicy().serializeCalls) return std::nullopt;
   return std::unique_lock<std::mutex>(blasMutex);

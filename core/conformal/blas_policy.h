@@ -16,7 +16,8 @@ const std::string& sparseSolverBlasDescription();
 // main so OpenBLAS's unused thread pool stops spinning before the input is even read.
 inline void applyBlasPolicy() { sparseSolverBlasDescription(); }
 
-// Hold the returned lock (if any) around every call that reaches BLAS.
-std::optional<std::unique_lock<std::mutex>> lockBlasIfNeeded();
+// Call around every CHOLMOD or BLAS call, holding the returned lock (if any) for its duration: it
+// keeps the calling thread's OpenMP regions serial and serializes calls to a sequential OpenBLAS.
+std::optional<std::unique_lock<std::mutex>> prepareBlasCall();
 
 }  // namespace ms

@@ -22,6 +22,40 @@ std::string edgeName(int a, int b) { return "(" + std::to_string(a) + ", " + std
 
 }  // namespace
 
+VertexGraphPattern vertexGraphPattern(const TriangleMesh& mesh) {
+  const int n = mesh.vertexCount();
+  VertexGraphPattern pattern;
+  pattern.vertexCount = n;
+  // Each edge under its smaller vertex (counting sort), then each column sorted and deduplicated.
+  std::vector<int> bucketStart(n + 2, 0);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
+      if (a < 0 || a >= n || b < 0 || b >= n)
+        throw InvalidInputError("Triangle " + std::to_string(t) + " refers to a vertex that does not exist.");
+      ++bucketStart[std::min(a, b) + 2];
+    }
+  std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
+  std::vector<int> larger(bucketStart[n + 1]);
+  for (const Triangle& tri : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = tri[k], b = tri[(k + 1) % 3];
+      larger[bucketStart[std::min(a, b) + 1]++] = std::max(a, b);
+    }
+  pattern.columnStart.resize(n + 1);
+  pattern.rowIndex.reserve(n + larger.size() / 2);
+  for (int v = 0; v < n; ++v) {  // bucket v is now [bucketStart[v], bucketStart[v + 1])
+    pattern.columnStart[v] = static_cast<int>(pattern.rowIndex.size());
+    pattern.rowIndex.push_back(v);
+    const auto begin = larger.begin() + bucketStart[v], end = larger.begin() + bucketStart[v + 1];
+    std::sort(begin, end);
+    for (auto it = begin; it != end; ++it)
+      if (*it != v && (it == begin || *it != *(it - 1))) pattern.rowIndex.push_back(*it);
+  }
+  pattern.columnStart[n] = static_cast<int>(pattern.rowIndex.size());
+  return pattern;
+}
+
 ClosedSurfaceGraph buildClosedSurfaceGraph(const TriangleMesh& mesh) {
   const int vertexCount = mesh.vertexCount();
   const int triangleCount = mesh.triangleCount();

@@ -22,6 +22,17 @@ struct ClosedSurfaceGraph {
   int diagonalSlot(int vertex) const { return columnStart[vertex]; }
 };
 
+// The pattern alone (columnStart, rowIndex as in ClosedSurfaceGraph), with no check beyond vertex
+// indices: cheap, so the solver's ordering can start while buildClosedSurfaceGraph checks the
+// surface. For a mesh that passes those checks the two patterns are identical. Throws
+// InvalidInputError for a corner that names no vertex.
+struct VertexGraphPattern {
+  int vertexCount = 0;
+  std::vector<int> columnStart;
+  std::vector<int> rowIndex;
+};
+VertexGraphPattern vertexGraphPattern(const TriangleMesh& mesh);
+
 // Builds the graph and checks, cheaply, that the mesh is one closed, manifold, consistently
 // oriented genus-0 surface (every edge in exactly two triangles with opposite directions,
 // V - E + F = 2, one connected component, every vertex used, no repeated corner). Throws

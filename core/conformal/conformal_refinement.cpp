@@ -59,32 +59,31 @@ VertexCorners vertexCorners(const std::vector<Triangle>& triangles, int vertexCo
   return result;
 }
 
-// Gradient of E_C: the Laplacian term w (f_i - f_j) per edge and the area term -1/2 n x (f_k - f_j),
-// first per triangle corner, then gathered per vertex.
-void conformalGradient(const std::vector<Triangle>& triangles, const CornerWeights& w, const VertexCorners& corners,
-                       const std::vector<Vec3>& f, std::vector<Vec3>& cornerTerms, Eigen::MatrixXd& gradient,
-                       int threads) {
-  cornerTerms.resize(3 * triangles.size());
-  parallelFor(static_cast<std::int64_t>(triangles.size()), threads, [&](std::int64_t t) {
-    const Triangle& tri = triangles[t];
-    const Vec3 p[3] = {f[tri[0]], f[tri[1]], f[tri[2]]};
-    const Vec3 normal = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
-    Vec3 term[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-    for (int k = 0; k < 3; ++k) {
-      const int i = (k + 1) % 3, j = (k + 2) % 3;
-      const Vec3 edge = w[t][k] * (p[i] - p[j]);
-      term[i] += edge;
-      term[j] -= edge;
-      term[k] -= 0.5 * normal.cross(p[j] - p[i]);
-    }
-    for (int k = 0; k < 3; ++k) cornerTerms[3 * t + k] = term[k];
-  });
+// Tangent gradient of E_C at every vertex: per incident corner, the Laplacian terms w (f_v - f_u)
+// of its two edges and the area term -1/2 n x (f_next - f_prev), summed in the fixed corner order
+// (any thread count gives the same bits), then projected onto the sphere's tangent plane. Each
+// corner recomputes its triangle's normal instead of reading a per-corner table: on a 50k-vertex
+// mesh that table is larger than the L2 cache, and the gather through it cost twice the arithmetic.
+void tangentConformalGradient(const std::vector<Triangle>& triangles, const CornerWeights& w,
+                              const VertexCorners& corners, const std::vector<Vec3>& f, Eigen::MatrixXd& gradient,
+                              int threads) {
   const int n = static_cast<int>(f.size());
   gradient.resize(n, 3);
   parallelFor(n, threads, [&](std::int64_t v) {
     Vec3 sum = Vec3::Zero();
-    for (int s = corners.start[v]; s < corners.start[v + 1]; ++s) sum += cornerTerms[corners.corner[s]];
-    gradient.row(v) = sum.transpose();
+    for (int s = corners.start[v]; s < corners.start[v + 1]; ++s) {
+      const int t = corners.corner[s] / 3, c = corners.corner[s] % 3;
+      const int a = (c + 1) % 3, b = (c + 2) % 3;  // the corner's next and previous vertex
+      const Triangle& tri = triangles[t];
+      const Vec3& pc = f[tri[c]];
+      const Vec3& pa = f[tri[a]];
+      const Vec3& pb = f[tri[b]];
+      const Vec3 normal = (f[tri[1]] - f[tri[0]]).cross(f[tri[2]] - f[tri[0]]).normalized();
+      // Edge (c, a) is opposite corner b, edge (c, b) opposite corner a.
+      sum += w[t][b] * (pc - pa) + w[t][a] * (pc - pb) - 0.5 * normal.cross(pb - pa);
+    }
+    const Vec3& x = f[v];
+    gradient.row(v) = (sum - sum.dot(x) * x).transpose();
   });
 }
 
@@ -120,15 +119,10 @@ ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surfac
   recordOrientation();
 
   Eigen::MatrixXd gradient;
-  std::vector<Vec3> cornerTerms;
   std::vector<Vec3> trial(sphere.size());
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     progress.step(static_cast<double>(iteration) / options.iterations, "refining the conformal map");
-    conformalGradient(triangles, weights, corners, sphere, cornerTerms, gradient, threads);
-    parallelFor(n, threads, [&](std::int64_t v) {  // tangent part only: the constraint |f_v| = 1
-      const Vec3 g = gradient.row(v).transpose();
-      gradient.row(v) = (g - g.dot(sphere[v]) * sphere[v]).transpose();
-    });
+    tangentConformalGradient(triangles, weights, corners, sphere, gradient, threads);
     for (int v : pinned) gradient.row(v).setZero();
     Eigen::MatrixXd direction = preconditioner.solve(-gradient);
     for (int v : pinned) direction.row(v).setZero();

@@ -75,7 +75,7 @@ constexpr double kMaxBeltramiNorm = 0.999;
 }  // namespace
 
 NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
-                                       SurfaceSpdSolver& solver) {
+                                       const std::function<SurfaceSpdSolver&()>& solver) {
   NorthPoleStepResult result;
   const int n = surface.vertexCount();
   result.bigTriangle = mostRegularTriangle(surface);
@@ -96,8 +96,9 @@ NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const Closed
   const auto solveWith = [&](bool requireEmbedding) {
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
     applyDirichlet(graph, fixed, fixedValues, values, rhs);
-    if (!solver.factorize(values)) return false;
-    planar = solver.solve(rhs);
+    SurfaceSpdSolver& system = solver();
+    if (!system.factorize(values)) return false;
+    planar = system.solve(rhs);
     if (!allFinite(planar)) return false;
     return !requireEmbedding || countPlanarFolds(surface, result.bigTriangle, planar) == 0;
   };

@@ -1,6 +1,7 @@
 #pragma once
 // The two linear steps of FLASH (Choi, Lam & Lui, "FLASH: Fast landmark aligned spherical harmonic
 // parameterization for genus-0 closed brain surfaces", SIAM J. Imaging Sci. 8(1), 2015).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,10 +24,12 @@ struct NorthPoleStepResult {
 // inverse stereographic projection. If that planar map folds (negative cotangent weights), it is
 // recomputed with those weights raised to a small positive floor (clampEdgeWeights), which is an
 // embedding; the refinement then works on the exact cotangent energy. When the cotangent system fails (degenerate triangles), the
-// Tutte embedding (uniform weights) is used and usedTutteFallback is set. On return `solver` holds
-// the factorization of that matrix (identity rows at the big triangle), reused by the refinement.
+// Tutte embedding (uniform weights) is used and usedTutteFallback is set. `solver` is asked for
+// only once the first system is assembled (its symbolic analysis may still be running on another
+// thread until then); on return it holds the factorization of that matrix (identity rows at the
+// big triangle), reused by the refinement.
 NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
-                                       SurfaceSpdSolver& solver);
+                                       const std::function<SurfaceSpdSolver&()>& solver);
 
 struct SouthPoleStepResult {
   int fixedVertices = 0;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "core/common/errors.h"
 #include "core/conformal/blas_policy.h"
@@ -55,6 +56,7 @@ SurfaceSpdSolver::SurfaceSpdSolver(int n, const std::vector<int>& columnStart, c
   impl_->factor = cholmod_analyze(impl_->matrix, &common);
   if (impl_->factor == nullptr || common.status != CHOLMOD_OK)
     throw NumericalError("CHOLMOD could not analyse the sparsity pattern of the surface graph.");
+  if (!impl_->factor->is_super) throw NumericalError("CHOLMOD chose a simplicial factor; the solves need a supernodal one.");
 }
 
 SurfaceSpdSolver::~SurfaceSpdSolver() = default;
@@ -66,7 +68,7 @@ bool SurfaceSpdSolver::factorize(const std::vector<double>& values) {
                             std::to_string(impl_->matrix->nzmax) + " entries.");
   std::copy(values.begin(), values.end(), static_cast<double*>(impl_->matrix->x));
   {
-    const auto lock = lockBlasIfNeeded();
+    const auto lock = prepareBlasCall();
     cholmod_factorize(impl_->matrix, impl_->factor, &impl_->common);
   }
   // CHOLMOD reports a matrix that is not positive definite through the status and `minor`.
@@ -74,29 +76,68 @@ bool SurfaceSpdSolver::factorize(const std::vector<double>& values) {
   return impl_->factorized;
 }
 
+namespace {
+
+// Four right-hand sides side by side, so one factor entry updates all of them in one vector step.
+using FourValues = Eigen::Vector4d;
+using FourColumns = std::vector<FourValues, Eigen::aligned_allocator<FourValues>>;  // one entry per row
+
+// Forward and backward substitution with CHOLMOD's supernodal factor L (L L' = P A P'), written
+// out instead of calling cholmod_solve: its per-supernode BLAS calls on blocks of a few columns
+// cost more than the arithmetic (brain.ply, 3 right-hand sides: 9.5 ms there, 6.7 ms here).
+// Column by column within each supernode, in a fixed order, so the bits do not depend on anything
+// but the factor.
+void supernodalSubstitution(const cholmod_factor& factor, FourColumns& y) {
+  const int supernodes = static_cast<int>(factor.nsuper);
+  const int* super = static_cast<const int*>(factor.super);
+  const int* rowStart = static_cast<const int*>(factor.pi);
+  const int* valueStart = static_cast<const int*>(factor.px);
+  const int* rowIndex = static_cast<const int*>(factor.s);
+  const double* values = static_cast<const double*>(factor.x);
+  for (int s = 0; s < supernodes; ++s) {  // L y = b
+    const int first = super[s], columns = super[s + 1] - first, rows = rowStart[s + 1] - rowStart[s];
+    const int* row = rowIndex + rowStart[s];
+    const double* block = values + valueStart[s];
+    for (int j = 0; j < columns; ++j) {
+      const double* column = block + static_cast<std::size_t>(j) * rows;
+      FourValues& yj = y[first + j];
+      yj /= column[j];
+      for (int i = j + 1; i < rows; ++i) y[row[i]] -= column[i] * yj;
+    }
+  }
+  for (int s = supernodes - 1; s >= 0; --s) {  // L' x = y
+    const int first = super[s], columns = super[s + 1] - first, rows = rowStart[s + 1] - rowStart[s];
+    const int* row = rowIndex + rowStart[s];
+    const double* block = values + valueStart[s];
+    for (int j = columns - 1; j >= 0; --j) {
+      const double* column = block + static_cast<std::size_t>(j) * rows;
+      FourValues sum = y[first + j];
+      for (int i = j + 1; i < rows; ++i) sum -= column[i] * y[row[i]];
+      y[first + j] = sum / column[j];
+    }
+  }
+}
+
+}  // namespace
+
 Eigen::MatrixXd SurfaceSpdSolver::solve(const Eigen::MatrixXd& rightHandSides) const {
   if (!impl_->factorized) throw NumericalError("A sparse solve was requested without a valid factorization.");
-  const Eigen::Index n = static_cast<Eigen::Index>(impl_->factor->n);
+  const cholmod_factor& factor = *impl_->factor;
+  const Eigen::Index n = static_cast<Eigen::Index>(factor.n);
   if (rightHandSides.rows() != n)
     throw InvalidInputError("Sparse solver: a right-hand side of " + std::to_string(rightHandSides.rows()) +
                             " rows for a system of " + std::to_string(n) + ".");
-  cholmod_dense rhs;
-  rhs.nrow = static_cast<size_t>(n);
-  rhs.ncol = static_cast<size_t>(rightHandSides.cols());
-  rhs.nzmax = rhs.nrow * rhs.ncol;
-  rhs.d = rhs.nrow;
-  rhs.x = const_cast<double*>(rightHandSides.data());  // read only: CHOLMOD returns a new matrix
-  rhs.z = nullptr;
-  rhs.xtype = CHOLMOD_REAL;
-  rhs.dtype = CHOLMOD_DOUBLE;
-  cholmod_dense* solution = nullptr;
-  {
-    const auto lock = lockBlasIfNeeded();
-    solution = cholmod_solve(CHOLMOD_A, impl_->factor, &rhs, &impl_->common);
+  const int* permutation = static_cast<const int*>(factor.Perm);
+  Eigen::MatrixXd x(n, rightHandSides.cols());
+  FourColumns y(static_cast<std::size_t>(n));
+  for (Eigen::Index first = 0; first < rightHandSides.cols(); first += 4) {
+    const Eigen::Index width = std::min<Eigen::Index>(4, rightHandSides.cols() - first);
+    for (Eigen::Index k = 0; k < n; ++k)
+      for (int c = 0; c < 4; ++c) y[k][c] = c < width ? rightHandSides(permutation[k], first + c) : 0.0;
+    supernodalSubstitution(factor, y);
+    for (Eigen::Index k = 0; k < n; ++k)
+      for (int c = 0; c < width; ++c) x(permutation[k], first + c) = y[k][c];
   }
-  if (solution == nullptr) throw NumericalError("CHOLMOD could not solve the factorized system.");
-  Eigen::MatrixXd x = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(solution->x), n, rightHandSides.cols());
-  cholmod_free_dense(&solution, &impl_->common);
   return x;
 }
 

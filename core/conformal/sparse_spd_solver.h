@@ -1,6 +1,6 @@
 #pragma once
-// Sparse symmetric positive definite solves on the vertex graph of a closed surface with CHOLMOD
-// (supernodal Cholesky, through Eigen's CholmodSupport). A class because the symbolic analysis
+// Sparse symmetric positive definite solves on the vertex graph of a closed surface: CHOLMOD's
+// supernodal Cholesky, then our own triangular substitutions with its factor. A class because the symbolic analysis
 // (fill-reducing ordering) is the expensive, reusable part: it is done once for the graph's
 // pattern and every system on that pattern (harmonic map, Beltrami solve) only refactorizes.
 #include <Eigen/Core>

@@ -4,9 +4,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#include <memory>
 #include <string>
 
+#include "core/common/background_task.h"
 #include "core/common/errors.h"
+#include "core/common/parallel_for.h"
 #include "core/conformal/closed_surface_graph.h"
 #include "core/conformal/conformal_refinement.h"
 #include "core/conformal/flash_steps.h"
@@ -50,23 +53,34 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
   for (int v = 0; v < surface.vertexCount(); ++v)
     if (!surface.vertices[v].allFinite())
       throw InvalidInputError("Vertex " + std::to_string(v) + " has a non-finite coordinate.");
+  // The fill-reducing ordering (symbolic analysis) needs only the vertex graph's pattern: with a
+  // second core it runs while this thread checks the topology and assembles the first system,
+  // which together take about as long.
+  struct Analysis {
+    VertexGraphPattern pattern;
+    std::unique_ptr<SurfaceSpdSolver> solver;
+  };
+  BackgroundTask<Analysis> analysis(options.threads != 1 && hardwareThreadCount() > 1, [&surface] {
+    Analysis a{vertexGraphPattern(surface), nullptr};
+    a.solver = std::make_unique<SurfaceSpdSolver>(a.pattern.vertexCount, a.pattern.columnStart, a.pattern.rowIndex);
+    return a;
+  });
   const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(surface);
+  const std::vector<double> areas = vertexAreas(surface);
   clock.finish("topology");
 
   progress.step(0.1, "ordering the sparse system");
-  SurfaceSpdSolver solver(graph);
-  clock.finish("symbolic_analysis");
-
-  progress.step(0.2, "harmonic map (FLASH north-pole step)");
-  NorthPoleStepResult north = flashNorthPoleStep(surface, graph, solver);
-  if (north.usedTutteFallback)
-    result.notes.push_back(
-        "The cotangent Laplacian could not be solved (degenerate triangles); the Tutte embedding (uniform "
-        "weights) was used for the harmonic step instead, so distortion is higher.");
-  if (north.clampedWeights > 0)
-    result.notes.push_back("Harmonic step: " + std::to_string(north.clampedWeights) +
-                           " edges with a negative cotangent weight (non-Delaunay) were given a small positive "
-                           "weight, because the exact cotangent map folded.");
+  SurfaceSpdSolver* solver = nullptr;
+  const auto analysedSolver = [&]() -> SurfaceSpdSolver& {
+    if (solver != nullptr) return *solver;
+    Analysis& ready = analysis.get();
+    if (ready.pattern.columnStart != graph.columnStart || ready.pattern.rowIndex != graph.rowIndex)
+      throw NumericalError("Internal error: the solver's vertex graph differs from the checked surface's.");
+    solver = ready.solver.get();
+    clock.finish("symbolic_analysis");  // what is left of it once the first system is assembled
+    return *solver;
+  };
+  NorthPoleStepResult north = flashNorthPoleStep(surface, graph, analysedSolver);
   std::vector<Vec3> sphere = std::move(north.sphere);
   clock.finish("north_pole_step");
 
@@ -88,7 +102,6 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
                            " fixed vertices (attempt " + std::to_string(south.attempts) + ").");
   clock.finish("south_pole_step");
 
-  const std::vector<double> areas = vertexAreas(surface);
   MobiusCentringOptions centring;
   centring.tolerance = options.massCentreTolerance;
   centring.maxIterations = options.massCentreMaxIterations;
@@ -122,7 +135,7 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     const std::vector<int> pinned(big.begin(), big.end());
     // `solver` still holds the north-step factorization: the preconditioner costs no new factor.
     const ConformalRefinementResult refined =
-        refineSphericalConformalMap(surface, solver, pinned, sphere, refine, progress.sub(0.65, 0.9));
+        refineSphericalConformalMap(surface, analysedSolver(), pinned, sphere, refine, progress.sub(0.65, 0.9));
     result.notes.push_back("Refinement: " + std::to_string(refined.iterations) +
                            " preconditioned steps lowered the conformal energy from " +
                            formatNumber(refined.initialEnergy) + " to " + formatNumber(refined.finalEnergy) + ".");

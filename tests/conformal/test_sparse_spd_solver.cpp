@@ -6,6 +6,7 @@
 #include "core/conformal/closed_surface_graph.h"
 #include "core/conformal/sparse_spd_solver.h"
 #include "core/conformal/surface_laplacian.h"
+#include "core/mesh/icosphere.h"
 
 namespace ms {
 namespace {
@@ -37,7 +38,7 @@ TEST(SurfaceSpdSolver, SolutionHasATinyResidual) {
   const std::vector<double> values = northStepMatrix(mesh, graph);
   SurfaceSpdSolver solver(graph);
   ASSERT_TRUE(solver.factorize(values));
-  for (int columns : {1, 2, 3}) {
+  for (int columns : {1, 2, 3, 4, 5, 9}) {  // the substitution works in groups of four
     Eigen::MatrixXd b(graph.vertexCount, columns);
     for (int v = 0; v < graph.vertexCount; ++v)
       for (int j = 0; j < columns; ++j) b(v, j) = mesh.vertices[v][j] + 0.5 * j;
@@ -50,6 +51,22 @@ TEST(SurfaceSpdSolver, SolutionHasATinyResidual) {
   ASSERT_TRUE(solver.factorize(scaled));
   const Eigen::MatrixXd b = Eigen::MatrixXd::Ones(graph.vertexCount, 2);
   EXPECT_LT((multiply(graph, scaled, solver.solve(b)) - b).norm(), 1e-10 * b.norm());
+}
+
+TEST(VertexGraphPattern, IsTheCheckedGraphsPattern) {
+  for (const TriangleMesh& mesh : {test::bumpySphere(4, 0.2), makeIcosphere(3)}) {
+    const VertexGraphPattern pattern = vertexGraphPattern(mesh);
+    const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(mesh);
+    EXPECT_EQ(pattern.vertexCount, graph.vertexCount);
+    EXPECT_EQ(pattern.columnStart, graph.columnStart);
+    EXPECT_EQ(pattern.rowIndex, graph.rowIndex);
+  }
+}
+
+TEST(VertexGraphPattern, RefusesACornerThatNamesNoVertex) {
+  TriangleMesh mesh = makeIcosphere(1);
+  mesh.triangles[5][1] = mesh.vertexCount();
+  EXPECT_THROW(vertexGraphPattern(mesh), InvalidInputError);
 }
 
 TEST(SurfaceSpdSolver, ReportsAMatrixThatIsNotPositiveDefinite) {
