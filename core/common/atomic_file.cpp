@@ -53,10 +53,22 @@ std::string readWholeFile(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path, ec)) throw FileError(path, "is a folder, not a file.");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, "cannot be opened for reading.");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  // One read into a buffer of the file's size (a stream copy grows and copies it several times);
+  // then whatever follows, should the file have grown or not report its size.
+  std::string bytes;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > 0) {
+    bytes.resize(static_cast<std::size_t>(size));
+    in.read(bytes.data(), static_cast<std::streamsize>(size));
+    bytes.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  if (in) {
+    std::ostringstream rest;
+    rest << in.rdbuf();
+    bytes += rest.str();
+  }
   if (in.bad()) throw FileError(path, "reading failed.");
-  return buffer.str();
+  return bytes;
 }
 
 }  // namespace ms

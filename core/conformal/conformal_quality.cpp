@@ -12,10 +12,15 @@
 namespace ms {
 namespace {
 
-// Interior angles of the flat triangle (a, b, c), at a, b, c.
+constexpr double kPi = 3.14159265358979323846;
+
+// Interior angles of the flat triangle (a, b, c), at a, b, c. The third is pi minus the other
+// two (exact for a flat triangle, and within an ulp of pi of its own atan2): atan2 is most of
+// the cost of this measurement.
 std::array<double, 3> cornerAngles(const Vec3& a, const Vec3& b, const Vec3& c) {
   const auto angle = [](const Vec3& u, const Vec3& w) { return std::atan2(u.cross(w).norm(), u.dot(w)); };
-  return {angle(b - a, c - a), angle(c - b, a - b), angle(a - c, b - c)};
+  const double atA = angle(b - a, c - a), atB = angle(c - b, a - b);
+  return {atA, atB, std::max(kPi - atA - atB, 0.0)};
 }
 
 }  // namespace
@@ -36,7 +41,7 @@ ConformalQuality measureConformalQuality(const TriangleMesh& surface, const Tria
     double abs = 0.0, squares = 0.0, logArea = 0.0, max = 0.0;
     int folds = 0;
   };
-  constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+  constexpr double kDegrees = 180.0 / kPi;
   const Sums sums = parallelReduce(
       triangles, threads, Sums{},
       [&](std::int64_t begin, std::int64_t end) {

@@ -266,37 +266,19 @@ private:
   const std::string& sourceName_;
 };
 
-long long readListCount(EntrySource& source, const PlyProperty& property, const std::string& sourceName) {
+template <class Source>
+long long readListCount(Source& source, const PlyProperty& property, const std::string& sourceName) {
   const double count = source.value(property.countType, "list count");
   if (count < 0) throw ParseError(sourceName, source.label(), "list property " + quoteToken(property.name) + " has a negative count.");
   return static_cast<long long>(count);
 }
 
-PlyContent parsePlyContent(std::string_view bytes, const std::string& sourceName, bool wantScalars,
-                           MeshReadInfo& info, const Progress& progress) {
-  const PlyHeader header = parsePlyHeader(bytes, sourceName);
-  info.encoding = std::string("ply ") + plyEncodingName(header.encoding);
-  if (header.unknownLines > 0) {
-    info.notes.push_back("Skipped " + std::to_string(header.unknownLines) + " header lines with an unknown keyword (first: line " +
-                         std::to_string(header.firstUnknownLine) + ").");
-  }
-  const PlyLayout layout = analyseLayout(header, sourceName, wantScalars, info);
-  checkCountsFit(header, bytes.size() - header.dataOffset, sourceName);
-
-  const PlyElement& vertexElement = header.elements[layout.vertexElement];
-  const long long vertexCount = vertexElement.count;
-  PlyContent content;
-  content.mesh.vertices.reserve(static_cast<std::size_t>(vertexCount));
-  for (const std::string& name : layout.scalarNames) {
-    content.scalars.push_back(ScalarField{name, {}});
-    content.scalars.back().values.reserve(static_cast<std::size_t>(vertexCount));
-  }
-  if (layout.faceElement >= 0) content.mesh.triangles.reserve(static_cast<std::size_t>(header.elements[layout.faceElement].count));
-
-  BinarySource binary(bytes, header.dataOffset, header.encoding == PlyFileEncoding::BinaryBigEndian, sourceName);
-  AsciiSource ascii(bytes, header, sourceName);
-  EntrySource& source = header.encoding == PlyFileEncoding::Ascii ? static_cast<EntrySource&>(ascii) : binary;
-
+// Every entry of every element, through the concrete source type so that its per-value calls
+// inline (the binary reader spends most of its time there).
+template <class Source>
+void readEntries(Source& source, const PlyHeader& header, const PlyLayout& layout, const std::string& sourceName,
+                 PlyContent& content, MeshReadInfo& info, const Progress& progress) {
+  const long long vertexCount = header.elements[layout.vertexElement].count;
   long long totalEntries = 0, done = 0;
   for (const PlyElement& element : header.elements) totalEntries += element.properties.empty() ? 0 : element.count;
   std::vector<int> corners;
@@ -353,6 +335,36 @@ PlyContent parsePlyContent(std::string_view bytes, const std::string& sourceName
         content.mesh.vertices.push_back(position);
       }
     }
+  }
+}
+
+PlyContent parsePlyContent(std::string_view bytes, const std::string& sourceName, bool wantScalars,
+                           MeshReadInfo& info, const Progress& progress) {
+  const PlyHeader header = parsePlyHeader(bytes, sourceName);
+  info.encoding = std::string("ply ") + plyEncodingName(header.encoding);
+  if (header.unknownLines > 0) {
+    info.notes.push_back("Skipped " + std::to_string(header.unknownLines) + " header lines with an unknown keyword (first: line " +
+                         std::to_string(header.firstUnknownLine) + ").");
+  }
+  const PlyLayout layout = analyseLayout(header, sourceName, wantScalars, info);
+  checkCountsFit(header, bytes.size() - header.dataOffset, sourceName);
+
+  const PlyElement& vertexElement = header.elements[layout.vertexElement];
+  const long long vertexCount = vertexElement.count;
+  PlyContent content;
+  content.mesh.vertices.reserve(static_cast<std::size_t>(vertexCount));
+  for (const std::string& name : layout.scalarNames) {
+    content.scalars.push_back(ScalarField{name, {}});
+    content.scalars.back().values.reserve(static_cast<std::size_t>(vertexCount));
+  }
+  if (layout.faceElement >= 0) content.mesh.triangles.reserve(static_cast<std::size_t>(header.elements[layout.faceElement].count));
+
+  BinarySource binary(bytes, header.dataOffset, header.encoding == PlyFileEncoding::BinaryBigEndian, sourceName);
+  AsciiSource ascii(bytes, header, sourceName);
+  if (header.encoding == PlyFileEncoding::Ascii) {
+    readEntries(ascii, header, layout, sourceName, content, info, progress);
+  } else {
+    readEntries(binary, header, layout, sourceName, content, info, progress);
   }
   if (header.encoding == PlyFileEncoding::Ascii) {
     if (ascii.hasMoreContent()) info.notes.push_back("Ignored text after the last declared element.");
