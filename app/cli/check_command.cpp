@@ -6,10 +6,10 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "app/cli/vtk_formats.h"
 #include "core/common/errors.h"
 #include "core/topology/topology_check.h"
 #include "core/topology/topology_problems.h"
-#include "viz/io/mesh_loader.h"
 
 namespace ms::cli {
 namespace {
@@ -131,7 +131,7 @@ int runCheck(const Args& args) {
     TopologyReport report;
     double readSeconds = 0.0;
     try {
-      const TriangleMesh mesh = viz::loadMesh(file, &info);
+      const TriangleMesh mesh = formats::loadMesh(file, &info);
       readSeconds = secondsSince(start);
       const auto checkStart = std::chrono::steady_clock::now();
       report = checkTopology(mesh, options, progress);

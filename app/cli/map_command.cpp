@@ -10,7 +10,7 @@
 #include "core/conformal/blas_policy.h"
 #include "core/conformal/spherical_conformal_map.h"
 #include "core/io/mesh_io.h"
-#include "viz/io/mesh_loader.h"
+#include "app/cli/vtk_formats.h"
 
 namespace ms::cli {
 namespace {
@@ -51,7 +51,7 @@ int runMap(const Args& args) {
     throw UsageError("--south-fixed-fraction must lie strictly between 0 and 1.");
 
   MeshReadInfo info;
-  const TriangleMesh surface = viz::loadMesh(input, &info);
+  const TriangleMesh surface = formats::loadMesh(input, &info);
   for (const std::string& note : info.notes) std::fprintf(stderr, "%s: %s\n", input.c_str(), note.c_str());
   SphericalMapResult result;
   try {

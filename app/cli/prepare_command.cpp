@@ -8,13 +8,13 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "app/cli/vtk_formats.h"
 #include "core/common/atomic_file.h"
 #include "core/common/errors.h"
 #include "core/io/mesh_io.h"
 #include "core/prepare/prepare_surface.h"
 #include "core/topology/topology_check.h"
-#include "viz/io/mesh_loader.h"
-#include "viz/volume/volume_surface.h"
+#include "viz/volume/types/volume_types.h"
 
 namespace ms::cli {
 namespace {
@@ -131,7 +131,7 @@ int runPrepare(const Args& args) {
       viz::SurfaceExtractionOptions extraction;
       if (arguments.has("--threshold")) extraction.threshold = arguments.number("--threshold", 0.0);
       if (arguments.has("--label")) extraction.label = static_cast<int>(arguments.integer("--label", 0));
-      viz::VolumePreparationResult prepared = viz::prepareVolume(in, extraction, options, progress);
+      viz::VolumePreparationResult prepared = formats::prepareVolume(in, extraction, options, progress);
       const viz::ExtractedSurface& e = prepared.extraction;
       std::printf("%s: %s volume %d x %d x %d voxels, spacing %g %g %g, values %g to %g\n", in.string().c_str(),
                   viz::volumeFormatName(e.volume.format), e.volume.dimensions[0], e.volume.dimensions[1],
@@ -151,7 +151,7 @@ int runPrepare(const Args& args) {
       result = std::move(prepared.preparation);
     } else {
       MeshReadInfo info;
-      const TriangleMesh mesh = viz::loadMesh(in, &info);
+      const TriangleMesh mesh = formats::loadMesh(in, &info);
       std::printf("%s: %d vertices, %d faces read", in.string().c_str(), mesh.vertexCount(), mesh.triangleCount());
       if (info.weldedVertices > 0) std::printf(" (STL: %d corners welded)", info.weldedVertices);
       std::printf("\n");

@@ -6,9 +6,9 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "app/cli/vtk_formats.h"
 #include "core/io/mesh_io.h"
 #include "core/topology/mesh_repair.h"
-#include "viz/io/mesh_loader.h"
 
 namespace ms::cli {
 namespace {
@@ -62,7 +62,7 @@ int runRepair(const Args& args) {
   if (!options.any()) throw UsageError("choose at least one repair (or --all); nothing is repaired unasked.");
 
   MeshReadInfo info;
-  const TriangleMesh mesh = viz::loadMesh(in, &info);  // FileError / ParseError: exit 2 in main
+  const TriangleMesh mesh = formats::loadMesh(in, &info);  // FileError / ParseError: exit 2 in main
   std::printf("%s: %d vertices, %d faces read", in.string().c_str(), mesh.vertexCount(), mesh.triangleCount());
   if (info.weldedVertices > 0) std::printf(" (STL: %d corners welded)", info.weldedVertices);
   std::printf("\n");

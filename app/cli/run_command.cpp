@@ -5,10 +5,10 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "app/cli/vtk_formats.h"
 #include "core/pipeline/correspondence_pipeline.h"
 #include "core/pipeline/shape_analysis_stage.h"
 #include "core/project/project.h"
-#include "viz/io/mesh_loader.h"
 
 namespace ms::cli {
 namespace {
@@ -52,7 +52,7 @@ int runRun(const Args& args) {
 
   const Project project = loadProject(arguments.positional().front());
   CorrespondencePipelineOptions options;
-  options.loadMesh = ms::viz::anyFormatLoader();
+  options.loadMesh = formats::anyFormatLoader();
   if (arguments.has("--skip-invalid")) options.skipInvalid = true;
   options.overwrite = arguments.has("--overwrite");
   options.workers = static_cast<int>(workers);

@@ -3,7 +3,9 @@
 
 // GCC 12 reports a false "may be used uninitialized" inside OpenMesh's default-constructed
 // VectorT property storage (inlined from OpenMesh/Core/Utils/Property.hh); nothing of ours.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>

@@ -36,6 +36,22 @@ inline CliResult runCli(const std::string& arguments) {
   return result;
 }
 
+// Runs `program` with `arguments` (already quoted), stdout and stderr together in `output`.
+// `environment` (e.g. "LD_DEBUG=files") is set for the program only.
+inline CliResult runProgramWithStderr(const std::string& program, const std::string& arguments,
+                                      const std::string& environment = "") {
+  const std::string command = (environment.empty() ? "" : "env " + environment + " ") + quoted(program) + " " + arguments + " 2>&1";
+  CliResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer;
+  size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
 // A fresh folder in the build tree for one test's files.
 inline std::filesystem::path scratchFolder(const std::string& name) {
   const std::filesystem::path folder = std::filesystem::path(MORPHOSPHERE_BINARY_DIR) / "tests" / "cli_check" / name;

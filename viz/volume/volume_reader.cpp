@@ -14,11 +14,7 @@
 #include <vtkStringArray.h>
 #include <vtkTIFFReader.h>
 
-#include <algorithm>
-#include <cctype>
-#include <fstream>
 #include <string>
-#include <vector>
 
 #include "core/common/errors.h"
 #include "viz/io/vtk_output_capture.h"
@@ -27,31 +23,6 @@ namespace ms::viz {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-bool hasDicomPreamble(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  char buffer[132] = {};
-  if (!in.read(buffer, sizeof buffer)) return false;
-  return std::string(buffer + 128, 4) == "DICM";
-}
-
-// Regular files of a folder, sorted by name (slice order of a TIFF stack).
-std::vector<fs::path> sortedFiles(const fs::path& folder) {
-  std::vector<fs::path> files;
-  for (const fs::directory_entry& entry : fs::directory_iterator(folder))
-    if (entry.is_regular_file()) files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 // Runs the reader with VTK's output captured; throws ParseError with VTK's message on failure.
 vtkSmartPointer<vtkImageData> runReader(vtkImageReader2* reader, const fs::path& path) {
@@ -73,36 +44,6 @@ vtkSmartPointer<vtkImageData> runReader(vtkImageReader2* reader, const fs::path&
 }
 
 }  // namespace
-
-VolumeFormat volumeFormatFromPath(const fs::path& path) {
-  std::error_code error;
-  if (fs::is_directory(path, error)) {
-    bool tiff = false;
-    for (const fs::path& file : sortedFiles(path)) {
-      const std::string name = lower(file.filename().string());
-      if (endsWith(name, ".dcm") || hasDicomPreamble(file)) return VolumeFormat::DicomFolder;
-      if (endsWith(name, ".tif") || endsWith(name, ".tiff")) tiff = true;
-    }
-    return tiff ? VolumeFormat::TiffStackFolder : VolumeFormat::Unknown;
-  }
-  const std::string name = lower(path.filename().string());
-  if (endsWith(name, ".nii") || endsWith(name, ".nii.gz")) return VolumeFormat::Nifti;
-  if (endsWith(name, ".mha") || endsWith(name, ".mhd")) return VolumeFormat::MetaImage;
-  if (endsWith(name, ".tif") || endsWith(name, ".tiff")) return VolumeFormat::Tiff;
-  return VolumeFormat::Unknown;
-}
-
-const char* volumeFormatName(VolumeFormat format) {
-  switch (format) {
-    case VolumeFormat::Nifti: return "NIfTI";
-    case VolumeFormat::MetaImage: return "MetaImage";
-    case VolumeFormat::Tiff: return "TIFF";
-    case VolumeFormat::TiffStackFolder: return "TIFF stack";
-    case VolumeFormat::DicomFolder: return "DICOM series";
-    case VolumeFormat::Unknown: break;
-  }
-  return "unknown";
-}
 
 VolumeInfo describeVolume(vtkImageData* image) {
   VolumeInfo info;
@@ -152,10 +93,7 @@ vtkSmartPointer<vtkImageData> readVolume(const fs::path& path, VolumeInfo* info)
     }
     case VolumeFormat::TiffStackFolder: {
       vtkNew<vtkStringArray> names;
-      for (const fs::path& file : sortedFiles(path)) {
-        const std::string name = lower(file.filename().string());
-        if (endsWith(name, ".tif") || endsWith(name, ".tiff")) names->InsertNextValue(file.string());
-      }
+      for (const fs::path& file : tiffSlicesOfFolder(path)) names->InsertNextValue(file.string());
       vtkNew<vtkTIFFReader> reader;
       reader->SetFileNames(names);
       image = runReader(reader, path);
