@@ -25,17 +25,41 @@ std::array<double, 3> cornerAngles(const Vec3& a, const Vec3& b, const Vec3& c) 
 
 }  // namespace
 
+ConformalQualityReference conformalQualityReference(const TriangleMesh& surface) {
+  ConformalQualityReference reference;
+  const int triangles = surface.triangleCount();
+  const int threads = hardwareThreadCount();
+  reference.cornerAngles.resize(triangles);
+  reference.triangleAreas.resize(triangles);
+  parallelFor(triangles, threads, [&](std::int64_t t) {
+    const Triangle& tri = surface.triangles[t];
+    reference.cornerAngles[t] = cornerAngles(surface.vertices[tri[0]], surface.vertices[tri[1]], surface.vertices[tri[2]]);
+    reference.triangleAreas[t] = triangleArea(surface, static_cast<int>(t));
+  });
+  reference.totalArea = parallelSum(triangles, threads, [&](std::int64_t t) { return reference.triangleAreas[t]; });
+  reference.vertexAreas = vertexAreas(surface);
+  return reference;
+}
+
 ConformalQuality measureConformalQuality(const TriangleMesh& surface, const TriangleMesh& sphere) {
+  return measureConformalQuality(surface, conformalQualityReference(surface), sphere);
+}
+
+ConformalQuality measureConformalQuality(const TriangleMesh& surface, const ConformalQualityReference& reference,
+                                         const TriangleMesh& sphere) {
   if (surface.vertexCount() != sphere.vertexCount() || surface.triangleCount() != sphere.triangleCount())
     throw InvalidInputError("Conformal quality: the sphere has " + std::to_string(sphere.vertexCount()) +
                             " vertices and " + std::to_string(sphere.triangleCount()) + " triangles, the surface " +
                             std::to_string(surface.vertexCount()) + " and " + std::to_string(surface.triangleCount()) +
                             "; they must match.");
+  if (reference.cornerAngles.size() != surface.triangles.size() ||
+      reference.vertexAreas.size() != surface.vertices.size())
+    throw InvalidInputError("Conformal quality: the reference measures are for another mesh.");
   ConformalQuality quality;
   const int triangles = surface.triangleCount();
   if (triangles == 0) return quality;
   const int threads = hardwareThreadCount();
-  const double surfaceTotal = parallelSum(triangles, threads, [&](std::int64_t t) { return triangleArea(surface, static_cast<int>(t)); });
+  const double surfaceTotal = reference.totalArea;
   const double sphereTotal = parallelSum(triangles, threads, [&](std::int64_t t) { return triangleArea(sphere, static_cast<int>(t)); });
   struct Sums {
     double abs = 0.0, squares = 0.0, logArea = 0.0, max = 0.0;
@@ -51,8 +75,7 @@ ConformalQuality measureConformalQuality(const TriangleMesh& surface, const Tria
           const Vec3& a = sphere.vertices[tri[0]];
           const Vec3& b = sphere.vertices[tri[1]];
           const Vec3& c = sphere.vertices[tri[2]];
-          const auto onSurface =
-              cornerAngles(surface.vertices[tri[0]], surface.vertices[tri[1]], surface.vertices[tri[2]]);
+          const auto& onSurface = reference.cornerAngles[t];
           const auto onSphere = cornerAngles(a, b, c);
           for (int k = 0; k < 3; ++k) {
             const double difference = std::abs(onSphere[k] - onSurface[k]) * kDegrees;
@@ -61,7 +84,7 @@ ConformalQuality measureConformalQuality(const TriangleMesh& surface, const Tria
             partial.max = std::max(partial.max, difference);
           }
           const double sphereShare = triangleArea(sphere, static_cast<int>(t)) / sphereTotal;
-          const double surfaceShare = triangleArea(surface, static_cast<int>(t)) / surfaceTotal;
+          const double surfaceShare = reference.triangleAreas[t] / surfaceTotal;
           partial.logArea += std::abs(std::log(sphereShare / surfaceShare));
           if (a.dot(b.cross(c)) <= 0.0) ++partial.folds;
         }
@@ -83,7 +106,7 @@ ConformalQuality measureConformalQuality(const TriangleMesh& surface, const Tria
   const double variance = std::max(sumSquares / corners - quality.angleDistortionMeanDeg * quality.angleDistortionMeanDeg, 0.0);
   quality.angleDistortionSdDeg = std::sqrt(variance * corners / std::max(corners - 1.0, 1.0));
   quality.areaDistortion = sumLogArea / triangles;
-  quality.massCentreNorm = weightedCentre(sphere.vertices, vertexAreas(surface)).norm();
+  quality.massCentreNorm = weightedCentre(sphere.vertices, reference.vertexAreas).norm();
   return quality;
 }
 

@@ -4,12 +4,14 @@
 #include <array>
 #include <cmath>
 
+#include "core/common/errors.h"
 #include "core/common/parallel_for.h"
 
 namespace ms {
 namespace {
 
 using CornerWeights = std::vector<std::array<double, 3>>;  // cot(theta_k) / 2 per triangle corner
+int resolvedThreads(int threads) { return threads > 0 ? threads : hardwareThreadCount(); }
 
 CornerWeights cotangentHalfWeights(const TriangleMesh& surface, int threads) {
   CornerWeights weights(surface.triangles.size());
@@ -41,22 +43,16 @@ double conformalEnergy(const std::vector<Triangle>& triangles, const CornerWeigh
 
 // Corners incident to each vertex, in (triangle, corner) order: gathering per-corner terms through
 // it sums every vertex's gradient in a fixed order whatever the thread count.
-struct VertexCorners {
-  std::vector<int> start;   // vertexCount + 1
-  std::vector<int> corner;  // 3 t + k
-};
-
-VertexCorners vertexCorners(const std::vector<Triangle>& triangles, int vertexCount) {
-  VertexCorners result;
-  result.start.assign(vertexCount + 1, 0);
+void vertexCorners(const std::vector<Triangle>& triangles, int vertexCount, ConformalRefinementSurface& prepared) {
+  std::vector<int>& start = prepared.cornerStart;
+  start.assign(vertexCount + 1, 0);
   for (const Triangle& tri : triangles)
-    for (int v : tri) ++result.start[v + 1];
-  for (int v = 0; v < vertexCount; ++v) result.start[v + 1] += result.start[v];
-  result.corner.resize(3 * triangles.size());
-  std::vector<int> fill(result.start.begin(), result.start.end() - 1);
+    for (int v : tri) ++start[v + 1];
+  for (int v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
+  prepared.corners.resize(3 * triangles.size());
+  std::vector<int> fill(start.begin(), start.end() - 1);
   for (size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) result.corner[fill[triangles[t][k]]++] = static_cast<int>(3 * t + k);
-  return result;
+    for (int k = 0; k < 3; ++k) prepared.corners[fill[triangles[t][k]]++] = static_cast<int>(3 * t + k);
 }
 
 // Tangent gradient of E_C at every vertex: per incident corner, the Laplacian terms w (f_v - f_u)
@@ -64,15 +60,15 @@ VertexCorners vertexCorners(const std::vector<Triangle>& triangles, int vertexCo
 // (any thread count gives the same bits), then projected onto the sphere's tangent plane. Each
 // corner recomputes its triangle's normal instead of reading a per-corner table: on a 50k-vertex
 // mesh that table is larger than the L2 cache, and the gather through it cost twice the arithmetic.
-void tangentConformalGradient(const std::vector<Triangle>& triangles, const CornerWeights& w,
-                              const VertexCorners& corners, const std::vector<Vec3>& f, Eigen::MatrixXd& gradient,
-                              int threads) {
+void tangentConformalGradient(const std::vector<Triangle>& triangles, const ConformalRefinementSurface& prepared,
+                              const std::vector<Vec3>& f, Eigen::MatrixXd& gradient, int threads) {
+  const CornerWeights& w = prepared.cornerWeights;
   const int n = static_cast<int>(f.size());
   gradient.resize(n, 3);
   parallelFor(n, threads, [&](std::int64_t v) {
     Vec3 sum = Vec3::Zero();
-    for (int s = corners.start[v]; s < corners.start[v + 1]; ++s) {
-      const int t = corners.corner[s] / 3, c = corners.corner[s] % 3;
+    for (int s = prepared.cornerStart[v]; s < prepared.cornerStart[v + 1]; ++s) {
+      const int t = prepared.corners[s] / 3, c = prepared.corners[s] % 3;
       const int a = (c + 1) % 3, b = (c + 2) % 3;  // the corner's next and previous vertex
       const Triangle& tri = triangles[t];
       const Vec3& pc = f[tri[c]];
@@ -98,17 +94,35 @@ double sphericalConformalEnergy(const TriangleMesh& surface, const std::vector<V
   return conformalEnergy(surface.triangles, cotangentHalfWeights(surface, threads), sphere, threads);
 }
 
+ConformalRefinementSurface prepareConformalRefinement(const TriangleMesh& surface, int threads) {
+  ConformalRefinementSurface prepared;
+  prepared.cornerWeights = cotangentHalfWeights(surface, resolvedThreads(threads));
+  vertexCorners(surface.triangles, surface.vertexCount(), prepared);
+  return prepared;
+}
+
 ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surface,
                                                       const SurfaceSpdSolver& preconditioner,
                                                       const std::vector<int>& pinned, std::vector<Vec3>& sphere,
                                                       const ConformalRefinementOptions& options,
                                                       const Progress& progress) {
-  const int threads = options.threads > 0 ? options.threads : hardwareThreadCount();
+  return refineSphericalConformalMap(surface, prepareConformalRefinement(surface, options.threads), preconditioner,
+                                     pinned, sphere, options, progress);
+}
+
+ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surface,
+                                                      const ConformalRefinementSurface& prepared,
+                                                      const SurfaceSpdSolver& preconditioner,
+                                                      const std::vector<int>& pinned, std::vector<Vec3>& sphere,
+                                                      const ConformalRefinementOptions& options,
+                                                      const Progress& progress) {
+  const int threads = resolvedThreads(options.threads);
   const std::vector<Triangle>& triangles = surface.triangles;
   const std::int64_t triangleCount = static_cast<std::int64_t>(triangles.size());
   const int n = static_cast<int>(sphere.size());
-  const CornerWeights weights = cotangentHalfWeights(surface, threads);
-  const VertexCorners corners = vertexCorners(triangles, n);
+  if (prepared.cornerWeights.size() != triangles.size() || static_cast<int>(prepared.cornerStart.size()) != n + 1)
+    throw InvalidInputError("Conformal refinement: the prepared surface data is for another mesh.");
+  const CornerWeights& weights = prepared.cornerWeights;
   ConformalRefinementResult result;
   double energy = conformalEnergy(triangles, weights, sphere, threads);
   result.initialEnergy = energy;
@@ -122,7 +136,7 @@ ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surfac
   std::vector<Vec3> trial(sphere.size());
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     progress.step(static_cast<double>(iteration) / options.iterations, "refining the conformal map");
-    tangentConformalGradient(triangles, weights, corners, sphere, gradient, threads);
+    tangentConformalGradient(triangles, prepared, sphere, gradient, threads);
     for (int v : pinned) gradient.row(v).setZero();
     Eigen::MatrixXd direction = preconditioner.solve(-gradient);
     for (int v : pinned) direction.row(v).setZero();

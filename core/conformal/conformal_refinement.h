@@ -6,6 +6,7 @@
 // spherical (chordal) triangle is similar to the surface triangle, so E_C measures angle distortion.
 // Steps are tangent gradients preconditioned by the surface Laplacian (one factorization reused),
 // with an Armijo line search that rejects any step creating a fold.
+#include <array>
 #include <vector>
 
 #include "core/common/progress.h"
@@ -28,9 +29,25 @@ struct ConformalRefinementResult {
   int rejectedSteps = 0;  // iterations whose line search found no fold-free decrease
 };
 
+// What the refinement needs from the surface alone, so it can be computed ahead (for example while
+// the solver's ordering still runs on another core).
+struct ConformalRefinementSurface {
+  std::vector<std::array<double, 3>> cornerWeights;  // cot(theta_k) / 2 for corner k of each triangle
+  std::vector<int> cornerStart;                      // per vertex (+1): where its corners start
+  std::vector<int> corners;                          // 3 t + k, per vertex in (triangle, corner) order
+};
+ConformalRefinementSurface prepareConformalRefinement(const TriangleMesh& surface, int threads = 0);
+
 // `preconditioner` must hold a factorization of a Laplacian-like SPD matrix on `graph` whose rows
 // of `pinned` are identity; those vertices do not move. `sphere` holds unit vectors, updated in place.
 ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surface,
+                                                      const SurfaceSpdSolver& preconditioner,
+                                                      const std::vector<int>& pinned, std::vector<Vec3>& sphere,
+                                                      const ConformalRefinementOptions& options = {},
+                                                      const Progress& progress = {});
+// The same with the surface's part prepared ahead (prepareConformalRefinement of `surface`).
+ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surface,
+                                                      const ConformalRefinementSurface& prepared,
                                                       const SurfaceSpdSolver& preconditioner,
                                                       const std::vector<int>& pinned, std::vector<Vec3>& sphere,
                                                       const ConformalRefinementOptions& options = {},

@@ -131,10 +131,12 @@ NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const Closed
   // (around the north pole) should come out the same size on the sphere.
   int inner = -1;
   double innerSize = std::numeric_limits<double>::infinity();
+  std::vector<double> radius(n);  // |z| once per vertex, not three hypot calls per triangle
+  for (int v = 0; v < n; ++v) radius[v] = std::abs(z[v]);
   for (int t = 0; t < surface.triangleCount(); ++t) {
     if (t == result.bigTriangle) continue;
     const Triangle& tri = surface.triangles[t];
-    const double size = std::abs(z[tri[0]]) + std::abs(z[tri[1]]) + std::abs(z[tri[2]]);
+    const double size = radius[tri[0]] + radius[tri[1]] + radius[tri[2]];
     if (size < innerSize) {
       innerSize = size;
       inner = t;

@@ -66,8 +66,12 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     return a;
   });
   const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(surface);
-  const std::vector<double> areas = vertexAreas(surface);
   clock.finish("topology");
+  // Surface-only work for the later stages, done here while the ordering may still be running.
+  const ConformalQualityReference qualityReference = conformalQualityReference(surface);
+  const std::vector<double>& areas = qualityReference.vertexAreas;
+  const ConformalRefinementSurface refinementSurface =
+      options.refinementIterations > 0 ? prepareConformalRefinement(surface, options.threads) : ConformalRefinementSurface{};
 
   progress.step(0.1, "ordering the sparse system");
   SurfaceSpdSolver* solver = nullptr;
@@ -135,7 +139,8 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     const std::vector<int> pinned(big.begin(), big.end());
     // `solver` still holds the north-step factorization: the preconditioner costs no new factor.
     const ConformalRefinementResult refined =
-        refineSphericalConformalMap(surface, analysedSolver(), pinned, sphere, refine, progress.sub(0.65, 0.9));
+        refineSphericalConformalMap(surface, refinementSurface, analysedSolver(), pinned, sphere, refine,
+                                    progress.sub(0.65, 0.9));
     result.notes.push_back("Refinement: " + std::to_string(refined.iterations) +
                            " preconditioned steps lowered the conformal energy from " +
                            formatNumber(refined.initialEnergy) + " to " + formatNumber(refined.finalEnergy) + ".");
@@ -151,7 +156,7 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
   progress.step(0.95, "measuring distortion");
   result.sphere.vertices = std::move(sphere);
   result.sphere.triangles = surface.triangles;
-  result.quality = measureConformalQuality(surface, result.sphere);
+  result.quality = measureConformalQuality(surface, qualityReference, result.sphere);
   clock.finish("quality");
   if (result.quality.foldedTriangles > 0)
     result.notes.push_back(std::to_string(result.quality.foldedTriangles) +

@@ -10,6 +10,7 @@
 //  3. Möbius zero-mass-centre normalization (Gu & Yau 2004): sum_v A_v f(v) = 0 (mobius_centring.h).
 //  4. Refinement beyond FLASH: preconditioned descent of the discrete conformal energy on the
 //     sphere with a fold-safe line search (conformal_refinement.h), then centring again.
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -69,5 +70,17 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
 
 // Distortion of a spherical map `sphere` (same vertex order and triangles) of `surface`.
 ConformalQuality measureConformalQuality(const TriangleMesh& surface, const TriangleMesh& sphere);
+
+// What those measures need from the surface alone, to compute ahead (as the map does while its
+// solver's ordering runs on another core); the result is the same.
+struct ConformalQualityReference {
+  std::vector<std::array<double, 3>> cornerAngles;  // radians, corner k of each triangle
+  std::vector<double> triangleAreas;
+  double totalArea = 0.0;
+  std::vector<double> vertexAreas;  // the mass centre's weights (vertexAreas in mobius_centring.h)
+};
+ConformalQualityReference conformalQualityReference(const TriangleMesh& surface);
+ConformalQuality measureConformalQuality(const TriangleMesh& surface, const ConformalQualityReference& reference,
+                                         const TriangleMesh& sphere);
 
 }  // namespace ms
