@@ -1,6 +1,7 @@
 // Spherical conformal map on synthetic closed surfaces: analytic cases, invariances, refusals.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "core/common/errors.h"
@@ -174,6 +175,37 @@ TEST(ConformalQuality, CountsAFoldedTriangle) {
   // Pull one vertex across its neighbours: its fan turns over.
   sphere.vertices[0] = (surface.vertices[0] * -0.02 + surface.vertices[12] * 1.0).normalized();
   EXPECT_GT(measureConformalQuality(surface, sphere).foldedTriangles, 0);
+}
+
+TEST(ConformalQuality, AngleDistortionAgreesWithAnIndependentSumOverEveryCorner) {
+  const TriangleMesh surface = test::bumpySphere(3, 0.2);
+  const SphericalMapResult result = computeSphericalConformalMap(surface);
+  // Three atan2 angles per corner triple, summed here without any of the measure's shortcuts.
+  double sum = 0.0, max = 0.0;
+  for (const Triangle& tri : surface.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const auto angle = [&](const std::vector<Vec3>& p) {
+        const Vec3 u = p[tri[(k + 1) % 3]] - p[tri[k]], w = p[tri[(k + 2) % 3]] - p[tri[k]];
+        return std::atan2(u.cross(w).norm(), u.dot(w));
+      };
+      const double difference = std::abs(angle(result.sphere.vertices) - angle(surface.vertices)) * 180.0 / M_PI;
+      sum += difference;
+      max = std::max(max, difference);
+    }
+  EXPECT_NEAR(result.quality.angleDistortionMeanDeg, sum / (3.0 * surface.triangleCount()), 1e-11);
+  EXPECT_NEAR(result.quality.angleDistortionMaxDeg, max, 1e-10);
+}
+
+TEST(ConformalQuality, PreparedReferenceGivesTheSameFigures) {
+  const TriangleMesh surface = test::bumpySphere(3, 0.2);
+  const TriangleMesh sphere = computeSphericalConformalMap(surface).sphere;
+  const ConformalQuality direct = measureConformalQuality(surface, sphere);
+  const ConformalQuality prepared = measureConformalQuality(surface, conformalQualityReference(surface), sphere);
+  EXPECT_EQ(direct.angleDistortionMeanDeg, prepared.angleDistortionMeanDeg);
+  EXPECT_EQ(direct.angleDistortionSdDeg, prepared.angleDistortionSdDeg);
+  EXPECT_EQ(direct.areaDistortion, prepared.areaDistortion);
+  EXPECT_EQ(direct.massCentreNorm, prepared.massCentreNorm);
+  EXPECT_THROW(measureConformalQuality(surface, conformalQualityReference(makeIcosphere(1)), sphere), InvalidInputError);
 }
 
 }  // namespace
