@@ -2,16 +2,18 @@
 
 #include <dlfcn.h>
 
+#include "core/conformal/inline_openmp_regions.h"
+
 namespace ms {
 namespace {
 
-// CHOLMOD's supernodal factorization wraps small loops (one per supernode) in OpenMP regions with a
-// compiled-in num_threads(4) that OMP_NUM_THREADS cannot lower. On a 2-core machine that is four
-// threads waking and spinning per region: a quarter of the brain map went into futex wake-ups and
-// yields. With max-active-levels 0 every region runs on the calling thread (the loops are tiny, and
-// the result is the same). GCC 12's libgomp keeps that setting per thread (a new std::thread starts
-// from the defaults), so it is applied in every thread that calls CHOLMOD. libgomp is only there
-// through CHOLMOD, so it is reached without linking OpenMP.
+// CHOLMOD's supernodal factorization wraps small loops (several per supernode) in OpenMP regions
+// with a compiled-in num_threads(4) that OMP_NUM_THREADS cannot lower: on a 2-core machine, four
+// threads waking and spinning per region, a quarter of the brain map in futex wake-ups and yields.
+// Normally those regions run inline (inline_openmp_regions.h). Where that definition is not the
+// one in effect, max-active-levels 0 keeps every region on the calling thread; GCC 12's libgomp
+// keeps that setting per thread (a new std::thread starts from the defaults), so it is applied in
+// every thread that calls CHOLMOD. libgomp is reached without linking OpenMP.
 using SetMaxActiveLevels = void (*)(int);
 
 SetMaxActiveLevels openMpSetMaxActiveLevels() {
@@ -20,6 +22,7 @@ SetMaxActiveLevels openMpSetMaxActiveLevels() {
 }
 
 void keepThisThreadsOpenMpRegionsSerial() {
+  if (openMpRegionsRunInline()) return;  // no team is ever made (inline_openmp_regions.h)
   thread_local bool applied = false;
   if (applied) return;
   if (const SetMaxActiveLevels setLevels = openMpSetMaxActiveLevels()) setLevels(0);
@@ -34,7 +37,9 @@ struct BlasPolicy {
 const BlasPolicy& blasPolicy() {
   static const BlasPolicy policy = [] {
     BlasPolicy result;
-    const std::string openMp = openMpSetMaxActiveLevels() != nullptr ? "; CHOLMOD's OpenMP regions serial" : "";
+    const std::string openMp = openMpRegionsRunInline()                ? "; CHOLMOD's OpenMP regions inline"
+                               : openMpSetMaxActiveLevels() != nullptr ? "; CHOLMOD's OpenMP regions serial"
+                                                                       : "";
     using GetParallel = int (*)();
     using SetThreads = void (*)(int);
     using GetConfig = const char* (*)();

@@ -3,7 +3,9 @@
 
 #include "conformal_test_meshes.h"
 #include "core/common/errors.h"
+#include "core/conformal/blas_policy.h"
 #include "core/conformal/closed_surface_graph.h"
+#include "core/conformal/inline_openmp_regions.h"
 #include "core/conformal/sparse_spd_solver.h"
 #include "core/conformal/surface_laplacian.h"
 #include "core/mesh/icosphere.h"
@@ -67,6 +69,14 @@ TEST(VertexGraphPattern, RefusesACornerThatNamesNoVertex) {
   TriangleMesh mesh = makeIcosphere(1);
   mesh.triangles[5][1] = mesh.vertexCount();
   EXPECT_THROW(vertexGraphPattern(mesh), InvalidInputError);
+}
+
+TEST(InlineOpenMpRegions, AreTheOnesCholmodCallsInThisProgram) {
+  // The test executable links the core statically, like morphosphere-cli: CHOLMOD's regions run
+  // inline, and the map's report says so.
+  EXPECT_TRUE(openMpRegionsRunInline());
+  EXPECT_NE(sparseSolverBlasDescription().find("OpenMP regions inline"), std::string::npos)
+      << sparseSolverBlasDescription();
 }
 
 TEST(SurfaceSpdSolver, ReportsAMatrixThatIsNotPositiveDefinite) {
