@@ -23,8 +23,8 @@ inline std::string quoted(const std::string& s) {
   return q + "'";
 }
 
-inline CliResult runCli(const std::string& arguments) {
-  const std::string command = quoted(MORPHOSPHERE_BINARY_DIR "/bin/morphosphere-cli") + " " + arguments + " 2>/dev/null";
+// Runs a shell command line; its stdout (and whatever the line redirects there) in `output`.
+inline CliResult runShell(const std::string& command) {
   CliResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -36,20 +36,15 @@ inline CliResult runCli(const std::string& arguments) {
   return result;
 }
 
+inline CliResult runCli(const std::string& arguments) {
+  return runShell(quoted(MORPHOSPHERE_BINARY_DIR "/bin/morphosphere-cli") + " " + arguments + " 2>/dev/null");
+}
+
 // Runs `program` with `arguments` (already quoted), stdout and stderr together in `output`.
 // `environment` (e.g. "LD_DEBUG=files") is set for the program only.
 inline CliResult runProgramWithStderr(const std::string& program, const std::string& arguments,
                                       const std::string& environment = "") {
-  const std::string command = (environment.empty() ? "" : "env " + environment + " ") + quoted(program) + " " + arguments + " 2>&1";
-  CliResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer;
-  size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return runShell((environment.empty() ? "" : "env " + environment + " ") + quoted(program) + " " + arguments + " 2>&1");
 }
 
 // A fresh folder in the build tree for one test's files.
