@@ -43,7 +43,7 @@ TEST(SurfaceSpdSolver, SolutionHasATinyResidual) {
   for (int columns : {1, 2, 3, 4, 5, 9}) {  // the substitution works in groups of four
     Eigen::MatrixXd b(graph.vertexCount, columns);
     for (int v = 0; v < graph.vertexCount; ++v)
-      for (int j = 0; j < columns; ++j) b(v, j) = mesh.vertices[v][j] + 0.5 * j;
+      for (int j = 0; j < columns; ++j) b(v, j) = mesh.vertices[v][j % 3] + 0.5 * j;
     const Eigen::MatrixXd x = solver.solve(b);
     EXPECT_LT((multiply(graph, values, x) - b).norm(), 1e-10 * b.norm()) << columns << " right-hand sides";
   }
