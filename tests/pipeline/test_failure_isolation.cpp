@@ -10,7 +10,6 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <unistd.h>
 
 #include "core/common/errors.h"
 #include "core/io/mesh_io.h"
@@ -19,6 +18,7 @@
 #include "core/pipeline/shape_analysis_stage.h"
 #include "core/project/project.h"
 #include "core/sample/sample_project.h"
+#include "tests/common/process_scratch.h"
 #include "tests/pipeline/pipeline_test_support.h"
 #include "tests/pipeline/failing_specimen.h"
 
@@ -26,12 +26,9 @@ namespace ms {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path freshFolder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ms_isolation_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+const test::ProcessScratch kScratch("ms_isolation_");
+
+fs::path freshFolder(const std::string& name) { return kScratch.fresh(name); }
 
 Project smallSample(const fs::path& dir) { return test::smallSample(dir, 3); }
 
@@ -195,18 +192,6 @@ TEST(StagedOutput, AnEarlierOutputSurvivesAFailedOrCancelledRunThatMayOverwriteI
   EXPECT_THROW(runCorrespondencePipeline(project, out), InvalidInputError);
   EXPECT_TRUE(snapshot(out) == before) << "the earlier output folder changed";
 }
-
-
-// Removes this process's scratch folder after the tests (kept when one failed, for inspection).
-class ScratchCleanup : public ::testing::Environment {
-public:
-  void TearDown() override {
-    if (::testing::UnitTest::GetInstance()->Failed()) return;
-    std::error_code ignored;
-    fs::remove_all(fs::temp_directory_path() / ("ms_isolation_" + std::to_string(::getpid())), ignored);
-  }
-};
-const ::testing::Environment* const kScratchCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 }  // namespace
 }  // namespace ms

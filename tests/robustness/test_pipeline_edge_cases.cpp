@@ -14,7 +14,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
-#include <unistd.h>
 
 #include "core/common/errors.h"
 #include "core/conformal/spherical_conformal_map.h"
@@ -27,6 +26,7 @@
 #include "core/pipeline/correspondence_pipeline.h"
 #include "core/project/project.h"
 #include "core/sample/sample_project.h"
+#include "tests/common/process_scratch.h"
 #include "tests/conformal/conformal_test_meshes.h"
 
 namespace ms {
@@ -36,12 +36,9 @@ namespace fs = std::filesystem;
 constexpr double kLandmarkTolerance = 1e-9;   // rad, the pipeline's requiredTolerance
 constexpr double kMassCentreTolerance = 1e-9;
 
-fs::path freshFolder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ms_robustness_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+const test::ProcessScratch kScratch("ms_robustness_");
+
+fs::path freshFolder(const std::string& name) { return kScratch.fresh(name); }
 
 struct Specimen {
   std::string id;
@@ -346,18 +343,6 @@ TEST(SphereEdgeCases, LandmarkImagesOnOneGreatCircleWithin1e6) {
   const Vec3 normal = gpa.consensus[0].cross(gpa.consensus[1]).normalized();
   for (const Vec3& c : gpa.consensus) EXPECT_LE(std::abs(c.dot(normal)), 2e-6);
 }
-
-
-// Removes this process's scratch folder after the tests (kept when one failed, for inspection).
-class ScratchCleanup : public ::testing::Environment {
-public:
-  void TearDown() override {
-    if (::testing::UnitTest::GetInstance()->Failed()) return;
-    std::error_code ignored;
-    fs::remove_all(fs::temp_directory_path() / ("ms_robustness_" + std::to_string(::getpid())), ignored);
-  }
-};
-const ::testing::Environment* const kScratchCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 }  // namespace
 }  // namespace ms
