@@ -102,15 +102,6 @@ ConformalRefinementSurface prepareConformalRefinement(const TriangleMesh& surfac
 }
 
 ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surface,
-                                                      const SurfaceSpdSolver& preconditioner,
-                                                      const std::vector<int>& pinned, std::vector<Vec3>& sphere,
-                                                      const ConformalRefinementOptions& options,
-                                                      const Progress& progress) {
-  return refineSphericalConformalMap(surface, prepareConformalRefinement(surface, options.threads), preconditioner,
-                                     pinned, sphere, options, progress);
-}
-
-ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surface,
                                                       const ConformalRefinementSurface& prepared,
                                                       const SurfaceSpdSolver& preconditioner,
                                                       const std::vector<int>& pinned, std::vector<Vec3>& sphere,

@@ -38,14 +38,9 @@ struct ConformalRefinementSurface {
 };
 ConformalRefinementSurface prepareConformalRefinement(const TriangleMesh& surface, int threads = 0);
 
-// `preconditioner` must hold a factorization of a Laplacian-like SPD matrix on `graph` whose rows
-// of `pinned` are identity; those vertices do not move. `sphere` holds unit vectors, updated in place.
-ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surface,
-                                                      const SurfaceSpdSolver& preconditioner,
-                                                      const std::vector<int>& pinned, std::vector<Vec3>& sphere,
-                                                      const ConformalRefinementOptions& options = {},
-                                                      const Progress& progress = {});
-// The same with the surface's part prepared ahead (prepareConformalRefinement of `surface`).
+// `prepared` is prepareConformalRefinement of `surface`. `preconditioner` must hold a factorization
+// of a Laplacian-like SPD matrix on the surface's vertex graph whose rows of `pinned` are
+// identity; those vertices do not move. `sphere` holds unit vectors, updated in place.
 ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surface,
                                                       const ConformalRefinementSurface& prepared,
                                                       const SurfaceSpdSolver& preconditioner,
