@@ -1,6 +1,7 @@
 // morphosphere-cli run: the whole correspondence pipeline of a project (conformal maps, spherical
 // Procrustes, sphere LDDMM, icosphere remeshes) and the shape analysis, into one output folder.
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "app/cli/cli_support.h"
@@ -14,7 +15,7 @@ namespace ms::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: morphosphere-cli run PROJECT.json --out DIR [--skip-invalid] [--overwrite] [--workers N] [--quiet]\n"
+    "usage: morphosphere-cli run PROJECT.json --out DIR [--skip-invalid] [--overwrite] [--workers N] [--no-cache] [--quiet]\n"
     "\n"
     "Maps every specimen to the sphere, aligns the landmark images (spherical Procrustes), matches them\n"
     "onto the consensus by a diffeomorphism of the sphere (LDDMM) and resamples every surface on the\n"
@@ -34,13 +35,17 @@ constexpr const char* kUsage =
     "  --out DIR        the output folder (new or empty)\n"
     "  --skip-invalid   leave out invalid specimens instead of stopping (also settings.skip_invalid)\n"
     "  --overwrite      replace a non-empty DIR (only once the new run has finished)\n"
-    "  --workers N      threads over specimens (default 2)\n"
+    "  --workers N      threads over specimens (default 2; fewer run at once when their meshes would\n"
+    "                   need more than 8 GB together)\n"
+    "  --no-cache       compute every conformal map; by default they are read from and stored in\n"
+    "                   $XDG_CACHE_HOME/morphosphere/conformal-maps (~/.cache/...), at most 4 GB,\n"
+    "                   keyed by the mesh's content, the map options and the program version\n"
     "  --quiet          no progress on stderr\n";
 
 }  // namespace
 
 int runRun(const Args& args) {
-  const Arguments arguments(args, {"--help", "--quiet", "--skip-invalid", "--overwrite"}, {"--out", "--workers"});
+  const Arguments arguments(args, {"--help", "--quiet", "--skip-invalid", "--overwrite", "--no-cache"}, {"--out", "--workers"});
   if (arguments.has("--help")) {
     std::fputs(kUsage, stdout);
     return kExitOk;
@@ -57,6 +62,7 @@ int runRun(const Args& args) {
   options.overwrite = arguments.has("--overwrite");
   options.workers = static_cast<int>(workers);
   options.analysis = shapeAnalysisStage(project.settings);
+  if (!arguments.has("--no-cache")) options.cache = std::make_shared<ConformalMapCache>();
   const CorrespondenceRun run = runCorrespondencePipeline(project, out, options, stderrProgress(arguments.has("--quiet")));
 
   // Specimens that are not in the output go to stdout, before the summary, so that nobody misses

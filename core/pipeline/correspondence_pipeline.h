@@ -1,5 +1,5 @@
 #pragma once
-// The `run` pipeline: landmark-calibrated consistent parameterization of a whole sample
+// The batch `run` pipeline: landmark-calibrated consistent parameterization of a whole sample
 // (Specht, Lebrun & Zollikofer 2007, steps 1-6; docs/correspondence.md):
 //   load + check every specimen -> landmarks projected onto the surfaces -> spherical conformal map
 //   f_i -> landmark images f_i(l_ij) -> spherical Procrustes g_i and consensus c_j -> sphere LDDMM
@@ -10,8 +10,12 @@
 //   consensus.csv      name,x,y,z of the consensus landmarks on the sphere
 //   report.json        per specimen: conformal quality, GPA residual, LDDMM energy/residual, folds,
 //                      resampling fallbacks, timings; totals (layout in docs/correspondence.md)
+// The computation is ProjectAnalysis (project_analysis.h) without keeping the surfaces: each
+// specimen's files are written as soon as it is remeshed, then its surface and maps are released.
 #include <filesystem>
+#include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +27,8 @@
 #include "core/correspondence/sphere_lddmm.h"
 #include "core/io/mesh_io.h"
 #include "core/mesh/triangle_mesh.h"
+#include "core/pipeline/conformal_map_cache.h"
+#include "core/pipeline/specimen_results.h"
 #include "core/project/project.h"
 
 namespace ms {
@@ -34,20 +40,6 @@ struct SpecimenCorrespondence {
   TriangleMesh remesh;                            // icosphere connectivity, positions on the surface
   std::vector<std::optional<Vec3>> landmarks;     // projected on the surface, template order; nullopt = missing
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // g_i of the spherical Procrustes
-};
-
-struct SkippedSpecimen {
-  std::string id;
-  std::vector<std::string> reasons;  // sentences
-};
-
-// A valid specimen whose computation failed (its map, its landmark matching, ...): left out of the
-// output, while the others are still mapped (docs/correspondence.md, "Failures").
-struct FailedSpecimen {
-  std::string id;
-  std::string stage;    // "conformal_map", "landmark_images", "lddmm", "folds" or "resampling"
-  std::string message;  // the error's sentence(s)
-  bool numerical = true;  // NumericalError (else InvalidInputError)
 };
 
 struct CorrespondenceRun {
@@ -79,6 +71,10 @@ struct CorrespondencePipelineOptions {
   SphericalConformalMapOptions conformal;
   SphereLddmmOptions lddmm;            // kernelWidth is taken from settings.kernelWidth when set there
   AnalysisStage analysis;              // optional, see AnalysisStage
+  // Conformal maps are read from / stored in this cache (null: always computed; `--no-cache`).
+  std::shared_ptr<ConformalMapCache> cache;
+  // Specimens in flight at once are limited to this estimated memory (ProjectAnalysisOptions).
+  std::size_t memoryBudgetBytes = std::size_t(8) << 30;
 };
 
 // Runs the pipeline on `project` and writes `outDir`. Throws InvalidInputError naming every invalid

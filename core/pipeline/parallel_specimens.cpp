@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -11,7 +12,18 @@ namespace ms::pipeline {
 
 void forEachSpecimen(int count, int workers, const Progress& progress, const std::string& stage,
                      const std::function<void(int, const Progress&)>& job) {
+  forEachSpecimen(count, workers, progress, stage, job, {}, 0);
+}
+
+void forEachSpecimen(int count, int workers, const Progress& progress, const std::string& stage,
+                     const std::function<void(int, const Progress&)>& job, const std::vector<std::size_t>& bytes,
+                     std::size_t budgetBytes) {
   if (count <= 0) return;
+  const bool budgeted = !bytes.empty();
+  std::mutex budgetMutex;
+  std::condition_variable budgetFreed;
+  std::size_t inFlightBytes = 0;
+  int inFlightJobs = 0;
   std::mutex mutex;
   std::vector<double> fractions(count, 0.0);
   std::vector<std::exception_ptr> errors(count);
@@ -37,8 +49,19 @@ void forEachSpecimen(int count, int workers, const Progress& progress, const std
   auto worker = [&]() {
     for (;;) {
       if (failed.load()) return;
-      const int index = next.fetch_add(1);
-      if (index >= count) return;
+      int index = 0;
+      if (budgeted) {
+        // Take the next index and wait until it fits (or nothing else runs).
+        std::unique_lock<std::mutex> lock(budgetMutex);
+        index = next.fetch_add(1);
+        if (index >= count) return;
+        budgetFreed.wait(lock, [&] { return inFlightJobs == 0 || inFlightBytes + bytes[index] <= budgetBytes; });
+        inFlightBytes += bytes[index];
+        ++inFlightJobs;
+      } else {
+        index = next.fetch_add(1);
+        if (index >= count) return;
+      }
       try {
         job(index, jobProgress(index));
         std::lock_guard<std::mutex> lock(mutex);
@@ -46,6 +69,12 @@ void forEachSpecimen(int count, int workers, const Progress& progress, const std
       } catch (...) {
         errors[index] = std::current_exception();
         failed.store(true);
+      }
+      if (budgeted) {
+        std::lock_guard<std::mutex> lock(budgetMutex);
+        inFlightBytes -= bytes[index];
+        --inFlightJobs;
+        budgetFreed.notify_all();
       }
     }
   };

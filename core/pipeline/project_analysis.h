@@ -62,8 +62,9 @@ struct ProjectAnalysisOptions {
   // object can then not re-run flows (update() after an edit throws InvalidInputError).
   bool keepSurfaces = true;
   // Called (on a worker thread, one specimen at a time per thread) when a specimen is remeshed,
-  // before anything is released: the batch run writes spheres/<id>.ply and remesh/<id>.ply here.
-  std::function<void(const SpecimenResults&)> onSpecimenRemeshed;
+  // before anything is released: the batch run writes spheres/<id>.ply and remesh/<id>.ply here
+  // (and adds its write times to specimen.seconds).
+  std::function<void(SpecimenResults& specimen)> onSpecimenRemeshed;
 };
 
 // Every result of the project, in project order.
@@ -118,7 +119,9 @@ public:
 
   // Edits. Each only marks what depends on it stale (cheap); update() recomputes.
   // landmarkIndex is in template order; nullopt marks the landmark missing. InvalidInputError for
-  // an unknown id, an index out of range or a point that is not on the specimen's surface.
+  // an unknown id, an index out of range or a point that is not on the specimen's surface. Before
+  // the specimen is loaded (a new analysis, an added specimen), the landmarks are kept and replace
+  // the file's when it is read; a point off the surface then makes the specimen invalid.
   void moveLandmark(const std::string& specimenId, int landmarkIndex, const std::optional<SurfacePoint>& point);
   void setLandmarks(const std::string& specimenId, const std::vector<std::optional<SurfacePoint>>& points);
   // A new specimen (its files are read by the next update()); InvalidInputError for a duplicate id.
@@ -128,6 +131,9 @@ public:
 
   const Project& project() const { return project_; }
   const ProjectResults& results() const { return results_; }
+  // Moves the results out (a batch run hands them on without a copy); the object must then be
+  // discarded.
+  ProjectResults takeResults() { return std::move(results_); }
   // True when update() has nothing left to do.
   bool upToDate() const;
   StepCounts lastUpdateCounts() const { return lastCounts_; }

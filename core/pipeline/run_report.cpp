@@ -13,48 +13,53 @@ nlohmann::json secondsObject(const std::vector<std::pair<std::string, double>>& 
 
 }  // namespace
 
-nlohmann::json buildRunReport(const RunFacts& facts, const std::vector<SpecimenWork>& specimens,
-                              const std::vector<SkippedSpecimen>& skipped, const std::vector<FailedSpecimen>& failed) {
+nlohmann::json buildRunReport(const ProjectResults& results) {
   using nlohmann::json;
+  const std::vector<SkippedSpecimen>& skipped = results.skipped;
+  const std::vector<FailedSpecimen>& failed = results.failed;
+  const std::vector<const SpecimenResults*> specimens = results.corresponded();
+  const SampleAlignment& alignment = *results.alignment;
   json report;
   report["format"] = "morphosphere-run-report";
   report["version"] = 1;
-  report["project"] = facts.project->file.string();
+  report["project"] = results.projectFile.string();
   // "complete": every specimen of the project is in the output; "partial": some were skipped as
   // invalid or failed (listed under "skipped" and "failed").
   report["status"] = skipped.empty() && failed.empty() ? "complete" : "partial";
-  report["landmarks"] = facts.landmarkNames;
-  report["sampling_level"] = facts.samplingLevel;
-  report["remesh_vertices"] = facts.samplingVertices;
+  report["landmarks"] = results.landmarkNames;
+  report["sampling_level"] = results.samplingLevel;
+  report["remesh_vertices"] = results.samplingVertices;
   report["kernel"] = {{"type", "Wendland phi_3,2 of the chordal distance"},
-                      {"width", facts.kernelWidth},
-                      {"width_source", facts.kernelWidthFromSettings
+                      {"width", alignment.kernelWidth},
+                      {"width_source", alignment.kernelWidthFromSettings
                                            ? "settings.kernel_width"
                                            : "default: 2 x median nearest-neighbour chordal distance of the consensus"}};
-  const SphericalProcrustesResult& gpa = *facts.gpa;
+  const SphericalProcrustesResult& gpa = alignment.procrustes;
   report["gpa"] = {{"residual_mean_rad", gpa.residual},
                    {"residual_max_rad", gpa.maxResidual},
                    {"iterations", gpa.iterations},
-                   {"specimens", facts.gpaSpecimens},
+                   {"specimens", alignment.specimenIds},
                    {"canonical_orientation",
-                    {{"to_plus_z", facts.landmarkNames[gpa.canonicalFirst]},
+                    {{"to_plus_z", results.landmarkNames[gpa.canonicalFirst]},
                      {"to_xz_half_plane_x_positive",
-                      gpa.canonicalSecond >= 0 ? json(facts.landmarkNames[gpa.canonicalSecond]) : json(nullptr)}}}};
+                      gpa.canonicalSecond >= 0 ? json(results.landmarkNames[gpa.canonicalSecond]) : json(nullptr)}}}};
 
   json list = json::array();
   double maxResidual = 0.0, maxMeshResidual = 0.0, minAreaRatio = 1.0;
   int folded = 0, fallbacks = 0;
   for (size_t i = 0; i < specimens.size(); ++i) {
-    const SpecimenWork& s = specimens[i];
+    const SpecimenResults& s = *specimens[i];
+    const SpecimenFlow& flow = *s.flow;
+    const SpecimenRemesh& remesh = *s.remesh;
     int present = 0;
-    for (const auto& p : s.landmarkPositions) present += p.has_value();
-    const ConformalQuality& q = s.conformalQuality;
+    for (const auto& p : s.input.landmarkPositions) present += p.has_value();
+    const ConformalQuality& q = s.map->quality;
     json entry = {
-        {"id", s.entry->id},
-        {"group", s.entry->group},
+        {"id", s.entry.id},
+        {"group", s.entry.group},
         {"landmarks_present", present},
-        {"landmark_projection_max_distance", s.landmarkProjectionMaxDistance},
-        {"warnings", s.warnings},
+        {"landmark_projection_max_distance", s.input.landmarkProjectionMaxDistance},
+        {"warnings", s.input.warnings},
         {"conformal",
          {{"angle_distortion_mean_deg", q.angleDistortionMeanDeg},
           {"angle_distortion_sd_deg", q.angleDistortionSdDeg},
@@ -62,30 +67,31 @@ nlohmann::json buildRunReport(const RunFacts& facts, const std::vector<SpecimenW
           {"area_distortion", q.areaDistortion},
           {"folded_triangles", q.foldedTriangles},
           {"mass_centre_norm", q.massCentreNorm},
-          {"notes", s.conformalNotes}}},
-        {"gpa_residual_rad", s.gpaResidual},
+          {"notes", s.map->notes},
+          {"from_cache", s.map->fromCache}}},
+        {"gpa_residual_rad", s.procrustesResidual},
         {"lddmm",
-         {{"energy", s.lddmm.energy},
-          {"landmark_residual_rad", s.lddmm.landmarkResidual},
-          {"mesh_landmark_residual_rad", s.meshLandmarkResidual},
-          {"steps", s.lddmm.steps},
-          {"shooting_iterations", s.lddmm.shootingIterations},
-          {"max_step_deformation", s.lddmm.maxStepDeformation}}},
+         {{"energy", flow.lddmm.energy},
+          {"landmark_residual_rad", flow.lddmm.landmarkResidual},
+          {"mesh_landmark_residual_rad", flow.meshLandmarkResidual},
+          {"steps", flow.lddmm.steps},
+          {"shooting_iterations", flow.lddmm.shootingIterations},
+          {"max_step_deformation", flow.lddmm.maxStepDeformation}}},
         {"folds",
-         {{"folded_triangles", s.folds.foldedTriangles},
-          {"min_area_ratio", s.folds.minAreaRatio},
-          {"non_positive_before", s.folds.nonPositiveBefore}}},
+         {{"folded_triangles", flow.folds.foldedTriangles},
+          {"min_area_ratio", flow.folds.minAreaRatio},
+          {"non_positive_before", flow.folds.nonPositiveBefore}}},
         {"resampling",
-         {{"fallback_points", s.resamplingFallbacks},
-          {"max_fallback_distance_rad", s.resamplingMaxFallbackDistance},
-          {"skipped_sphere_triangles", s.resamplingSkippedTriangles}}},
+         {{"fallback_points", remesh.fallbackPoints},
+          {"max_fallback_distance_rad", remesh.maxFallbackDistance},
+          {"skipped_sphere_triangles", remesh.skippedSphereTriangles}}},
         {"seconds", secondsObject(s.seconds)}};
     list.push_back(entry);
-    maxResidual = std::max(maxResidual, s.lddmm.landmarkResidual);
-    maxMeshResidual = std::max(maxMeshResidual, s.meshLandmarkResidual);
-    minAreaRatio = std::min(minAreaRatio, s.folds.minAreaRatio);
-    folded += s.folds.foldedTriangles;
-    fallbacks += s.resamplingFallbacks;
+    maxResidual = std::max(maxResidual, flow.lddmm.landmarkResidual);
+    maxMeshResidual = std::max(maxMeshResidual, flow.meshLandmarkResidual);
+    minAreaRatio = std::min(minAreaRatio, flow.folds.minAreaRatio);
+    folded += flow.folds.foldedTriangles;
+    fallbacks += remesh.fallbackPoints;
   }
   report["specimens"] = list;
   json skippedList = json::array();
@@ -103,8 +109,8 @@ nlohmann::json buildRunReport(const RunFacts& facts, const std::vector<SpecimenW
                       {"min_area_ratio", minAreaRatio},
                       {"folded_triangles", folded},
                       {"resampling_fallback_points", fallbacks},
-                      {"workers", facts.workers},
-                      {"seconds", secondsObject(facts.stageSeconds)}};
+                      {"workers", results.workers},
+                      {"seconds", secondsObject(results.stageSeconds)}};
   return report;
 }
 

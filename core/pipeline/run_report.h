@@ -1,30 +1,14 @@
 #pragma once
 // report.json of the run pipeline (layout documented in docs/correspondence.md).
 #include <nlohmann/json.hpp>
-#include <vector>
 
-#include "core/correspondence/spherical_procrustes.h"
-#include "core/pipeline/correspondence_pipeline.h"
-#include "core/pipeline/specimen_stages.h"
+#include "core/pipeline/project_analysis.h"
 
 namespace ms::pipeline {
 
-struct RunFacts {
-  const Project* project = nullptr;
-  std::vector<std::string> landmarkNames;
-  const SphericalProcrustesResult* gpa = nullptr;
-  std::vector<std::string> gpaSpecimens;  // ids of the specimens the consensus was computed from
-  double kernelWidth = 0.0;
-  bool kernelWidthFromSettings = false;
-  int samplingLevel = 7;
-  int samplingVertices = 0;
-  int workers = 1;
-  std::vector<std::pair<std::string, double>> stageSeconds;
-};
-
-// `specimens`: the mapped ones; `skipped`: invalid, left out before mapping; `failed`: their
-// computation failed (report "failed": [{id, stage, message}], "status": "partial").
-nlohmann::json buildRunReport(const RunFacts& facts, const std::vector<SpecimenWork>& specimens,
-                              const std::vector<SkippedSpecimen>& skipped, const std::vector<FailedSpecimen>& failed);
+// Per corresponded specimen: landmarks, conformal quality, Procrustes residual, LDDMM, folds,
+// resampling, timings; "skipped" and "failed" lists, "status", totals (totals.seconds from
+// results.stageSeconds). Without "analysis" (the shape analysis adds it).
+nlohmann::json buildRunReport(const ProjectResults& results);
 
 }  // namespace ms::pipeline

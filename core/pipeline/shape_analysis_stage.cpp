@@ -17,10 +17,14 @@ ShapeAnalysisInput shapeAnalysisInput(const CorrespondenceRun& run, const Projec
     if (input.remeshes.empty()) remesh.triangles = specimen.remesh.triangles;
     input.remeshes.push_back(std::move(remesh));
   }
+  setComparison(input, settings);
+  return input;
+}
+
+void setComparison(ShapeAnalysisInput& input, const ProjectSettings& settings) {
   if (settings.compareFrom.has_value() != settings.compareTo.has_value())
     throw InvalidInputError("settings.compare needs both \"from\" and \"to\" groups.");
   if (settings.compareFrom) input.compare = ComparePair{*settings.compareFrom, *settings.compareTo};
-  return input;
 }
 
 AnalysisStage shapeAnalysisStage(const ProjectSettings& settings, const ShapeAnalysisOptions& options) {

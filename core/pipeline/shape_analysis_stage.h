@@ -15,4 +15,7 @@ AnalysisStage shapeAnalysisStage(const ProjectSettings& settings, const ShapeAna
 // The analysis input of a finished correspondence run (remeshes, groups, landmarks).
 ShapeAnalysisInput shapeAnalysisInput(const CorrespondenceRun& run, const ProjectSettings& settings);
 
+// input.compare from settings.compare (InvalidInputError when only one of from / to is set).
+void setComparison(ShapeAnalysisInput& input, const ProjectSettings& settings);
+
 }  // namespace ms

@@ -51,7 +51,8 @@ struct SpecimenInput {
   std::vector<std::optional<Vec3>> landmarkPositions;      // evaluateSurfacePoint of landmarkPoints
   double landmarkProjectionMaxDistance = 0.0;              // how far the file's landmarks moved onto the surface
   std::vector<std::string> warnings;
-  std::vector<std::string> problems;  // non-empty: the specimen is invalid (SkippedSpecimen)
+  std::vector<std::string> meshProblems;  // unreadable, not a closed genus-0 surface
+  std::vector<std::string> problems;      // meshProblems, then the landmarks'; non-empty: invalid (skipped)
 };
 
 // Step 2: the spherical conformal map f_i (same vertex order as the surface).

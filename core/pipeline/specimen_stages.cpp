@@ -1,11 +1,13 @@
 #include "core/pipeline/specimen_stages.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/common/errors.h"
 #include "core/correspondence/sphere_geometry.h"
-#include "core/correspondence/spherical_procrustes.h"
 #include "core/correspondence/sphere_resampling.h"
+#include "core/correspondence/spherical_procrustes.h"
+#include "core/landmarks/landmark_projection.h"
 #include "core/project/specimen_landmarks.h"
 #include "core/topology/topology_check.h"
 
@@ -16,28 +18,63 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// The landmarks' own problems: fewer than two present, or two that coincide relative to the mesh
+// size (no diffeomorphism can separate them).
+std::vector<std::string> landmarkProblems(const SpecimenResults& specimen, const LandmarkTemplate& landmarkTemplate) {
+  std::vector<Vec3> present;
+  std::vector<std::string> presentNames;
+  for (size_t j = 0; j < specimen.input.landmarkPositions.size(); ++j)
+    if (specimen.input.landmarkPositions[j]) {
+      present.push_back(*specimen.input.landmarkPositions[j]);
+      presentNames.push_back(landmarkTemplate.names[j]);
+    }
+  if (present.size() < 2)
+    return {"only " + std::to_string(present.size()) +
+            " of its landmarks are present; at least two are needed to align it."};
+  const double scale = std::max(boundingBox(specimen.input.surface).diagonal(), 1e-300);
+  for (Vec3& p : present) p /= scale;
+  try {
+    requireDistinctLandmarks(present, presentNames, "specimen '" + specimen.entry.id + "'");
+  } catch (const Error& e) {
+    return {std::string("its landmarks cannot be used: ") + e.what()};
+  }
+  return {};
+}
+
+void setProblems(SpecimenInput& input, const std::vector<std::string>& landmarks) {
+  input.problems = input.meshProblems;
+  input.problems.insert(input.problems.end(), landmarks.begin(), landmarks.end());
+}
+
 }  // namespace
 
-void loadAndCheckSpecimen(SpecimenWork& work, const LandmarkTemplate& landmarkTemplate, const MeshLoader& loader,
-                          const Progress& progress) {
-  const SpecimenEntry& entry = *work.entry;
+void loadAndCheckSpecimen(SpecimenResults& specimen, const LandmarkTemplate& landmarkTemplate,
+                          const MeshLoader& loader, const Progress& progress) {
+  const SpecimenEntry& entry = specimen.entry;
+  SpecimenInput& input = specimen.input;
+  input = SpecimenInput{};
+  specimen.seconds.clear();
   auto start = Clock::now();
   progress.step(0.0, "loading " + entry.id);
   try {
-    work.surface = loader ? loader(entry.mesh) : readMesh(entry.mesh);
+    input.surface = loader ? loader(entry.mesh) : readMesh(entry.mesh);
   } catch (const Error& e) {
-    work.problems.push_back(std::string("its mesh cannot be read: ") + e.what());
+    input.meshProblems.push_back(std::string("its mesh cannot be read: ") + e.what());
+    setProblems(input, {});
     return;
   }
-  work.seconds.emplace_back("load", since(start));
+  input.vertexCount = input.surface.vertexCount();
+  specimen.meshHash = meshContentHash(input.surface);
+  specimen.seconds.emplace_back("load", since(start));
 
   start = Clock::now();
   progress.step(0.3, "checking " + entry.id);
-  const TopologyReport topology = checkTopology(work.surface);
-  work.seconds.emplace_back("check", since(start));
+  const TopologyReport topology = checkTopology(input.surface);
+  specimen.seconds.emplace_back("check", since(start));
   if (!topology.validGenus0) {
-    for (const std::string& p : topology.problems) work.problems.push_back("mesh " + entry.mesh.string() + ": " + p);
-    if (topology.problems.empty()) work.problems.push_back("mesh " + entry.mesh.string() + " is not a closed genus-0 surface.");
+    for (const std::string& p : topology.problems) input.meshProblems.push_back("mesh " + entry.mesh.string() + ": " + p);
+    if (topology.problems.empty())
+      input.meshProblems.push_back("mesh " + entry.mesh.string() + " is not a closed genus-0 surface.");
   }
 
   start = Clock::now();
@@ -45,172 +82,201 @@ void loadAndCheckSpecimen(SpecimenWork& work, const LandmarkTemplate& landmarkTe
   try {
     const LandmarkList list = loadSpecimenLandmarkList(entry, landmarkTemplate);
     const LandmarkProjectionResult projected =
-        projectLandmarks(work.surface, list, landmarkTemplate, {}, "specimen '" + entry.id + "'");
-    work.warnings = projected.warnings;
-    work.landmarkProjectionMaxDistance = projected.maxDistance;
-    std::vector<Vec3> present;
-    std::vector<std::string> presentNames;
-    for (int j = 0; j < projected.landmarks.size(); ++j) {
-      const auto& placed = projected.landmarks.entries[j];
-      work.landmarkPoints.push_back(placed ? std::optional<SurfacePoint>(placed->surface) : std::nullopt);
-      work.landmarkPositions.push_back(placed ? std::optional<Vec3>(placed->position) : std::nullopt);
-      if (placed) {
-        present.push_back(placed->position);
-        presentNames.push_back(landmarkTemplate.names[j]);
-      }
+        projectLandmarks(input.surface, list, landmarkTemplate, {}, "specimen '" + entry.id + "'");
+    input.warnings = projected.warnings;
+    input.landmarkProjectionMaxDistance = projected.maxDistance;
+    for (const auto& placed : projected.landmarks.entries) {
+      input.landmarkPoints.push_back(placed ? std::optional<SurfacePoint>(placed->surface) : std::nullopt);
+      input.landmarkPositions.push_back(placed ? std::optional<Vec3>(placed->position) : std::nullopt);
     }
-    if (present.size() < 2)
-      work.problems.push_back("only " + std::to_string(present.size()) +
-                              " of its landmarks are present; at least two are needed to align it.");
-    // Coinciding landmarks (relative to the mesh size) cannot be separated by any diffeomorphism.
-    const double scale = std::max(boundingBox(work.surface).diagonal(), 1e-300);
-    for (Vec3& p : present) p /= scale;
-    requireDistinctLandmarks(present, presentNames, "specimen '" + entry.id + "'");
+    setProblems(input, landmarkProblems(specimen, landmarkTemplate));
   } catch (const Error& e) {
-    work.problems.push_back(std::string("its landmarks cannot be used: ") + e.what());
+    setProblems(input, {std::string("its landmarks cannot be used: ") + e.what()});
   }
-  work.seconds.emplace_back("landmarks", since(start));
+  specimen.seconds.emplace_back("landmarks", since(start));
   progress.step(1.0, "checked " + entry.id);
 }
 
-void isolateSpecimenFailure(SpecimenWork& work, const std::function<void()>& job) {
+void placeLandmarks(SpecimenResults& specimen, const std::vector<std::optional<SurfacePoint>>& points,
+                    const LandmarkTemplate& landmarkTemplate) {
+  SpecimenInput& input = specimen.input;
+  if (static_cast<int>(points.size()) != landmarkTemplate.size())
+    throw InvalidInputError("Specimen '" + specimen.entry.id + "': " + std::to_string(points.size()) +
+                            " landmarks given, the template has " + std::to_string(landmarkTemplate.size()) + ".");
+  std::vector<std::optional<Vec3>> positions;
+  for (size_t j = 0; j < points.size(); ++j) {
+    if (points[j] && !isValidSurfacePoint(input.surface, *points[j]))
+      throw InvalidInputError("Specimen '" + specimen.entry.id + "': landmark '" + landmarkTemplate.names[j] +
+                              "' is not a point of its surface (triangle " + std::to_string(points[j]->triangle) +
+                              ", barycentric weights outside [0, 1] or not summing to 1).");
+    positions.push_back(points[j] ? std::optional<Vec3>(evaluateSurfacePoint(input.surface, *points[j])) : std::nullopt);
+  }
+  input.landmarkPoints = points;
+  input.landmarkPositions = std::move(positions);
+  input.warnings.clear();  // the file's projection warnings no longer apply
+  input.landmarkProjectionMaxDistance = 0.0;
+  setProblems(input, landmarkProblems(specimen, landmarkTemplate));
+}
+
+void isolateSpecimenFailure(SpecimenResults& specimen, const std::function<void(std::string& stage)>& job) {
+  std::string stage;
   try {
-    job();
+    job(stage);
   } catch (const CancelledError&) {
     throw;
   } catch (const FileError&) {
     throw;
   } catch (const InvalidInputError& e) {
-    work.failure = FailedSpecimen{work.entry->id, work.stage, e.what(), false};
+    specimen.failure = FailedSpecimen{specimen.entry.id, stage, e.what(), false};
   } catch (const NumericalError& e) {
-    work.failure = FailedSpecimen{work.entry->id, work.stage, e.what(), true};
+    specimen.failure = FailedSpecimen{specimen.entry.id, stage, e.what(), true};
   }
 }
 
-void mapSpecimenToSphere(SpecimenWork& work, const std::vector<std::string>& landmarkNames,
-                         const SphericalConformalMapOptions& options, const Progress& progress) {
-  const auto start = Clock::now();
-  work.stage = "conformal_map";
+SpecimenConformalMap mapSpecimenToSphere(const SpecimenResults& specimen, const SphericalConformalMapOptions& options,
+                                         ConformalMapCache* cache, const Progress& progress) {
+  const TriangleMesh& surface = specimen.input.surface;
+  const std::string key = cache != nullptr ? ConformalMapCache::key(specimen.meshHash, options) : std::string();
+  SpecimenConformalMap result;
+  if (cache != nullptr) {
+    if (std::optional<CachedConformalMap> cached = cache->load(key, surface.vertexCount())) {
+      result.sphere = std::move(cached->sphere);
+      result.quality = cached->quality;
+      result.notes = std::move(cached->notes);
+      result.fromCache = true;
+      progress.step(1.0, "mapped " + specimen.entry.id + " (cached)");
+      return result;
+    }
+  }
   SphericalMapResult map;
   try {
-    map = computeSphericalConformalMap(work.surface, options, progress.sub(0.0, 0.95));
+    map = computeSphericalConformalMap(surface, options, progress.sub(0.0, 0.95));
   } catch (const NumericalError& e) {
-    throw NumericalError("Specimen '" + work.entry->id + "': " + e.what());
+    throw NumericalError("Specimen '" + specimen.entry.id + "': " + e.what());
   } catch (const InvalidInputError& e) {
-    throw InvalidInputError("Specimen '" + work.entry->id + "': " + e.what());
+    throw InvalidInputError("Specimen '" + specimen.entry.id + "': " + e.what());
   }
-  work.sphere = std::move(map.sphere.vertices);
-  work.conformalQuality = map.quality;
-  work.conformalNotes = map.notes;
+  result.sphere = std::move(map.sphere.vertices);
+  result.quality = map.quality;
+  result.notes = std::move(map.notes);
+  if (cache != nullptr) cache->store(key, {result.sphere, result.quality, result.notes});
+  progress.step(1.0, "mapped " + specimen.entry.id);
+  return result;
+}
+
+std::vector<std::optional<Vec3>> landmarkImagesOnSphere(const SpecimenResults& specimen,
+                                                        const std::vector<std::string>& landmarkNames) {
   // f_i(l_ij): the landmark's barycentric weights applied to the sphere images of its triangle's
   // corners, pushed radially onto S^2 (the inverse of the point location used for resampling).
-  work.stage = "landmark_images";
+  const std::string& id = specimen.entry.id;
+  const std::vector<Vec3>& sphere = specimen.map->sphere;
+  std::vector<std::optional<Vec3>> result;
   std::vector<Vec3> images;
   std::vector<std::string> imageNames;
-  for (size_t j = 0; j < work.landmarkPoints.size(); ++j) {
-    const auto& point = work.landmarkPoints[j];
+  for (size_t j = 0; j < specimen.input.landmarkPoints.size(); ++j) {
+    const auto& point = specimen.input.landmarkPoints[j];
     if (!point) {
-      work.sphereLandmarks.push_back(std::nullopt);
+      result.push_back(std::nullopt);
       continue;
     }
-    const Triangle& t = work.surface.triangles[point->triangle];
+    const Triangle& t = specimen.input.surface.triangles[point->triangle];
     const Vec3& b = point->barycentric;
-    const Vec3 sum = b[0] * work.sphere[t[0]] + b[1] * work.sphere[t[1]] + b[2] * work.sphere[t[2]];
+    const Vec3 sum = b[0] * sphere[t[0]] + b[1] * sphere[t[1]] + b[2] * sphere[t[2]];
     if (!sum.allFinite() || !(sum.norm() > 1e-300))
-      throw NumericalError("Specimen '" + work.entry->id + "': the conformal map sends landmark '" +
-                           landmarkNames[j] + "' to no point of the sphere (the images of its triangle's corners " +
-                           "cancel or are not finite).");
-    work.sphereLandmarks.push_back(sum.normalized());
-    images.push_back(*work.sphereLandmarks.back());
+      throw NumericalError("Specimen '" + id + "': the conformal map sends landmark '" + landmarkNames[j] +
+                           "' to no point of the sphere (the images of its triangle's corners cancel or are not finite).");
+    result.push_back(sum.normalized());
+    images.push_back(*result.back());
     imageNames.push_back(landmarkNames[j]);
   }
   // Two landmarks that the map sends to one point of the sphere cannot be separated by d_i (and
   // would leave the specimen's rotation undetermined): this specimen fails, the others go on.
-  requireDistinctLandmarks(images, imageNames,
-                           "specimen '" + work.entry->id + "' (their images under the conformal map)");
+  requireDistinctLandmarks(images, imageNames, "specimen '" + id + "' (their images under the conformal map)");
   // The spherical Procrustes needs two images that are neither equal nor antipodal; checked here,
   // with its own rule, so that only this specimen fails.
-  if (!hasTwoIndependentLandmarks(work.sphereLandmarks))
-    throw InvalidInputError("Specimen '" + work.entry->id +
+  if (!hasTwoIndependentLandmarks(result))
+    throw InvalidInputError("Specimen '" + id +
                             "': the conformal map sends all its landmarks to one point or its antipode "
                             "(|l_0 x l_k| <= 1e-6), so its rotation cannot be fitted.");
-  work.seconds.emplace_back("conformal_map", since(start));
-  progress.step(1.0, "mapped " + work.entry->id);
+  return result;
 }
 
-void correspondSpecimen(SpecimenWork& work, const Eigen::Matrix3d& rotation, const std::vector<Vec3>& consensus,
-                        const std::vector<std::string>& landmarkNames, const SphereLddmmOptions& lddmmOptions,
-                        const TriangleMesh& samplingSphere, const std::filesystem::path& stagingDir,
-                        const Progress& progress) {
-  const std::string& id = work.entry->id;
-  auto start = Clock::now();
-  work.stage = "lddmm";
+SpecimenFlow flowInputs(const SpecimenResults& specimen, const Eigen::Matrix3d& rotation,
+                        const std::vector<Vec3>& consensus, double kernelWidth) {
   // Present landmarks only: a missing landmark is neither a source nor a target of d_i.
-  std::vector<Vec3> sources, targets;
-  std::vector<std::string> names;
+  SpecimenFlow flow;
+  flow.rotation = rotation;
+  flow.kernelWidth = kernelWidth;
   for (size_t j = 0; j < consensus.size(); ++j) {
-    if (!work.sphereLandmarks[j]) continue;
-    sources.push_back((rotation * *work.sphereLandmarks[j]).normalized());
-    targets.push_back(consensus[j]);
-    names.push_back(landmarkNames[j]);
+    if (!specimen.sphereLandmarks[j]) continue;
+    flow.sources.push_back((rotation * *specimen.sphereLandmarks[j]).normalized());
+    flow.targets.push_back(consensus[j]);
   }
+  return flow;
+}
+
+void flowSpecimen(const SpecimenResults& specimen, SpecimenFlow& flow, const std::vector<std::string>& landmarkNames,
+                  const SphereLddmmOptions& lddmmOptions, StageSeconds& seconds, std::string& stage,
+                  const Progress& progress) {
+  const std::string& id = specimen.entry.id;
+  const TriangleMesh& surface = specimen.input.surface;
+  auto start = Clock::now();
+  stage = "lddmm";
   SphereLddmmOptions options = lddmmOptions;
-  options.landmarkNames = names;
+  options.kernelWidth = flow.kernelWidth;
+  options.landmarkNames.clear();
+  for (size_t j = 0; j < landmarkNames.size(); ++j)
+    if (specimen.sphereLandmarks[j]) options.landmarkNames.push_back(landmarkNames[j]);
   options.context = "specimen '" + id + "'";
-  work.lddmm = shootSphereLandmarks(sources, targets, options, progress.sub(0.0, 0.1));
-  work.seconds.emplace_back("lddmm_shooting", since(start));
+  flow.lddmm = shootSphereLandmarks(flow.sources, flow.targets, options, progress.sub(0.0, 0.15));
+  seconds.emplace_back("lddmm_shooting", since(start));
 
   start = Clock::now();
-  std::vector<Vec3> rotated(work.sphere.size());
-  for (size_t v = 0; v < rotated.size(); ++v) rotated[v] = (rotation * work.sphere[v]).normalized();
-  std::vector<Vec3> mapped = rotated;
-  flowOnSphere(work.lddmm.flow, mapped, progress.sub(0.1, 0.6));
-  work.lddmm.flow = {};  // the recorded field is no longer needed
-  for (size_t v = 0; v < mapped.size(); ++v)
-    if (!mapped[v].allFinite())
+  const std::vector<Vec3>& sphere = specimen.map->sphere;
+  std::vector<Vec3> rotated(sphere.size());
+  for (size_t v = 0; v < rotated.size(); ++v) rotated[v] = (flow.rotation * sphere[v]).normalized();
+  flow.mapped = rotated;
+  flowOnSphere(flow.lddmm.flow, flow.mapped, progress.sub(0.15, 0.9));
+  flow.lddmm.flow = {};  // the recorded field is no longer needed
+  for (size_t v = 0; v < flow.mapped.size(); ++v)
+    if (!flow.mapped[v].allFinite())
       throw NumericalError("The landmark-matching map of specimen '" + id + "' sends vertex " + std::to_string(v) +
                            " to a point that is not finite.");
-  work.stage = "folds";
-  work.folds = measureSphereFolds(work.surface.triangles, rotated, mapped);
-  work.seconds.emplace_back("lddmm_flow", since(start));
-  if (work.folds.foldedTriangles > 0)
+  stage = "folds";
+  flow.folds = measureSphereFolds(surface.triangles, rotated, flow.mapped);
+  seconds.emplace_back("lddmm_flow", since(start));
+  if (flow.folds.foldedTriangles > 0)
     throw NumericalError("The landmark-matching map of specimen '" + id + "' folds " +
-                         std::to_string(work.folds.foldedTriangles) +
-                         " triangles (smallest signed area ratio " + std::to_string(work.folds.minAreaRatio) +
-                         "); try a larger kernel_width.");
-  for (size_t j = 0, k = 0; j < consensus.size(); ++j) {
-    if (!work.landmarkPoints[j]) continue;
-    const Triangle& t = work.surface.triangles[work.landmarkPoints[j]->triangle];
-    const Vec3& b = work.landmarkPoints[j]->barycentric;
-    const Vec3 image = Vec3(b[0] * mapped[t[0]] + b[1] * mapped[t[1]] + b[2] * mapped[t[2]]).normalized();
-    work.meshLandmarkResidual = std::max(work.meshLandmarkResidual, sphere::geodesicDistance(image, targets[k++]));
+                         std::to_string(flow.folds.foldedTriangles) + " triangles (smallest signed area ratio " +
+                         std::to_string(flow.folds.minAreaRatio) + "); try a larger kernel_width.");
+  flow.meshLandmarkResidual = 0.0;
+  for (size_t j = 0, k = 0; j < specimen.input.landmarkPoints.size(); ++j) {
+    const auto& point = specimen.input.landmarkPoints[j];
+    if (!point) continue;
+    const Triangle& t = surface.triangles[point->triangle];
+    const Vec3& b = point->barycentric;
+    const Vec3 image = Vec3(b[0] * flow.mapped[t[0]] + b[1] * flow.mapped[t[1]] + b[2] * flow.mapped[t[2]]).normalized();
+    flow.meshLandmarkResidual = std::max(flow.meshLandmarkResidual, sphere::geodesicDistance(image, flow.targets[k++]));
   }
+  progress.step(1.0, "flowed " + id);
+}
 
-  start = Clock::now();
-  progress.step(0.6, "writing the sphere of " + id);
-  TriangleMesh sphereMesh;
-  sphereMesh.triangles = work.surface.triangles;
-  sphereMesh.vertices = mapped;
-  writePly(stagingDir / "spheres" / (id + ".ply"), sphereMesh);
-  work.seconds.emplace_back("write_sphere", since(start));
+SpecimenRemesh remeshSpecimen(const SpecimenResults& specimen, const TriangleMesh& samplingSphere,
+                              const Progress& progress) {
+  SphereResamplingResult resampled =
+      resampleOnSphere(specimen.input.surface, specimen.flow->mapped, samplingSphere, {}, progress);
+  SpecimenRemesh result;
+  result.fallbackPoints = resampled.fallbackPoints;
+  result.maxFallbackDistance = resampled.maxFallbackDistance;
+  result.skippedSphereTriangles = resampled.skippedTriangles;
+  result.remesh = std::move(resampled.remesh);
+  return result;
+}
 
-  start = Clock::now();
-  work.stage = "resampling";
-  SphereResamplingResult resampled = resampleOnSphere(work.surface, mapped, samplingSphere, {}, progress.sub(0.65, 0.9));
-  work.resamplingFallbacks = resampled.fallbackPoints;
-  work.resamplingMaxFallbackDistance = resampled.maxFallbackDistance;
-  work.resamplingSkippedTriangles = resampled.skippedTriangles;
-  work.remesh = std::move(resampled.remesh);
-  work.seconds.emplace_back("resampling", since(start));
-
-  start = Clock::now();
-  progress.step(0.9, "writing the remesh of " + id);
-  writePly(stagingDir / "remesh" / (id + ".ply"), work.remesh);
-  work.seconds.emplace_back("write_remesh", since(start));
-  // The surface and its sphere are no longer needed: keep the memory bounded on large samples.
-  work.surface = {};
-  work.sphere = {};
-  progress.step(1.0, "done " + id);
+std::size_t estimatedSpecimenBytes(int vertexCount) {
+  // Peak resident memory of `map` grows by about this much per vertex (docs/analysis-object.md).
+  constexpr std::size_t kBytesPerVertex = 2500;
+  return static_cast<std::size_t>(std::max(vertexCount, 0)) * kBytesPerVertex;
 }
 
 }  // namespace ms::pipeline

@@ -1,74 +1,63 @@
 #pragma once
-// The per-specimen stages of the run pipeline (internal to core/pipeline).
-#include <filesystem>
+// The per-specimen steps of the run pipeline (internal to core/pipeline), each a function from
+// earlier results to its own result object (specimen_results.h). Errors name the specimen.
 #include <functional>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "core/common/progress.h"
 #include "core/conformal/spherical_conformal_map.h"
 #include "core/correspondence/sphere_lddmm.h"
 #include "core/io/mesh_io.h"
-#include "core/landmarks/landmark_projection.h"
-#include "core/pipeline/correspondence_pipeline.h"
+#include "core/pipeline/conformal_map_cache.h"
+#include "core/pipeline/specimen_results.h"
 #include "core/project/project.h"
 
 namespace ms::pipeline {
 
-struct SpecimenWork {
-  const SpecimenEntry* entry = nullptr;
-  // Stage 1: loading and checking.
-  TriangleMesh surface;
-  std::vector<std::optional<SurfacePoint>> landmarkPoints;  // template order
-  std::vector<std::optional<Vec3>> landmarkPositions;      // on the surface
-  double landmarkProjectionMaxDistance = 0.0;
-  std::vector<std::string> warnings;
-  std::vector<std::string> problems;  // non-empty: the specimen is invalid
-  // Stages 2-6: the stage running now (for the failure report) and the failure, if any.
-  std::string stage;
-  std::optional<FailedSpecimen> failure;
-  // Stage 2: conformal map f_i and landmark images f_i(l_ij).
-  std::vector<Vec3> sphere;
-  ConformalQuality conformalQuality;
-  std::vector<std::string> conformalNotes;
-  std::vector<std::optional<Vec3>> sphereLandmarks;
-  // Stage 3: spherical Procrustes (this specimen's rotation g_i and residual).
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  double gpaResidual = 0.0;
-  // Stages 4-6: d_i, folds, resampling.
-  SphereLddmmResult lddmm;             // the flow itself is dropped after use
-  double meshLandmarkResidual = 0.0;   // landmark images on the piecewise-flat h_i(M_i) vs c_j (rad)
-  SphereFoldReport folds;
-  int resamplingFallbacks = 0;
-  double resamplingMaxFallbackDistance = 0.0;
-  int resamplingSkippedTriangles = 0;
-  TriangleMesh remesh;
-  std::vector<std::pair<std::string, double>> seconds;  // stage -> wall time
-};
+// Step 1: reads the mesh (and its content hash), checks its topology, reads and projects the
+// landmarks. Problems are collected in input.problems (never thrown) so that every invalid
+// specimen can be named at once.
+void loadAndCheckSpecimen(SpecimenResults& specimen, const LandmarkTemplate& landmarkTemplate,
+                          const MeshLoader& loader, const Progress& progress);
 
-// Loads the mesh, checks its topology, reads and projects the landmarks. Problems are collected in
-// work.problems (never thrown) so that every invalid specimen can be named at once.
-void loadAndCheckSpecimen(SpecimenWork& work, const LandmarkTemplate& landmarkTemplate, const MeshLoader& loader,
-                          const Progress& progress);
+// Step 1 again after a landmark edit: positions from the surface points, and the problems of the
+// landmarks (fewer than two present, coinciding ones) replace the earlier landmark problems.
+void placeLandmarks(SpecimenResults& specimen, const std::vector<std::optional<SurfacePoint>>& points,
+                    const LandmarkTemplate& landmarkTemplate);
 
-// Runs one specimen's stage job; an InvalidInputError or NumericalError of this specimen is stored
-// in work.failure (stage: work.stage) instead of propagating. CancelledError, FileError and every
-// other exception propagate (they concern the whole run).
-void isolateSpecimenFailure(SpecimenWork& work, const std::function<void()>& job);
+// Runs one specimen's step; an InvalidInputError or NumericalError of this specimen is stored in
+// specimen.failure (the step named by `stage` when it was thrown) instead of propagating.
+// CancelledError, FileError and every other exception propagate (they concern the whole run).
+void isolateSpecimenFailure(SpecimenResults& specimen, const std::function<void(std::string& stage)>& job);
 
-// Spherical conformal map and the landmark images on the sphere (refused when two images coincide,
-// chordal distance < 1e-9: no rotation or diffeomorphism could separate them). Safe to run for several specimens
-// at once (CHOLMOD with the reference BLAS keeps no shared state; see docs/correspondence.md).
-void mapSpecimenToSphere(SpecimenWork& work, const std::vector<std::string>& landmarkNames,
-                         const SphericalConformalMapOptions& options, const Progress& progress);
+// Step 2: the spherical conformal map f_i, read from `cache` when it holds it (then stored there
+// when computed). Safe to run for several specimens at once (see docs/correspondence.md).
+SpecimenConformalMap mapSpecimenToSphere(const SpecimenResults& specimen, const SphericalConformalMapOptions& options,
+                                         ConformalMapCache* cache, const Progress& progress);
 
-// The LDDMM d_i onto `consensus`, the fold check (NumericalError if any), spheres/<id>.ply,
-// resampling onto `samplingSphere` and remesh/<id>.ply, all under `stagingDir`.
-void correspondSpecimen(SpecimenWork& work, const Eigen::Matrix3d& rotation, const std::vector<Vec3>& consensus,
-                        const std::vector<std::string>& landmarkNames, const SphereLddmmOptions& lddmmOptions,
-                        const TriangleMesh& samplingSphere, const std::filesystem::path& stagingDir,
-                        const Progress& progress);
+// The landmark images f_i(l_ij), refused when two coincide (chordal distance < 1e-9) or all lie on
+// one point and its antipode (no rotation could be fitted).
+std::vector<std::optional<Vec3>> landmarkImagesOnSphere(const SpecimenResults& specimen,
+                                                        const std::vector<std::string>& landmarkNames);
+
+// The inputs of step 4 for this specimen: g_i, g_i(f_i(l_ij)) and c_j of its present landmarks.
+SpecimenFlow flowInputs(const SpecimenResults& specimen, const Eigen::Matrix3d& rotation,
+                        const std::vector<Vec3>& consensus, double kernelWidth);
+
+// Steps 4-5: the LDDMM d_i from flow.sources to flow.targets, h_i(M_i), the fold check
+// (NumericalError if any) and the landmark residual on the piecewise-flat h_i(M_i).
+void flowSpecimen(const SpecimenResults& specimen, SpecimenFlow& flow, const std::vector<std::string>& landmarkNames,
+                  const SphereLddmmOptions& lddmmOptions, StageSeconds& seconds, std::string& stage,
+                  const Progress& progress);
+
+// Step 6: resampling h_i^-1 on `samplingSphere`.
+SpecimenRemesh remeshSpecimen(const SpecimenResults& specimen, const TriangleMesh& samplingSphere,
+                              const Progress& progress);
+
+// The working memory of the heaviest step (the conformal map) of a mesh of `vertexCount` vertices,
+// an upper estimate measured on 150k-1M-vertex meshes (docs/analysis-object.md "Memory").
+std::size_t estimatedSpecimenBytes(int vertexCount);
 
 }  // namespace ms::pipeline
