@@ -62,6 +62,12 @@ function(morphosphere_fuzzed_module target)
   endif()
 endfunction()
 
+# Opts an executable into the process-wide OpenMP/BLAS adjustments (core/runtime_tuning): the whole
+# library is linked so that its GOMP_parallel definition and start-up policy take effect.
+function(morphosphere_runtime_tuning target)
+  target_link_libraries(${target} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,ms_core_runtime_tuning>")
+endfunction()
+
 # A GoogleTest executable registered with ctest, one ctest entry per test case.
 function(morphosphere_test NAME)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -92,6 +98,10 @@ function(morphosphere_layer_modules LAYER OUT_VAR)
   foreach(list_file IN LISTS module_lists)
     get_filename_component(module_dir ${list_file} DIRECTORY)
     get_filename_component(module ${module_dir} NAME)
+    # Opt-in only, through morphosphere_runtime_tuning(<target>).
+    if(LAYER STREQUAL "core" AND module STREQUAL "runtime_tuning")
+      continue()
+    endif()
     list(APPEND modules ms_${LAYER}_${module})
   endforeach()
   set(${OUT_VAR} ${modules} PARENT_SCOPE)

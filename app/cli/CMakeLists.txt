@@ -24,3 +24,4 @@ target_link_libraries(morphosphere-cli PRIVATE ${core_modules} ms_viz_volume_typ
 # Building the CLI builds the module it loads.
 add_dependencies(morphosphere-cli morphosphere-vtk-formats)
 morphosphere_warnings(morphosphere-cli)
+morphosphere_runtime_tuning(morphosphere-cli)

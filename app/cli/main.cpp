@@ -7,7 +7,7 @@
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
 #include "core/common/errors.h"
-#include "core/conformal/blas_policy.h"
+#include "core/runtime_tuning/runtime_tuning.h"
 
 namespace {
 
@@ -36,7 +36,7 @@ void printUsage(std::FILE* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ms::applyBlasPolicy();
+  ms::applyRuntimeTuning();  // before the input is read: OpenBLAS's idle pool stops spinning
   if (argc < 2) {
     printUsage(stderr);
     return ms::cli::kExitUsage;

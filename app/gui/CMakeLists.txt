@@ -12,4 +12,5 @@ target_link_libraries(morphosphere PRIVATE
   ms_core_project ms_core_prepare ms_core_landmarks ms_core_topology ms_core_io ms_core_mesh ms_core_common
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Concurrent Threads::Threads)
 morphosphere_warnings(morphosphere)
+morphosphere_runtime_tuning(morphosphere)
 vtk_module_autoinit(TARGETS morphosphere MODULES ${VTK_LIBRARIES})

@@ -33,7 +33,6 @@ SurfaceSpdSolver::SurfaceSpdSolver(const ClosedSurfaceGraph& graph)
 
 SurfaceSpdSolver::SurfaceSpdSolver(int n, const std::vector<int>& columnStart, const std::vector<int>& rowIndex)
     : impl_(std::make_unique<Impl>()) {
-  applyBlasPolicy();
   if (n <= 0 || static_cast<int>(columnStart.size()) != n + 1 ||
       columnStart.back() != static_cast<int>(rowIndex.size()))
     throw InvalidInputError("Sparse solver: a pattern of " + std::to_string(rowIndex.size()) + " entries with " +

@@ -5,7 +5,7 @@
 #include "core/common/errors.h"
 #include "core/conformal/blas_policy.h"
 #include "core/conformal/closed_surface_graph.h"
-#include "core/conformal/inline_openmp_regions.h"
+#include "core/runtime_tuning/runtime_tuning.h"
 #include "core/conformal/sparse_spd_solver.h"
 #include "core/conformal/surface_laplacian.h"
 #include "core/mesh/icosphere.h"
@@ -72,11 +72,14 @@ TEST(VertexGraphPattern, RefusesACornerThatNamesNoVertex) {
 }
 
 TEST(InlineOpenMpRegions, AreTheOnesCholmodCallsInThisProgram) {
-  // The test executable links the core statically, like morphosphere-cli: CHOLMOD's regions run
-  // inline, and the map's report says so.
+  // The test executable links the runtime tuning, like morphosphere-cli: CHOLMOD's regions run
+  // inline, OpenBLAS one thread per call, and the map's report says so.
   EXPECT_TRUE(openMpRegionsRunInline());
   EXPECT_NE(sparseSolverBlasDescription().find("OpenMP regions inline"), std::string::npos)
       << sparseSolverBlasDescription();
+  if (sparseSolverBlasDescription().find("OpenBLAS") != std::string::npos) {
+    EXPECT_NE(sparseSolverBlasDescription().find("1 thread per call"), std::string::npos) << sparseSolverBlasDescription();
+  }
 }
 
 TEST(SurfaceSpdSolver, ReportsAMatrixThatIsNotPositiveDefinite) {

@@ -22,3 +22,7 @@ morphosphere_test(test_project_analysis
   LIBS ms_core_pipeline ms_core_analysis ms_core_sample ms_core_correspondence ms_core_conformal ms_core_project
        ms_core_landmarks ms_core_topology ms_core_io ms_core_mesh ms_core_common
   LABELS "core;pipeline")
+# Like the programs: CHOLMOD's OpenMP regions inline, OpenBLAS one thread per call (faster maps).
+foreach(target test_pipeline test_pipeline_realdata test_project_analysis)
+  morphosphere_runtime_tuning(${target})
+endforeach()

@@ -5,3 +5,4 @@ morphosphere_test(test_robustness
   LIBS ms_core_pipeline ms_core_sample ms_core_correspondence ms_core_conformal ms_core_project ms_core_landmarks
        ms_core_topology ms_core_io ms_core_mesh ms_core_common
   LABELS "core;robustness")
+morphosphere_runtime_tuning(test_robustness)
