@@ -40,6 +40,51 @@ std::string formatNumber(double value) {
   return buffer;
 }
 
+void requireFiniteVertices(const TriangleMesh& surface) {
+  for (int v = 0; v < surface.vertexCount(); ++v)
+    if (!surface.vertices[v].allFinite())
+      throw InvalidInputError("Vertex " + std::to_string(v) + " has a non-finite coordinate.");
+}
+
+// FLASH south-pole step (Choi, Lam & Lui 2015, Sec. 3.2) on `sphere`, kept only when it folds no
+// more triangles than the harmonic north-pole step left: the Beltrami system has no positivity
+// guarantee on a poor triangulation (the refinement then lowers the north-step map's distortion).
+void applySouthPoleStep(const TriangleMesh& surface, const ClosedSurfaceGraph& graph, double fixedFraction,
+                        std::vector<Vec3>& sphere, std::vector<std::string>& notes) {
+  const int northFolds = countSphericalFolds(surface.triangles, sphere);
+  const std::vector<Vec3> northSphere = sphere;
+  const SouthPoleStepResult south = flashSouthPoleStep(surface, graph, fixedFraction, sphere);
+  if (const int southFolds = countSphericalFolds(surface.triangles, sphere); southFolds > northFolds) {
+    notes.push_back("The south-pole Beltrami step would have folded " + std::to_string(southFolds) +
+                    " triangles (the harmonic step folded " + std::to_string(northFolds) + "); it was skipped.");
+    sphere = northSphere;
+  }
+  if (south.attempts > 1)
+    notes.push_back("The south-pole Beltrami solve needed " + std::to_string(south.fixedVertices) +
+                    " fixed vertices (attempt " + std::to_string(south.attempts) + ").");
+}
+
+// Folded or degenerate spherical triangles after the FLASH steps are untangled (the refinement
+// never creates a fold, so a fold-free start gives a fold-free result). False when there were none.
+bool untangleFolds(const TriangleMesh& surface, std::vector<Vec3>& sphere, std::vector<std::string>& notes) {
+  const FoldUntanglingOptions untangling;
+  if (countBadSphericalTriangles(surface.triangles, sphere, untangling.minShapeQuality) == 0) return false;
+  const FoldUntanglingResult untangled = untangleSphericalMap(surface.triangles, sphere, untangling);
+  notes.push_back("Untangling: " + std::to_string(untangled.initialFolds) + " folded and " +
+                  std::to_string(untangled.initialDegenerate) + " degenerate spherical triangles after the FLASH steps; " +
+                  std::to_string(untangled.movedVertices) + " vertex moves in " + std::to_string(untangled.sweeps) +
+                  " sweeps left " + std::to_string(untangled.finalFolds) + " folded and " +
+                  std::to_string(untangled.finalDegenerate) + " degenerate.");
+  return true;
+}
+
+// Postcondition for every caller: a map with a non-finite vertex is a failure, never an output.
+void requireFiniteMap(const std::vector<Vec3>& sphere) {
+  for (size_t v = 0; v < sphere.size(); ++v)
+    if (!sphere[v].allFinite())
+      throw NumericalError("The spherical map sends vertex " + std::to_string(v) + " to a point that is not finite.");
+}
+
 }  // namespace
 
 SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
@@ -50,9 +95,7 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
   StageClock clock(result.stageSeconds);
 
   progress.step(0.0, "checking the surface");
-  for (int v = 0; v < surface.vertexCount(); ++v)
-    if (!surface.vertices[v].allFinite())
-      throw InvalidInputError("Vertex " + std::to_string(v) + " has a non-finite coordinate.");
+  requireFiniteVertices(surface);
   // The fill-reducing ordering (symbolic analysis) needs only the vertex graph's pattern: with a
   // second core it runs while this thread checks the topology and assembles the first system,
   // which together take about as long.
@@ -89,21 +132,7 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
   clock.finish("north_pole_step");
 
   progress.step(0.45, "Beltrami correction (FLASH south-pole step)");
-  const int northFolds = countSphericalFolds(surface.triangles, sphere);
-  const std::vector<Vec3> northSphere = sphere;
-  const SouthPoleStepResult south =
-      flashSouthPoleStep(surface, graph, options.southPoleFixedFraction, sphere);
-  if (const int southFolds = countSphericalFolds(surface.triangles, sphere); southFolds > northFolds) {
-    // The Beltrami system has no positivity guarantee on a poor triangulation: keep the north-step
-    // map (the refinement then lowers its distortion without folding).
-    result.notes.push_back("The south-pole Beltrami step would have folded " + std::to_string(southFolds) +
-                           " triangles (the harmonic step folded " + std::to_string(northFolds) +
-                           "); it was skipped.");
-    sphere = northSphere;
-  }
-  if (south.attempts > 1)
-    result.notes.push_back("The south-pole Beltrami solve needed " + std::to_string(south.fixedVertices) +
-                           " fixed vertices (attempt " + std::to_string(south.attempts) + ").");
+  applySouthPoleStep(surface, graph, options.southPoleFixedFraction, sphere, result.notes);
   clock.finish("south_pole_step");
 
   MobiusCentringOptions centring;
@@ -115,16 +144,7 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     clock.finish("mobius_centring");
   }
 
-  const FoldUntanglingOptions untangling;
-  if (countBadSphericalTriangles(surface.triangles, sphere, untangling.minShapeQuality) > 0) {
-    // The refinement never creates a fold, so a fold-free start gives a fold-free result.
-    const FoldUntanglingResult untangled = untangleSphericalMap(surface.triangles, sphere, untangling);
-    result.notes.push_back("Untangling: " + std::to_string(untangled.initialFolds) + " folded and " +
-                           std::to_string(untangled.initialDegenerate) +
-                           " degenerate spherical triangles after the FLASH steps; " +
-                           std::to_string(untangled.movedVertices) + " vertex moves in " +
-                           std::to_string(untangled.sweeps) + " sweeps left " + std::to_string(untangled.finalFolds) +
-                           " folded and " + std::to_string(untangled.finalDegenerate) + " degenerate.");
+  if (untangleFolds(surface, sphere, result.notes)) {
     if (options.centreMass) centreOnSphere(sphere, areas, centring);
     clock.finish("untangling");
   }
@@ -148,10 +168,7 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     clock.finish("refinement");
   }
 
-  // Postcondition for every caller: a map with a non-finite vertex is a failure, never an output.
-  for (size_t v = 0; v < sphere.size(); ++v)
-    if (!sphere[v].allFinite())
-      throw NumericalError("The spherical map sends vertex " + std::to_string(v) + " to a point that is not finite.");
+  requireFiniteMap(sphere);
 
   progress.step(0.95, "measuring distortion");
   result.sphere.vertices = std::move(sphere);

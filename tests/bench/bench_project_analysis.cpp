@@ -106,7 +106,7 @@ void BM_RunAfterLandmarkMove(benchmark::State& state) {
   const fs::path out = scratch("run_moved_out");
   const fs::path cache = scratch("run_moved_cache");
   ms::runCorrespondencePipeline(project, out / "R", runOptions(project, cache));  // fills the cache
-  double delta = 0.002;
+  double delta = 1.0;  // mm along x, then projected back onto the surface
   for (auto _ : state) {
     state.PauseTiming();
     moveLandmarkInFile(project.specimens[3].landmarks, 2, delta);
