@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -87,46 +88,14 @@ void requireFiniteMap(const std::vector<Vec3>& sphere) {
 
 }  // namespace
 
-SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
-                                                const SphericalConformalMapOptions& options,
-                                                const Progress& progress) {
-  const auto start = std::chrono::steady_clock::now();
-  SphericalMapResult result;
-  StageClock clock(result.stageSeconds);
-
-  progress.step(0.0, "checking the surface");
-  requireFiniteVertices(surface);
-  // The fill-reducing ordering (symbolic analysis) needs only the vertex graph's pattern: with a
-  // second core it runs while this thread checks the topology and assembles the first system,
-  // which together take about as long.
-  struct Analysis {
-    VertexGraphPattern pattern;
-    std::unique_ptr<SurfaceSpdSolver> solver;
-  };
-  BackgroundTask<Analysis> analysis(options.threads != 1 && hardwareThreadCount() > 1, [&surface] {
-    Analysis a{vertexGraphPattern(surface), nullptr};
-    a.solver = std::make_unique<SurfaceSpdSolver>(a.pattern.vertexCount, a.pattern.columnStart, a.pattern.rowIndex);
-    return a;
-  });
-  const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(surface);
-  clock.finish("topology");
-  // Surface-only work for the later stages, done here while the ordering may still be running.
-  const ConformalQualityReference qualityReference = conformalQualityReference(surface);
+// Steps 1-4 on a checked surface (`graph`) with its analysed solver: FLASH north- and south-pole
+// steps, Möbius centring, untangling, refinement, the quality report.
+static void mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
+                       const std::function<SurfaceSpdSolver&()>& analysedSolver,
+                       const ConformalQualityReference& qualityReference,
+                       const ConformalRefinementSurface& refinementSurface, const SphericalConformalMapOptions& options,
+                       StageClock& clock, SphericalMapResult& result, const Progress& progress) {
   const std::vector<double>& areas = qualityReference.vertexAreas;
-  const ConformalRefinementSurface refinementSurface =
-      options.refinementIterations > 0 ? prepareConformalRefinement(surface, options.threads) : ConformalRefinementSurface{};
-
-  progress.step(0.1, "ordering the sparse system");
-  SurfaceSpdSolver* solver = nullptr;
-  const auto analysedSolver = [&]() -> SurfaceSpdSolver& {
-    if (solver != nullptr) return *solver;
-    Analysis& ready = analysis.get();
-    if (ready.pattern.columnStart != graph.columnStart || ready.pattern.rowIndex != graph.rowIndex)
-      throw NumericalError("Internal error: the solver's vertex graph differs from the checked surface's.");
-    solver = ready.solver.get();
-    clock.finish("symbolic_analysis");  // what is left of it once the first system is assembled
-    return *solver;
-  };
   NorthPoleStepResult north = flashNorthPoleStep(surface, graph, analysedSolver);
   std::vector<Vec3> sphere = std::move(north.sphere);
   clock.finish("north_pole_step");
@@ -178,8 +147,83 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
   if (result.quality.foldedTriangles > 0)
     result.notes.push_back(std::to_string(result.quality.foldedTriangles) +
                            " spherical triangles are folded (orientation not positive).");
+}
+
+SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
+                                                const SphericalConformalMapOptions& options,
+                                                const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  SphericalMapResult result;
+  StageClock clock(result.stageSeconds);
+
+  progress.step(0.0, "checking the surface");
+  requireFiniteVertices(surface);
+  // The fill-reducing ordering (symbolic analysis) needs only the vertex graph's pattern: with a
+  // second core it runs while this thread checks the topology and assembles the first system,
+  // which together take about as long.
+  struct Analysis {
+    VertexGraphPattern pattern;
+    std::unique_ptr<SurfaceSpdSolver> solver;
+  };
+  BackgroundTask<Analysis> analysis(options.threads != 1 && hardwareThreadCount() > 1, [&surface] {
+    Analysis a{vertexGraphPattern(surface), nullptr};
+    a.solver = std::make_unique<SurfaceSpdSolver>(a.pattern.vertexCount, a.pattern.columnStart, a.pattern.rowIndex);
+    return a;
+  });
+  const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(surface);
+  clock.finish("topology");
+  // Surface-only work for the later stages, done here while the ordering may still be running.
+  const ConformalQualityReference qualityReference = conformalQualityReference(surface);
+  const ConformalRefinementSurface refinementSurface =
+      options.refinementIterations > 0 ? prepareConformalRefinement(surface, options.threads) : ConformalRefinementSurface{};
+
+  progress.step(0.1, "ordering the sparse system");
+  SurfaceSpdSolver* solver = nullptr;
+  const auto analysedSolver = [&]() -> SurfaceSpdSolver& {
+    if (solver != nullptr) return *solver;
+    Analysis& ready = analysis.get();
+    if (ready.pattern.columnStart != graph.columnStart || ready.pattern.rowIndex != graph.rowIndex)
+      throw NumericalError("Internal error: the solver's vertex graph differs from the checked surface's.");
+    solver = ready.solver.get();
+    clock.finish("symbolic_analysis");  // what is left of it once the first system is assembled
+    return *solver;
+  };
+  mapCheckedSurface(surface, graph, analysedSolver, qualityReference, refinementSurface, options, clock, result,
+                    progress);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.step(1.0, "spherical map done");
+  return result;
+}
+
+SphericalConformalMapper::SphericalConformalMapper(const TriangleMesh& connectivity, SphericalConformalMapOptions options)
+    : triangles_(connectivity.triangles), vertexCount_(connectivity.vertexCount()), options_(options) {
+  auto graph = std::make_unique<ClosedSurfaceGraph>(buildClosedSurfaceGraph(connectivity));
+  solver_ = std::make_unique<SurfaceSpdSolver>(*graph);  // the ordering: once for every map
+  graph_ = std::move(graph);
+}
+
+SphericalConformalMapper::~SphericalConformalMapper() = default;
+
+SphericalMapResult SphericalConformalMapper::map(const TriangleMesh& surface, const Progress& progress) {
+  if (surface.vertexCount() != vertexCount_ || surface.triangles != triangles_)
+    throw InvalidInputError("This conformal mapper was made for " + std::to_string(vertexCount_) + " vertices and " +
+                            std::to_string(triangles_.size()) + " triangles; the surface has other triangles.");
+  const auto start = std::chrono::steady_clock::now();
+  SphericalMapResult result;
+  StageClock clock(result.stageSeconds);
+  progress.step(0.0, "checking the surface");
+  requireFiniteVertices(surface);
+  const ConformalQualityReference qualityReference = conformalQualityReference(surface);
+  const ConformalRefinementSurface refinementSurface = options_.refinementIterations > 0
+                                                           ? prepareConformalRefinement(surface, options_.threads)
+                                                           : ConformalRefinementSurface{};
+  clock.finish("surface_data");
+  SurfaceSpdSolver& solver = *solver_;
+  mapCheckedSurface(surface, *graph_, [&solver]() -> SurfaceSpdSolver& { return solver; }, qualityReference,
+                    refinementSurface, options_, clock, result, progress);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.step(1.0, "spherical map done");
+  ++maps_;
   return result;
 }
 

@@ -11,6 +11,7 @@
 //  4. Refinement beyond FLASH: preconditioned descent of the discrete conformal energy on the
 //     sphere with a fold-safe line search (conformal_refinement.h), then centring again.
 #include <array>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -67,6 +68,37 @@ struct SphericalMapResult {
 SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
                                                 const SphericalConformalMapOptions& options = {},
                                                 const Progress& progress = {});
+
+struct ClosedSurfaceGraph;
+class SurfaceSpdSolver;
+
+// The stateful form of computeSphericalConformalMap (as geometry-central pairs one-off functions
+// with solvers): the topology check (closed-surface graph) and the sparse system's fill-reducing
+// ordering (symbolic analysis) are done once for a connectivity, and every map() of a surface with
+// those triangles only refactorizes numerically and runs the steps. Pays where one connectivity is
+// mapped repeatedly: specimens remeshed to one template, a surface mapped again after its vertices
+// moved, a sweep of options. The output equals computeSphericalConformalMap's bit for bit.
+class SphericalConformalMapper {
+public:
+  // Throws InvalidInputError when the triangles are not one closed, manifold, oriented genus-0 surface.
+  explicit SphericalConformalMapper(const TriangleMesh& connectivity, SphericalConformalMapOptions options = {});
+  ~SphericalConformalMapper();
+  SphericalConformalMapper(const SphericalConformalMapper&) = delete;
+  SphericalConformalMapper& operator=(const SphericalConformalMapper&) = delete;
+
+  // InvalidInputError when `surface` has other triangles or a non-finite vertex; NumericalError as
+  // computeSphericalConformalMap. Not safe to call from two threads at once (one mapper per thread).
+  SphericalMapResult map(const TriangleMesh& surface, const Progress& progress = {});
+  int mapsComputed() const { return maps_; }
+
+private:
+  std::vector<Triangle> triangles_;
+  int vertexCount_ = 0;
+  SphericalConformalMapOptions options_;
+  std::unique_ptr<const ClosedSurfaceGraph> graph_;
+  std::unique_ptr<SurfaceSpdSolver> solver_;
+  int maps_ = 0;
+};
 
 // Distortion of a spherical map `sphere` (same vertex order and triangles) of `surface`.
 ConformalQuality measureConformalQuality(const TriangleMesh& surface, const TriangleMesh& sphere);

@@ -210,3 +210,26 @@ TEST(ConformalQuality, PreparedReferenceGivesTheSameFigures) {
 
 }  // namespace
 }  // namespace ms
+
+namespace ms {
+namespace {
+
+TEST(SphericalConformalMapper, MapsSurfacesOfOneConnectivityAsTheOneOffFunctionDoesBitForBit) {
+  const TriangleMesh first = test::bumpySphere(4, 0.2);
+  TriangleMesh second = first;
+  for (Vec3& p : second.vertices) p = Vec3(1.3 * p.x(), p.y(), 0.8 * p.z() + 0.1 * p.x() * p.y());
+  SphericalConformalMapper mapper(first);
+  const TriangleMesh* surfaces[] = {&first, &second, &first};
+  for (const TriangleMesh* surface : surfaces) {
+    const SphericalMapResult reused = mapper.map(*surface);
+    const SphericalMapResult oneOff = computeSphericalConformalMap(*surface);
+    EXPECT_EQ(reused.sphere.vertices, oneOff.sphere.vertices);
+    EXPECT_EQ(reused.notes, oneOff.notes);
+    EXPECT_EQ(reused.quality.angleDistortionMeanDeg, oneOff.quality.angleDistortionMeanDeg);
+  }
+  EXPECT_EQ(mapper.mapsComputed(), 3);
+  EXPECT_THROW(mapper.map(test::bumpySphere(3, 0.2)), InvalidInputError);  // other triangles
+}
+
+}  // namespace
+}  // namespace ms
