@@ -274,8 +274,9 @@ SpecimenRemesh remeshSpecimen(const SpecimenResults& specimen, const TriangleMes
 }
 
 std::size_t estimatedSpecimenBytes(int vertexCount) {
-  // Peak resident memory of `map` grows by about this much per vertex (docs/analysis-object.md).
-  constexpr std::size_t kBytesPerVertex = 2500;
+  // 2.2 x the measured peak of `map` on a 1M-vertex mesh (1.36 GB; docs/analysis-object.md), for
+  // the flow and the remesh beside it: two 1M-vertex specimens fit in the default 8 GB budget.
+  constexpr std::size_t kBytesPerVertex = 3000;
   return static_cast<std::size_t>(std::max(vertexCount, 0)) * kBytesPerVertex;
 }
 

@@ -2,6 +2,7 @@
 //   BM_AnalyzeShapes/8     the whole analysis (target ≤ 2 s)
 //   BM_ShapePca/200        PCA of 200 aligned specimens (target ≤ 10 s, ≤ 4 GB)
 //   BM_AnalyzeShapes/200   the whole analysis of 200 specimens, for scale
+//   BM_AnalyzeShapes/500   500 specimens (target <= 30 s, <= 8 GB)
 //   BM_WriteOutputs/8      writing the CSV/PLY outputs of 8 specimens
 // Peak resident memory of the process so far is reported as the counter peak_rss_MB: run one
 // benchmark per process (--benchmark_filter) to read it per benchmark.
@@ -89,7 +90,7 @@ void BM_AnalyzeShapes(benchmark::State& state) {
   state.counters["comparison_s"] = timings.comparison;
   state.counters["peak_rss_MB"] = peakRssMegabytes();
 }
-BENCHMARK(BM_AnalyzeShapes)->Arg(8)->Arg(200)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_AnalyzeShapes)->Arg(8)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_ShapePca(benchmark::State& state) {
   const ms::TriangleMesh sphere = ms::makeIcosphere(kLevel);

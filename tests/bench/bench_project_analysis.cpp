@@ -57,6 +57,9 @@ void BM_UpdateAfterLandmarkMove(benchmark::State& state) {
   }
   state.counters["conformal_maps"] = analysis.lastUpdateCounts().conformalMaps;
   state.counters["flows"] = analysis.lastUpdateCounts().flows;
+  // Where the last update's time went (seconds): flows + remeshes, and the shape analysis.
+  for (const auto& [stage, seconds] : analysis.results().stageSeconds)
+    if (stage == "correspondence" || stage == "analysis") state.counters[stage + "_s"] = seconds;
 }
 BENCHMARK(BM_UpdateAfterLandmarkMove)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 

@@ -182,3 +182,43 @@ TEST(ProjectAnalysis, RefusesEditsItCannotApply) {
 
 }  // namespace
 }  // namespace ms
+
+#include <mutex>
+#include <thread>
+
+#include "core/pipeline/parallel_specimens.h"
+
+namespace ms {
+namespace {
+
+TEST(ParallelSpecimens, KeepsTheEstimatedMemoryOfTheJobsInFlightWithinTheBudget) {
+  // Four workers, jobs of 3 units under a budget of 8: never more than two at once; a job heavier
+  // than the whole budget still runs (alone).
+  const std::vector<std::size_t> bytes = {3, 3, 3, 3, 3, 20, 3};
+  std::mutex mutex;
+  int running = 0, mostRunning = 0, ran = 0;
+  std::size_t inFlight = 0, mostInFlight = 0;
+  pipeline::forEachSpecimen(
+      static_cast<int>(bytes.size()), 4, {}, "test",
+      [&](int i, const Progress&) {
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          ++running;
+          inFlight += bytes[i];
+          mostRunning = std::max(mostRunning, running);
+          if (bytes[i] <= 8) mostInFlight = std::max(mostInFlight, inFlight);
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        std::lock_guard<std::mutex> lock(mutex);
+        --running;
+        inFlight -= bytes[i];
+        ++ran;
+      },
+      bytes, 8);
+  EXPECT_EQ(ran, 7);
+  EXPECT_EQ(mostRunning, 2);
+  EXPECT_LE(mostInFlight, 8u);
+}
+
+}  // namespace
+}  // namespace ms
