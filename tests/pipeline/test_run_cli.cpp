@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/mesh_io.h"
+#include "core/mesh/icosphere.h"
 #include "core/project/project.h"
 #include "core/sample/sample_project.h"
 #include "tests/cli_check/cli_runner.h"
@@ -34,7 +36,7 @@ TEST(RunCli, AFailedSpecimenIsListedOnStdoutAndInTheReportAndTheExitCodeIsThree)
   saveProject(project, projectFile);
 
   const fs::path out = root / "out";
-  const CliResult r = runCli("run '" + projectFile.string() + "' --out '" + out.string() + "' --quiet");
+  const CliResult r = runCli("run '" + projectFile.string() + "' --out '" + out.string() + "' --quiet --no-cache");
   EXPECT_EQ(r.exitCode, 3) << r.output;
   EXPECT_EQ(r.output.rfind("FAILED: 1 of 5 specimens could not be mapped and are not in the output:\n  mirrored [" +
                                std::string(kFailingSpecimenStage) + "]: ",
@@ -57,9 +59,70 @@ TEST(RunCli, AFailedSpecimenIsListedOnStdoutAndInTheReportAndTheExitCodeIsThree)
   // Without the failing specimen: complete, exit code 0.
   project.specimens.pop_back();
   saveProject(project, projectFile);
-  const CliResult ok = runCli("run '" + projectFile.string() + "' --out '" + (root / "ok").string() + "' --quiet");
+  const CliResult ok = runCli("run '" + projectFile.string() + "' --out '" + (root / "ok").string() + "' --quiet --no-cache");
   EXPECT_EQ(ok.exitCode, 0) << ok.output;
   EXPECT_EQ(ok.output.find("FAILED"), std::string::npos) << ok.output;
+  fs::remove_all(root);
+}
+
+// The CLI links the runtime tuning (core/runtime_tuning): map's report says that CHOLMOD's OpenMP
+// regions run inline and OpenBLAS runs one thread per call.
+TEST(MapCli, TheReportsBlasFieldShowsTheRuntimeTuning) {
+  const fs::path root = fs::temp_directory_path() / ("ms_map_cli_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  writePly(root / "sphere.ply", makeIcosphere(3));
+  const CliResult r = runCli("map " + ms::testing::quoted((root / "sphere.ply").string()) + " --out " +
+                             ms::testing::quoted((root / "out.ply").string()) + " --report " +
+                             ms::testing::quoted((root / "report.json").string()));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(root / "report.json");
+  const std::string blas = nlohmann::json::parse(in)["blas"].get<std::string>();
+  EXPECT_NE(blas.find("CHOLMOD's OpenMP regions inline"), std::string::npos) << blas;
+  if (blas.find("OpenBLAS") != std::string::npos) {
+    EXPECT_NE(blas.find("1 thread per call"), std::string::npos) << blas;
+  }
+  fs::remove_all(root);
+}
+
+// `run` reads the conformal maps it stored in the XDG cache folder on the next run (same output
+// files), and --no-cache computes them all again.
+TEST(RunCli, UsesTheConformalMapCacheOfTheXdgFolderUnlessNoCache) {
+  const fs::path root = fs::temp_directory_path() / ("ms_run_cli_cache_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  SampleOptions sample;
+  sample.specimensPerGroup = 2;
+  sample.meshLevel = 4;
+  Project project = loadProject(writeSampleProject(root / "project", sample).projectFile);
+  project.settings.samplingLevel = 3;
+  const fs::path projectFile = root / "project" / "level3.json";
+  saveProject(project, projectFile);
+  const auto run = [&](const std::string& out, const std::string& flags) {
+    const CliResult r = ms::testing::runShell("XDG_CACHE_HOME=" + ms::testing::quoted((root / "cache").string()) + " " +
+                                              ms::testing::quoted(MORPHOSPHERE_BINARY_DIR "/bin/morphosphere-cli") +
+                                              " run " + ms::testing::quoted(projectFile.string()) + " --out " +
+                                              ms::testing::quoted((root / out).string()) + " --quiet " + flags +
+                                              " 2>/dev/null");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    std::ifstream in(root / out / "report.json");
+    const nlohmann::json report = nlohmann::json::parse(in);
+    int cached = 0;
+    for (const auto& s : report["specimens"]) cached += s["conformal"]["from_cache"].get<bool>();
+    return cached;
+  };
+  const auto bytes = [&](const std::string& file) {
+    std::ifstream in(root / file, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  EXPECT_EQ(run("first", ""), 0);
+  EXPECT_TRUE(fs::exists(root / "cache" / "morphosphere" / "conformal-maps"));
+  EXPECT_EQ(run("second", ""), 4);
+  EXPECT_EQ(run("uncached", "--no-cache"), 0);
+  for (const SpecimenEntry& s : project.specimens) {
+    EXPECT_EQ(bytes("first/spheres/" + s.id + ".ply"), bytes("second/spheres/" + s.id + ".ply")) << s.id;
+    EXPECT_EQ(bytes("first/remesh/" + s.id + ".ply"), bytes("uncached/remesh/" + s.id + ".ply")) << s.id;
+  }
+  EXPECT_EQ(bytes("first/pca/scores.csv"), bytes("second/pca/scores.csv"));
   fs::remove_all(root);
 }
 
