@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <type_traits>
 
 #include "core/common/errors.h"
 #include "core/correspondence/spherical_procrustes.h"
@@ -199,81 +200,97 @@ void ProjectAnalysis::setSettings(const ProjectSettings& settings) {
   project_.settings = settings;
 }
 
-void ProjectAnalysis::update(const Progress& progress) {
-  const auto updateStart = Clock::now();
-  StepCounts counts;
-  StageSeconds stageSeconds;
-  struct CountOnExit {  // counts are kept even when a step throws (cancelled, too few specimens)
-    ProjectAnalysis& self;
-    StepCounts& counts;
-    ~CountOnExit() {
-      self.lastCounts_ = counts;
-      addCounts(self.totalCounts_, counts);
-    }
-  } countOnExit{*this, counts};
-  State& state = *state_;
-  if (state.released && !upToDate())
-    throw InvalidInputError("These results were computed without keeping the surfaces (a batch run) and cannot be "
-                            "updated; analyse the project again.");
-  const std::vector<std::string>& names = project_.landmarks.names;
-  const bool skipInvalid = options_.skipInvalid.value_or(project_.settings.skipInvalid);
-  const int workers = std::max(1, options_.workers);
-  std::vector<SpecimenResults>& specimens = results_.specimens;
-  results_.projectFile = project_.file;
-  results_.landmarkNames = names;
-  results_.workers = workers;
-  const int samplingLevel = project_.settings.samplingLevel;
-  const double analysisEnd = options_.shapeAnalysis ? 0.97 : 1.0;
+// One update(), step by step as in the method (Specht, Lebrun & Zollikofer 2007, steps 1-7); each
+// step runs only for what is stale and records its wall time.
+struct ProjectAnalysis::Update {
+  const Progress& progress;
+  StepCounts& counts;
+  StageSeconds& stageSeconds;
+  State& state;
+  std::vector<SpecimenResults>& specimens;
+  const Project& project_;
+  const ProjectAnalysisOptions& options_;
+  ProjectResults& results_;
+  const std::vector<std::string>& names;
+  const int workers;
+  const int samplingLevel;
+  const double analysisEnd;
 
-  // 1. Load and check what is new; stop before any mapping unless invalid ones are skipped.
-  auto start = Clock::now();
-  std::vector<int> toLoad;
-  for (size_t i = 0; i < specimens.size(); ++i)
-    if (state.stale[i].load) toLoad.push_back(static_cast<int>(i));
-  pipeline::forEachSpecimen(static_cast<int>(toLoad.size()), workers, progress.sub(0.0, 0.1), "checking",
-                            [&](int k, const Progress& p) {
-                              SpecimenResults& s = specimens[toLoad[k]];
-                              s.map.reset();
-                              s.sphereLandmarks.clear();
-                              s.flow.reset();
-                              s.remesh.reset();
-                              s.failure.reset();
-                              pipeline::loadAndCheckSpecimen(s, project_.landmarks, options_.loadMesh, p);
-                              const auto& pending = state.stale[toLoad[k]].pendingLandmarks;
-                              if (pending && s.input.meshProblems.empty()) {
-                                try {
-                                  pipeline::placeLandmarks(s, *pending, project_.landmarks);
-                                } catch (const InvalidInputError& e) {
-                                  s.input.problems.push_back(std::string("its landmarks cannot be used: ") + e.what());
+  Update(ProjectAnalysis& analysis, const Progress& p, StepCounts& c, StageSeconds& seconds)
+      : progress(p), counts(c), stageSeconds(seconds), state(*analysis.state_),
+        specimens(analysis.results_.specimens), project_(analysis.project_), options_(analysis.options_),
+        results_(analysis.results_), names(analysis.project_.landmarks.names), workers(std::max(1, options_.workers)),
+        samplingLevel(project_.settings.samplingLevel), analysisEnd(options_.shapeAnalysis ? 0.97 : 1.0) {}
+
+  // Runs `step` and records its wall time under `name`.
+  template <typename Step>
+  auto timed(const char* name, Step step) {
+    const auto start = Clock::now();
+    if constexpr (std::is_void_v<decltype(step())>) {
+      step();
+      stageSeconds.emplace_back(name, since(start));
+    } else {
+      auto result = step();
+      stageSeconds.emplace_back(name, since(start));
+      return result;
+    }
+  }
+
+  // Step 1: read, check and project the landmarks of what is new.
+  void loadChangedSpecimens() {
+    std::vector<int> toLoad;
+    for (size_t i = 0; i < specimens.size(); ++i)
+      if (state.stale[i].load) toLoad.push_back(static_cast<int>(i));
+    pipeline::forEachSpecimen(static_cast<int>(toLoad.size()), workers, progress.sub(0.0, 0.1), "checking",
+                              [&](int k, const Progress& p) {
+                                SpecimenResults& s = specimens[toLoad[k]];
+                                s.map.reset();
+                                s.sphereLandmarks.clear();
+                                s.flow.reset();
+                                s.remesh.reset();
+                                s.failure.reset();
+                                pipeline::loadAndCheckSpecimen(s, project_.landmarks, options_.loadMesh, p);
+                                const auto& pending = state.stale[toLoad[k]].pendingLandmarks;
+                                if (pending && s.input.meshProblems.empty()) {
+                                  try {
+                                    pipeline::placeLandmarks(s, *pending, project_.landmarks);
+                                  } catch (const InvalidInputError& e) {
+                                    s.input.problems.push_back(std::string("its landmarks cannot be used: ") +
+                                                               e.what());
+                                  }
                                 }
-                              }
-                            });
-  for (int i : toLoad) {
-    state.stale[i] = State::Stale{false, true, std::nullopt};
-    state.alignment = true;
-    ++counts.loads;
+                              });
+    for (int i : toLoad) {
+      state.stale[i] = State::Stale{false, true, std::nullopt};
+      state.alignment = true;
+      ++counts.loads;
+    }
   }
-  results_.skipped.clear();
-  int valid = 0;
-  for (const SpecimenResults& s : specimens) {
-    if (s.valid()) ++valid;
-    else results_.skipped.push_back({s.entry.id, s.input.problems});
+
+  // Every invalid specimen named at once, before any mapping, unless they are skipped.
+  void requireValidSpecimens() {
+    const bool skipInvalid = options_.skipInvalid.value_or(project_.settings.skipInvalid);
+    results_.skipped.clear();
+    int valid = 0;
+    for (const SpecimenResults& s : specimens) {
+      if (s.valid()) ++valid;
+      else results_.skipped.push_back({s.entry.id, s.input.problems});
+    }
+    if (!results_.skipped.empty() && !skipInvalid) {
+      std::string message = std::to_string(results_.skipped.size()) + " of " + std::to_string(specimens.size()) +
+                            " specimens of " + project_.file.string() + " are invalid (nothing was computed):";
+      for (const SkippedSpecimen& s : results_.skipped)
+        for (const std::string& r : s.reasons) message += "\n  " + s.id + ": " + r;
+      message += "\nFix them, or skip them with settings.skip_invalid / --skip-invalid.";
+      throw InvalidInputError(message);
+    }
+    if (valid < 2)
+      throw InvalidInputError("Project " + project_.file.string() + " has " + std::to_string(valid) +
+                              " valid specimen(s); a consensus needs at least two.");
   }
-  if (!results_.skipped.empty() && !skipInvalid) {
-    std::string message = std::to_string(results_.skipped.size()) + " of " + std::to_string(specimens.size()) +
-                          " specimens of " + project_.file.string() + " are invalid (nothing was computed):";
-    for (const SkippedSpecimen& s : results_.skipped)
-      for (const std::string& r : s.reasons) message += "\n  " + s.id + ": " + r;
-    message += "\nFix them, or skip them with settings.skip_invalid / --skip-invalid.";
-    throw InvalidInputError(message);
-  }
-  if (valid < 2)
-    throw InvalidInputError("Project " + project_.file.string() + " has " + std::to_string(valid) +
-                            " valid specimen(s); a consensus needs at least two.");
-  stageSeconds.emplace_back("load_and_check", since(start));
 
   // The failures so far, project order, and the rule that at least two specimens must survive.
-  const auto collectFailures = [&] {
+  void requireTwoSurvivors() {
     results_.failed.clear();
     int survivors = 0;
     for (const SpecimenResults& s : specimens) {
@@ -292,174 +309,213 @@ void ProjectAnalysis::update(const Progress& progress) {
     }
     if (numerical) throw NumericalError(message);
     throw InvalidInputError(message);
-  };
+  }
 
-  // 2. Spherical conformal maps f_i (cache first) and the landmark images f_i(l_ij).
-  start = Clock::now();
-  SphericalConformalMapOptions conformal = options_.conformal;
-  if (workers > 1 && conformal.threads == 0) conformal.threads = 1;  // the workers already fill the cores
-  std::vector<int> toMap;
-  std::vector<std::size_t> mapBytes;
-  for (size_t i = 0; i < specimens.size(); ++i) {
-    const SpecimenResults& s = specimens[i];
-    if (s.valid() && !isMapFailure(s.failure) && (!s.map || state.stale[i].images)) {
-      toMap.push_back(static_cast<int>(i));
-      mapBytes.push_back(s.map ? 0 : pipeline::estimatedSpecimenBytes(s.input.vertexCount));
+  // Step 2: spherical conformal maps f_i (cache first) and the landmark images f_i(l_ij).
+  void mapChangedSpecimens() {
+    SphericalConformalMapOptions conformal = options_.conformal;
+    if (workers > 1 && conformal.threads == 0) conformal.threads = 1;  // the workers already fill the cores
+    std::vector<int> toMap;
+    std::vector<std::size_t> mapBytes;
+    for (size_t i = 0; i < specimens.size(); ++i) {
+      const SpecimenResults& s = specimens[i];
+      if (s.valid() && !isMapFailure(s.failure) && (!s.map || state.stale[i].images)) {
+        toMap.push_back(static_cast<int>(i));
+        mapBytes.push_back(s.map ? 0 : pipeline::estimatedSpecimenBytes(s.input.vertexCount));
+      }
     }
-  }
-  std::vector<char> computed(toMap.size(), 0), cached(toMap.size(), 0);
-  pipeline::forEachSpecimen(
-      static_cast<int>(toMap.size()), workers, progress.sub(0.1, 0.55), "conformal maps",
-      [&](int k, const Progress& p) {
-        SpecimenResults& s = specimens[toMap[k]];
-        pipeline::isolateSpecimenFailure(s, [&](std::string& stage) {
-          const auto mapStart = Clock::now();
-          if (!s.map) {
-            stage = "conformal_map";
-            s.map = pipeline::mapSpecimenToSphere(s, conformal, options_.cache.get(), p);
-            (s.map->fromCache ? cached : computed)[k] = 1;
-          }
-          stage = "landmark_images";
-          s.sphereLandmarks = pipeline::landmarkImagesOnSphere(s, names);
-          s.seconds.erase(std::remove_if(s.seconds.begin(), s.seconds.end(),
-                                         [](const auto& e) { return e.first == "conformal_map"; }),
-                          s.seconds.end());
-          s.seconds.emplace_back("conformal_map", since(mapStart));
-        });
-      },
-      mapBytes, options_.memoryBudgetBytes);
-  for (size_t k = 0; k < toMap.size(); ++k) {
-    state.stale[toMap[k]].images = false;
-    counts.conformalMaps += computed[k];
-    counts.cachedMaps += cached[k];
-    ++counts.landmarkImages;
-    state.alignment = true;
-  }
-  collectFailures();
-  stageSeconds.emplace_back("conformal_maps", since(start));
-
-  // 3. Spherical Procrustes: rotations g_i and the canonically oriented consensus c_j of every
-  // specimen mapped so far (project order).
-  start = Clock::now();
-  std::vector<int> mapped;
-  for (size_t i = 0; i < specimens.size(); ++i)
-    if (specimens[i].valid() && !isMapFailure(specimens[i].failure)) mapped.push_back(static_cast<int>(i));
-  if (state.alignment || !results_.alignment) {
-    SphericalLandmarkSets sets;
-    SphericalProcrustesOptions gpaOptions;
-    gpaOptions.landmarkNames = names;
-    for (int i : mapped) {
-      sets.push_back(specimens[i].sphereLandmarks);
-      gpaOptions.specimenNames.push_back(specimens[i].entry.id);
-    }
-    SampleAlignment alignment;
-    alignment.procrustes = alignSphericalLandmarks(sets, gpaOptions, progress.sub(0.55, 0.56));
-    alignment.specimenIds = gpaOptions.specimenNames;
-    alignment.kernelWidthFromSettings = project_.settings.kernelWidth.has_value();
-    alignment.kernelWidth = project_.settings.kernelWidth ? *project_.settings.kernelWidth
-                            : options_.lddmm.kernelWidth
-                                ? *options_.lddmm.kernelWidth
-                                : defaultSphereKernelWidth(alignment.procrustes.consensus,
-                                                           options_.lddmm.kernelWidthFactor);
-    results_.alignment = std::move(alignment);
-    for (size_t k = 0; k < mapped.size(); ++k)
-      specimens[mapped[k]].procrustesResidual = results_.alignment->procrustes.specimenResidual[k];
-    // The flows' failures depend on the alignment: they are tried again with the new one.
-    for (int i : mapped)
-      if (specimens[i].failure) specimens[i].failure.reset();
-    state.alignment = false;
-    ++counts.alignments;
-  }
-  stageSeconds.emplace_back("spherical_procrustes", since(start));
-
-  // 4-6. LDDMM d_i, h_i = d_i o g_i o f_i, resampling, where their inputs changed.
-  start = Clock::now();
-  if (state.samplingSphereLevel != samplingLevel) {
-    state.samplingSphere = makeIcosphere(samplingLevel);
-    state.samplingSphereLevel = samplingLevel;
-  }
-  results_.samplingLevel = samplingLevel;
-  results_.samplingVertices = state.samplingSphere.vertexCount();
-  const SampleAlignment& alignment = *results_.alignment;
-  struct FlowJob {
-    int specimen;
-    std::optional<SpecimenFlow> inputs;  // set: the flow must be computed from these
-  };
-  std::vector<FlowJob> jobs;
-  std::vector<std::size_t> jobBytes;
-  for (size_t k = 0; k < mapped.size(); ++k) {
-    SpecimenResults& s = specimens[mapped[k]];
-    if (s.failure) continue;  // failed with the current alignment (tried again with a new one)
-    SpecimenFlow inputs = pipeline::flowInputs(s, alignment.procrustes.rotations[k], alignment.procrustes.consensus,
-                                               alignment.kernelWidth);
-    const bool flowCurrent = s.flow && sameFlowInputs(*s.flow, inputs);
-    const bool remeshCurrent = flowCurrent && s.remesh && state.remeshLevel == samplingLevel;
-    if (flowCurrent && remeshCurrent) continue;
-    jobs.push_back({mapped[k], flowCurrent ? std::nullopt : std::optional<SpecimenFlow>(std::move(inputs))});
-    jobBytes.push_back(pipeline::estimatedSpecimenBytes(s.input.vertexCount) / 4);  // the flow needs far less than the map
-  }
-  std::vector<char> flowed(jobs.size(), 0);
-  pipeline::forEachSpecimen(
-      static_cast<int>(jobs.size()), workers, progress.sub(0.56, analysisEnd), "correspondence",
-      [&](int k, const Progress& p) {
-        SpecimenResults& s = specimens[jobs[k].specimen];
-        pipeline::isolateSpecimenFailure(s, [&](std::string& stage) {
-          s.remesh.reset();
-          if (jobs[k].inputs) {
-            s.flow.reset();
-            SpecimenFlow flow = std::move(*jobs[k].inputs);
+    std::vector<const TriangleMesh*> unmapped;
+    for (int i : toMap)
+      if (!specimens[i].map) unmapped.push_back(&specimens[i].input.surface);
+    pipeline::SharedConnectivityMappers mappers(unmapped, conformal);
+    std::vector<char> computed(toMap.size(), 0), cached(toMap.size(), 0);
+    pipeline::forEachSpecimen(
+        static_cast<int>(toMap.size()), workers, progress.sub(0.1, 0.55), "conformal maps",
+        [&](int k, const Progress& p) {
+          SpecimenResults& s = specimens[toMap[k]];
+          pipeline::isolateSpecimenFailure(s, [&](std::string& stage) {
+            const auto mapStart = Clock::now();
+            if (!s.map) {
+              stage = "conformal_map";
+              s.map = pipeline::mapSpecimenToSphere(s, conformal, options_.cache.get(), &mappers, p);
+              (s.map->fromCache ? cached : computed)[k] = 1;
+            }
+            stage = "landmark_images";
+            s.sphereLandmarks = pipeline::landmarkImagesOnSphere(s, names);
             s.seconds.erase(std::remove_if(s.seconds.begin(), s.seconds.end(),
-                                           [](const auto& e) { return e.first.rfind("lddmm", 0) == 0; }),
+                                           [](const auto& e) { return e.first == "conformal_map"; }),
                             s.seconds.end());
-            pipeline::flowSpecimen(s, flow, names, options_.lddmm, s.seconds, stage, p.sub(0.0, 0.6));
-            s.flow = std::move(flow);
-            flowed[k] = 1;
-          }
-          stage = "resampling";
-          const auto remeshStart = Clock::now();
-          s.remesh = pipeline::remeshSpecimen(s, state.samplingSphere, p.sub(0.6, 0.95));
-          s.seconds.erase(std::remove_if(s.seconds.begin(), s.seconds.end(),
-                                         [](const auto& e) { return e.first == "resampling"; }),
-                          s.seconds.end());
-          s.seconds.emplace_back("resampling", since(remeshStart));
-        });
-        if (s.failure) {
-          s.flow.reset();
-          s.remesh.reset();
-          return;
-        }
-        if (options_.onSpecimenRemeshed) options_.onSpecimenRemeshed(s);
-        if (!options_.keepSurfaces) {
-          // Bounded memory on large samples: only what the report and the analysis need stays.
-          s.input.surface = {};
-          s.map->sphere = {};
-          s.flow->mapped = {};
-        }
-        p.step(1.0, "done " + s.entry.id);
-      },
-      jobBytes, options_.memoryBudgetBytes);
-  for (size_t k = 0; k < jobs.size(); ++k) {
-    counts.flows += flowed[k];
-    counts.remeshes += specimens[jobs[k].specimen].remesh.has_value();
-    state.analysis = true;
+            s.seconds.emplace_back("conformal_map", since(mapStart));
+          });
+        },
+        mapBytes, options_.memoryBudgetBytes);
+    for (size_t k = 0; k < toMap.size(); ++k) {
+      state.stale[toMap[k]].images = false;
+      counts.conformalMaps += computed[k];
+      counts.cachedMaps += cached[k];
+      ++counts.landmarkImages;
+      state.alignment = true;
+    }
   }
-  state.remeshLevel = samplingLevel;
-  if (!options_.keepSurfaces && !jobs.empty()) state.released = true;
-  // The consensus stays the one of every specimen that reached the Procrustes stage
-  // (alignment.specimenIds): the survivors are still mapped onto one common target.
-  collectFailures();
-  stageSeconds.emplace_back("correspondence", since(start));
 
-  // 7. The shape analysis of the corresponded remeshes.
-  if (options_.shapeAnalysis && (state.analysis || !results_.analysis)) {
-    start = Clock::now();
+  // Step 3: spherical Procrustes: rotations g_i and the canonically oriented consensus c_j of every
+  // specimen mapped so far (project order). Returns those specimens.
+  std::vector<int> alignSample() {
+    std::vector<int> mapped;
+    for (size_t i = 0; i < specimens.size(); ++i)
+      if (specimens[i].valid() && !isMapFailure(specimens[i].failure)) mapped.push_back(static_cast<int>(i));
+    if (state.alignment || !results_.alignment) {
+      SphericalLandmarkSets sets;
+      SphericalProcrustesOptions gpaOptions;
+      gpaOptions.landmarkNames = names;
+      for (int i : mapped) {
+        sets.push_back(specimens[i].sphereLandmarks);
+        gpaOptions.specimenNames.push_back(specimens[i].entry.id);
+      }
+      SampleAlignment alignment;
+      alignment.procrustes = alignSphericalLandmarks(sets, gpaOptions, progress.sub(0.55, 0.56));
+      alignment.specimenIds = gpaOptions.specimenNames;
+      alignment.kernelWidthFromSettings = project_.settings.kernelWidth.has_value();
+      alignment.kernelWidth = project_.settings.kernelWidth ? *project_.settings.kernelWidth
+                              : options_.lddmm.kernelWidth
+                                  ? *options_.lddmm.kernelWidth
+                                  : defaultSphereKernelWidth(alignment.procrustes.consensus,
+                                                             options_.lddmm.kernelWidthFactor);
+      results_.alignment = std::move(alignment);
+      for (size_t k = 0; k < mapped.size(); ++k)
+        specimens[mapped[k]].procrustesResidual = results_.alignment->procrustes.specimenResidual[k];
+      // The flows' failures depend on the alignment: they are tried again with the new one.
+      for (int i : mapped)
+        if (specimens[i].failure) specimens[i].failure.reset();
+      state.alignment = false;
+      ++counts.alignments;
+    }
+    return mapped;
+  }
+
+  // Steps 4-6: LDDMM d_i, h_i = d_i o g_i o f_i and the resampling, where their inputs changed.
+  void correspondChangedSpecimens(const std::vector<int>& mapped) {
+    if (state.samplingSphereLevel != samplingLevel) {
+      state.samplingSphere = makeIcosphere(samplingLevel);
+      state.samplingSphereLevel = samplingLevel;
+    }
+    results_.samplingLevel = samplingLevel;
+    results_.samplingVertices = state.samplingSphere.vertexCount();
+    const SampleAlignment& alignment = *results_.alignment;
+    struct FlowJob {
+      int specimen;
+      std::optional<SpecimenFlow> inputs;  // set: the flow must be computed from these
+    };
+    std::vector<FlowJob> jobs;
+    std::vector<std::size_t> jobBytes;
+    for (size_t k = 0; k < mapped.size(); ++k) {
+      SpecimenResults& s = specimens[mapped[k]];
+      if (s.failure) continue;  // failed with the current alignment (tried again with a new one)
+      SpecimenFlow inputs = pipeline::flowInputs(s, alignment.procrustes.rotations[k], alignment.procrustes.consensus,
+                                                 alignment.kernelWidth);
+      const bool flowCurrent = s.flow && sameFlowInputs(*s.flow, inputs);
+      const bool remeshCurrent = flowCurrent && s.remesh && state.remeshLevel == samplingLevel;
+      if (flowCurrent && remeshCurrent) continue;
+      jobs.push_back({mapped[k], flowCurrent ? std::nullopt : std::optional<SpecimenFlow>(std::move(inputs))});
+      // The flow and the resampling need far less memory than the map.
+      jobBytes.push_back(pipeline::estimatedSpecimenBytes(s.input.vertexCount) / 4);
+    }
+    std::vector<char> flowed(jobs.size(), 0);
+    pipeline::forEachSpecimen(
+        static_cast<int>(jobs.size()), workers, progress.sub(0.56, analysisEnd), "correspondence",
+        [&](int k, const Progress& p) {
+          SpecimenResults& s = specimens[jobs[k].specimen];
+          pipeline::isolateSpecimenFailure(s, [&](std::string& stage) {
+            s.remesh.reset();
+            if (jobs[k].inputs) {
+              s.flow.reset();
+              SpecimenFlow flow = std::move(*jobs[k].inputs);
+              s.seconds.erase(std::remove_if(s.seconds.begin(), s.seconds.end(),
+                                             [](const auto& e) { return e.first.rfind("lddmm", 0) == 0; }),
+                              s.seconds.end());
+              pipeline::flowSpecimen(s, flow, names, options_.lddmm, s.seconds, stage, p.sub(0.0, 0.6));
+              s.flow = std::move(flow);
+              flowed[k] = 1;
+            }
+            stage = "resampling";
+            const auto remeshStart = Clock::now();
+            s.remesh = pipeline::remeshSpecimen(s, state.samplingSphere, p.sub(0.6, 0.95));
+            s.seconds.erase(std::remove_if(s.seconds.begin(), s.seconds.end(),
+                                           [](const auto& e) { return e.first == "resampling"; }),
+                            s.seconds.end());
+            s.seconds.emplace_back("resampling", since(remeshStart));
+          });
+          if (s.failure) {
+            s.flow.reset();
+            s.remesh.reset();
+            return;
+          }
+          if (options_.onSpecimenRemeshed) options_.onSpecimenRemeshed(s);
+          if (!options_.keepSurfaces) {
+            // Bounded memory on large samples: only what the report and the analysis need stays.
+            s.input.surface = {};
+            s.map->sphere = {};
+            s.flow->mapped = {};
+          }
+          p.step(1.0, "done " + s.entry.id);
+        },
+        jobBytes, options_.memoryBudgetBytes);
+    for (size_t k = 0; k < jobs.size(); ++k) {
+      counts.flows += flowed[k];
+      counts.remeshes += specimens[jobs[k].specimen].remesh.has_value();
+      state.analysis = true;
+    }
+    state.remeshLevel = samplingLevel;
+    if (!options_.keepSurfaces && !jobs.empty()) state.released = true;
+  }
+
+  // Step 7: the shape analysis of the corresponded remeshes, when they or the settings changed.
+  bool analysisStale() const { return options_.shapeAnalysis && (state.analysis || !results_.analysis); }
+  void analyseShapes() {
     results_.analysis.reset();
-    results_.analysis =
-        analyzeShapes(results_.shapeAnalysisInput(project_.settings), options_.analysis, progress.sub(analysisEnd, 1.0));
+    results_.analysis = analyzeShapes(results_.shapeAnalysisInput(project_.settings), options_.analysis,
+                                      progress.sub(analysisEnd, 1.0));
     state.analysis = false;
     ++counts.shapeAnalyses;
-    stageSeconds.emplace_back("analysis", since(start));
   }
+};
+
+void ProjectAnalysis::update(const Progress& progress) {
+  const auto updateStart = Clock::now();
+  StepCounts counts;
+  StageSeconds stageSeconds;
+  struct CountOnExit {  // counts are kept even when a step throws (cancelled, too few specimens)
+    ProjectAnalysis& self;
+    StepCounts& counts;
+    ~CountOnExit() {
+      self.lastCounts_ = counts;
+      addCounts(self.totalCounts_, counts);
+    }
+  } countOnExit{*this, counts};
+  if (state_->released && !upToDate())
+    throw InvalidInputError("These results were computed without keeping the surfaces (a batch run) and cannot be "
+                            "updated; analyse the project again.");
+  results_.projectFile = project_.file;
+  results_.landmarkNames = project_.landmarks.names;
+  results_.workers = std::max(1, options_.workers);
+
+  Update step(*this, progress, counts, stageSeconds);
+  step.timed("load_and_check", [&] {
+    step.loadChangedSpecimens();
+    step.requireValidSpecimens();
+  });
+  step.timed("conformal_maps", [&] {
+    step.mapChangedSpecimens();
+    step.requireTwoSurvivors();
+  });
+  const std::vector<int> mapped = step.timed("spherical_procrustes", [&] { return step.alignSample(); });
+  // The consensus stays the one of every specimen that reached the Procrustes step: the survivors
+  // are still mapped onto one common target.
+  step.timed("correspondence", [&] {
+    step.correspondChangedSpecimens(mapped);
+    step.requireTwoSurvivors();
+  });
+  if (step.analysisStale()) step.timed("analysis", [&] { step.analyseShapes(); });
   stageSeconds.emplace_back("wall", since(updateStart));
   results_.stageSeconds = std::move(stageSeconds);
   progress.step(1.0, "analysis up to date");

@@ -141,6 +141,8 @@ public:
 
 private:
   struct State;
+  struct Update;
+  friend struct Update;
   Project project_;
   ProjectAnalysisOptions options_;
   ProjectResults results_;

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
+#include <mutex>
 
+#include "core/common/content_hash.h"
 #include "core/common/errors.h"
 #include "core/correspondence/sphere_geometry.h"
 #include "core/correspondence/sphere_resampling.h"
@@ -133,8 +136,58 @@ void isolateSpecimenFailure(SpecimenResults& specimen, const std::function<void(
   }
 }
 
+struct SharedConnectivityMappers::Pool {
+  std::mutex mutex;
+  std::map<std::string, int> uses;  // connectivity hash -> surfaces about to be mapped
+  std::map<std::string, std::vector<std::unique_ptr<SphericalConformalMapper>>> idle;
+};
+
+namespace {
+
+std::string connectivityHash(const TriangleMesh& surface) {
+  ContentHasher hasher;
+  hasher.addValue(surface.vertexCount());
+  hasher.addVector(surface.triangles);
+  return hasher.hex();
+}
+
+}  // namespace
+
+SharedConnectivityMappers::SharedConnectivityMappers(const std::vector<const TriangleMesh*>& surfaces,
+                                                     SphericalConformalMapOptions options)
+    : options_(options), pool_(std::make_unique<Pool>()) {
+  for (const TriangleMesh* surface : surfaces) ++pool_->uses[connectivityHash(*surface)];
+}
+
+SharedConnectivityMappers::~SharedConnectivityMappers() = default;
+
+SphericalMapResult SharedConnectivityMappers::map(const TriangleMesh& surface, const Progress& progress) {
+  const std::string key = connectivityHash(surface);
+  std::unique_ptr<SphericalConformalMapper> mapper;
+  {
+    std::lock_guard<std::mutex> lock(pool_->mutex);
+    const auto uses = pool_->uses.find(key);
+    if (uses == pool_->uses.end() || uses->second < 2) return computeSphericalConformalMap(surface, options_, progress);
+    auto& idle = pool_->idle[key];
+    if (!idle.empty()) {
+      mapper = std::move(idle.back());
+      idle.pop_back();
+    }
+  }
+  if (!mapper) {
+    mapper = std::make_unique<SphericalConformalMapper>(surface, options_);
+    std::lock_guard<std::mutex> lock(pool_->mutex);
+    ++made_;
+  }
+  SphericalMapResult result = mapper->map(surface, progress);
+  std::lock_guard<std::mutex> lock(pool_->mutex);
+  pool_->idle[key].push_back(std::move(mapper));
+  return result;
+}
+
 SpecimenConformalMap mapSpecimenToSphere(const SpecimenResults& specimen, const SphericalConformalMapOptions& options,
-                                         ConformalMapCache* cache, const Progress& progress) {
+                                         ConformalMapCache* cache, SharedConnectivityMappers* mappers,
+                                         const Progress& progress) {
   const TriangleMesh& surface = specimen.input.surface;
   const std::string key = cache != nullptr ? ConformalMapCache::key(specimen.meshHash, options) : std::string();
   SpecimenConformalMap result;
@@ -150,7 +203,8 @@ SpecimenConformalMap mapSpecimenToSphere(const SpecimenResults& specimen, const 
   }
   SphericalMapResult map;
   try {
-    map = computeSphericalConformalMap(surface, options, progress.sub(0.0, 0.95));
+    map = mappers != nullptr ? mappers->map(surface, progress.sub(0.0, 0.95))
+                             : computeSphericalConformalMap(surface, options, progress.sub(0.0, 0.95));
   } catch (const NumericalError& e) {
     throw NumericalError("Specimen '" + specimen.entry.id + "': " + e.what());
   } catch (const InvalidInputError& e) {

@@ -2,6 +2,7 @@
 // The per-specimen steps of the run pipeline (internal to core/pipeline), each a function from
 // earlier results to its own result object (specimen_results.h). Errors name the specimen.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,10 +33,32 @@ void placeLandmarks(SpecimenResults& specimen, const std::vector<std::optional<S
 // CancelledError, FileError and every other exception propagate (they concern the whole run).
 void isolateSpecimenFailure(SpecimenResults& specimen, const std::function<void(std::string& stage)>& job);
 
+// Hands out stateful conformal mappers (topology check and ordering done once per connectivity)
+// for the connectivities that several specimens share, one per thread at a time; the others are
+// mapped by the one-off function. Same output either way (SphericalConformalMapper is bit for bit
+// computeSphericalConformalMap).
+class SharedConnectivityMappers {
+public:
+  // `surfaces`: the surfaces about to be mapped; a mapper pays for a connectivity seen twice or more.
+  SharedConnectivityMappers(const std::vector<const TriangleMesh*>& surfaces, SphericalConformalMapOptions options);
+  ~SharedConnectivityMappers();
+  // The map of `surface` (one of those given), through a mapper of its connectivity when shared.
+  SphericalMapResult map(const TriangleMesh& surface, const Progress& progress);
+  int mappersMade() const { return made_; }
+
+private:
+  struct Pool;
+  SphericalConformalMapOptions options_;
+  std::unique_ptr<Pool> pool_;
+  int made_ = 0;
+};
+
 // Step 2: the spherical conformal map f_i, read from `cache` when it holds it (then stored there
-// when computed). Safe to run for several specimens at once (see docs/correspondence.md).
+// when computed), computed through `mappers` when given. Safe to run for several specimens at
+// once (see docs/correspondence.md).
 SpecimenConformalMap mapSpecimenToSphere(const SpecimenResults& specimen, const SphericalConformalMapOptions& options,
-                                         ConformalMapCache* cache, const Progress& progress);
+                                         ConformalMapCache* cache, SharedConnectivityMappers* mappers,
+                                         const Progress& progress);
 
 // The landmark images f_i(l_ij), refused when two coincide (chordal distance < 1e-9) or all lie on
 // one point and its antipode (no rotation could be fitted).

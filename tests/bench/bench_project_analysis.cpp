@@ -7,7 +7,10 @@
 //                                (8 x 10,242 vertices, level 7) with an empty conformal-map cache
 //   BM_RunAfterLandmarkMove      the same run after one landmark file changed, cache warm;
 //                                target <= 0.3 x BM_RunFirst
-// Run with --benchmark_repetitions=3 --benchmark_report_aggregates_only=true for medians.
+// Run with --benchmark_repetitions=3 --benchmark_report_aggregates_only=true for medians. The
+// counter process_cpu_s is the CPU time of every thread of the process per iteration: on a shared
+// machine it tells the work apart from the waiting (a quiet 2-core machine needs at least half of it).
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -25,6 +28,26 @@
 
 namespace {
 namespace fs = std::filesystem;
+
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// Adds the process CPU time of the timed part of each iteration.
+class CpuClock {
+public:
+  void start() { began_ = processCpuSeconds(); }
+  void stop() { total_ += processCpuSeconds() - began_; }
+  void report(benchmark::State& state) const {
+    state.counters["process_cpu_s"] = total_ / static_cast<double>(state.iterations());
+  }
+
+private:
+  double began_ = 0.0, total_ = 0.0;
+};
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("ms_bench_analysis_" + std::to_string(::getpid())) / name;
@@ -50,11 +73,15 @@ void BM_UpdateAfterLandmarkMove(benchmark::State& state) {
   ms::SurfacePoint moved = original;
   moved.barycentric = 0.5 * moved.barycentric + 0.5 * Eigen::Vector3d(0.2, 0.3, 0.5);
   bool toggle = false;
+  CpuClock cpu;
   for (auto _ : state) {
+    cpu.start();
     analysis.moveLandmark(id, 2, (toggle = !toggle) ? moved : original);
     analysis.update();
     benchmark::DoNotOptimize(analysis.results().analysis->pca.eigenvalues.data());
+    cpu.stop();
   }
+  cpu.report(state);
   state.counters["conformal_maps"] = analysis.lastUpdateCounts().conformalMaps;
   state.counters["flows"] = analysis.lastUpdateCounts().flows;
   // Where the last update's time went (seconds): flows + remeshes, and the shape analysis.
@@ -97,10 +124,14 @@ ms::CorrespondencePipelineOptions runOptions(const ms::Project& project, const f
 void BM_RunFirst(benchmark::State& state) {
   const ms::Project project = sampleProject("run_first", 5);
   const fs::path out = scratch("run_first_out");
+  CpuClock cpu;
   for (auto _ : state) {
     const fs::path cache = scratch("run_first_cache");  // empty every time
+    cpu.start();
     ms::runCorrespondencePipeline(project, out / "R", runOptions(project, cache));
+    cpu.stop();
   }
+  cpu.report(state);
 }
 BENCHMARK(BM_RunFirst)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
@@ -110,13 +141,17 @@ void BM_RunAfterLandmarkMove(benchmark::State& state) {
   const fs::path cache = scratch("run_moved_cache");
   ms::runCorrespondencePipeline(project, out / "R", runOptions(project, cache));  // fills the cache
   double delta = 1.0;  // mm along x, then projected back onto the surface
+  CpuClock cpu;
   for (auto _ : state) {
     state.PauseTiming();
     moveLandmarkInFile(project.specimens[3].landmarks, 2, delta);
     delta = -delta;
     state.ResumeTiming();
+    cpu.start();
     ms::runCorrespondencePipeline(ms::loadProject(project.file), out / "R", runOptions(project, cache));
+    cpu.stop();
   }
+  cpu.report(state);
 }
 BENCHMARK(BM_RunAfterLandmarkMove)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
