@@ -15,6 +15,7 @@
 #include "core/sample/sample_project.h"
 #include "tests/cli_check/cli_runner.h"
 #include "tests/pipeline/failing_specimen.h"
+#include "tests/pipeline/pipeline_test_support.h"
 
 namespace ms {
 namespace {
@@ -26,11 +27,7 @@ using ms::testing::runCli;
 TEST(RunCli, AFailedSpecimenIsListedOnStdoutAndInTheReportAndTheExitCodeIsThree) {
   const fs::path root = fs::temp_directory_path() / ("ms_run_cli_" + std::to_string(::getpid()));
   fs::remove_all(root);
-  SampleOptions sample;
-  sample.specimensPerGroup = 2;
-  sample.meshLevel = 4;
-  Project project = loadProject(writeSampleProject(root / "project", sample).projectFile);
-  project.settings.samplingLevel = 3;
+  Project project = test::smallSample(root / "project", 3);
   project.specimens.push_back(addFailingSpecimen(project, root / "project" / "bad"));
   const fs::path projectFile = root / "project" / "with_bad.json";
   saveProject(project, projectFile);
@@ -90,11 +87,7 @@ TEST(MapCli, TheReportsBlasFieldShowsTheRuntimeTuning) {
 TEST(RunCli, UsesTheConformalMapCacheOfTheXdgFolderUnlessNoCache) {
   const fs::path root = fs::temp_directory_path() / ("ms_run_cli_cache_" + std::to_string(::getpid()));
   fs::remove_all(root);
-  SampleOptions sample;
-  sample.specimensPerGroup = 2;
-  sample.meshLevel = 4;
-  Project project = loadProject(writeSampleProject(root / "project", sample).projectFile);
-  project.settings.samplingLevel = 3;
+  Project project = test::smallSample(root / "project", 3);
   const fs::path projectFile = root / "project" / "level3.json";
   saveProject(project, projectFile);
   const auto run = [&](const std::string& out, const std::string& flags) {
