@@ -5,7 +5,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   IOXML IOLegacy IOImage IOGeometry
   FiltersCore FiltersGeneral FiltersGeometry FiltersSources FiltersModeling
   ImagingCore ImagingGeneral
-  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle)
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
+  # figures: vector export (GL2PS) and 2D charts
+  IOExportGL2PS RenderingGL2PSOpenGL2 ChartsCore ViewsContext2D RenderingContextOpenGL2)
 
 function(morphosphere_viz_module NAME)
   cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})

@@ -5,6 +5,7 @@
 
 #include "core/common/errors.h"
 #include "core/mesh/closest_point_on_triangle.h"
+#include "core/mesh/ray_triangle.h"
 
 namespace ms {
 namespace {
@@ -35,6 +36,26 @@ inline void extendBox(Node& node, const Vec3& p) {
     node.lo[axis] = std::min(node.lo[axis], p[axis]);
     node.hi[axis] = std::max(node.hi[axis], p[axis]);
   }
+}
+
+// Entry parameter of the ray into the box (slab test), or +infinity when it misses the box or the
+// box lies wholly behind the origin.
+template <typename Node>
+inline double rayEntry(const Node& node, const Vec3& origin, const Vec3& inverseDirection) {
+  double enter = 0.0;
+  double leave = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 3; ++axis) {
+    double t0 = (node.lo[axis] - origin[axis]) * inverseDirection[axis];
+    double t1 = (node.hi[axis] - origin[axis]) * inverseDirection[axis];
+    if (std::isnan(t0) || std::isnan(t1)) {  // direction 0 on this axis with the origin on a slab plane
+      if (origin[axis] < node.lo[axis] || origin[axis] > node.hi[axis]) return std::numeric_limits<double>::infinity();
+      continue;
+    }
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+  }
+  return enter <= leave ? enter : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace
@@ -204,6 +225,61 @@ double TriangleBvh::squaredDistance(const Vec3& q, int hintTriangle) const {
   Best best;
   search<false>(q, hintTriangle, best);
   return best.squaredDistance;
+}
+
+// Depth-first, the child the ray enters first searched first; a subtree whose box the ray enters
+// beyond the best t so far cannot hold the answer (ties: entering exactly at the best t can, for a
+// lower index). The boxes carry kBoxSlack, so a triangle's hit never lies outside its box.
+std::optional<TriangleHit> TriangleBvh::firstHit(const Vec3& origin, const Vec3& direction) const {
+  if (!origin.allFinite() || !direction.allFinite() || direction.squaredNorm() == 0.0) {
+    throw InvalidInputError("Ray query: the ray's origin or direction is not finite, or the direction is zero.");
+  }
+  const Vec3 inverseDirection(1.0 / direction[0], 1.0 / direction[1], 1.0 / direction[2]);
+  double bestT = std::numeric_limits<double>::infinity();
+  int bestSlot = -1;
+  int bestTriangle = std::numeric_limits<int>::max();
+  Eigen::Vector3d bestWeights(1.0, 0.0, 0.0);
+  struct Entry {
+    int node;
+    double enter;
+  };
+  Entry stack[kMaxDepth];
+  int top = 0;
+  stack[top++] = {0, rayEntry(nodes_[0], origin, inverseDirection)};
+  while (top > 0) {
+    const Entry entry = stack[--top];
+    if (entry.enter > bestT) continue;
+    const Node& node = nodes_[entry.node];
+    if (node.count > 0) {
+      for (int slot = node.first; slot < node.first + node.count; ++slot) {
+        const auto& c = corners_[slot];
+        const auto hit = intersectRayTriangle(origin, direction, c[0], c[1], c[2]);
+        if (!hit) continue;
+        const int index = originalIndex_[slot];
+        if (hit->t < bestT || (hit->t == bestT && index < bestTriangle)) {
+          bestT = hit->t;
+          bestSlot = slot;
+          bestTriangle = index;
+          bestWeights = hit->barycentric;
+        }
+      }
+      continue;
+    }
+    const Entry left{node.first, rayEntry(nodes_[node.first], origin, inverseDirection)};
+    const Entry right{node.right, rayEntry(nodes_[node.right], origin, inverseDirection)};
+    const Entry& nearer = left.enter <= right.enter ? left : right;
+    const Entry& farther = left.enter <= right.enter ? right : left;
+    if (farther.enter <= bestT) stack[top++] = farther;
+    if (nearer.enter <= bestT) stack[top++] = nearer;
+  }
+  if (bestSlot < 0) return std::nullopt;
+  const auto& c = corners_[bestSlot];
+  TriangleHit hit;
+  hit.triangle = bestTriangle;
+  hit.barycentric = bestWeights;
+  hit.point = bestWeights[0] * c[0] + bestWeights[1] * c[1] + bestWeights[2] * c[2];
+  hit.squaredDistance = bestT * bestT * direction.squaredNorm();
+  return hit;
 }
 
 }  // namespace ms

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/mesh/triangle_mesh.h"
@@ -40,6 +41,14 @@ public:
   // closest(q, hintTriangle).squaredDistance (the same value), faster when several triangles tie
   // (e.g. q on the surface), because no lowest index has to be found among them.
   double squaredDistance(const Vec3& q, int hintTriangle = -1) const;
+
+  // The first triangle a ray meets: the smallest t >= 0 over all triangles of
+  // intersectRayTriangle(origin, direction, corners) (core/mesh/ray_triangle.h), two-sided, the
+  // lowest index among equal t: what a brute-force loop returns. hit.point = origin + t * direction
+  // is replaced by the barycentric combination of the corners (the surface point itself);
+  // hit.squaredDistance holds t^2 |direction|^2. nullopt when the ray misses. Throws
+  // InvalidInputError for a non-finite origin or direction, or a zero direction.
+  std::optional<TriangleHit> firstHit(const Vec3& origin, const Vec3& direction) const;
 
   int triangleCount() const { return static_cast<int>(corners_.size()); }
 

@@ -9,6 +9,7 @@
 
 namespace ms {
 
+using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Triangle = std::array<int, 3>;
 

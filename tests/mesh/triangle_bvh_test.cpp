@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/common/errors.h"
 #include "core/mesh/closest_point_on_triangle.h"
 #include "core/mesh/icosphere.h"
+#include "core/mesh/ray_triangle.h"
 #include "core/mesh/triangle_bvh.h"
 
 namespace {
@@ -229,6 +231,78 @@ TEST(TriangleBvh, RejectsBadSurfacesAndQueriesNamingTheTriangle) {
   const TriangleBvh tree(broken);
   EXPECT_THROW(tree.closest(Vec3(0, std::numeric_limits<double>::infinity(), 0)), ms::InvalidInputError);
   EXPECT_THROW(tree.squaredDistance(Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0)), ms::InvalidInputError);
+}
+
+// The first hit of a ray by brute force: smallest t, the lowest index among equal t.
+std::optional<TriangleHit> bruteForceFirstHit(const TriangleMesh& mesh, const Vec3& origin, const Vec3& direction) {
+  std::optional<TriangleHit> best;
+  double bestT = std::numeric_limits<double>::infinity();
+  for (int t = 0; t < mesh.triangleCount(); ++t) {
+    const Triangle& tri = mesh.triangles[static_cast<std::size_t>(t)];
+    const auto hit = ms::intersectRayTriangle(origin, direction, mesh.vertices[tri[0]], mesh.vertices[tri[1]],
+                                              mesh.vertices[tri[2]]);
+    if (!hit || !(hit->t < bestT)) continue;
+    bestT = hit->t;
+    const Vec3 p = hit->barycentric[0] * mesh.vertices[tri[0]] + hit->barycentric[1] * mesh.vertices[tri[1]] +
+                   hit->barycentric[2] * mesh.vertices[tri[2]];
+    best = TriangleHit{t, hit->barycentric, p, hit->t * hit->t * direction.squaredNorm()};
+  }
+  return best;
+}
+
+TEST(TriangleBvh, FirstRayHitMatchesBruteForceOnDeformedSpheresAndSoups) {
+  TestRandom random{23};
+  TriangleMesh sphere = ms::makeIcosphere(3);
+  for (Vec3& v : sphere.vertices) v = v.cwiseProduct(Vec3(1.7, 0.8, 1.2)) + random.vector(0.04);
+  shuffleTriangles(sphere, random);
+  TriangleMesh soup;
+  for (int t = 0; t < 300; ++t) {
+    const Vec3 centre = random.vector(2.0);
+    const int first = soup.vertexCount();
+    for (int k = 0; k < 3; ++k) soup.vertices.push_back(centre + random.vector(0.6));
+    soup.triangles.push_back(Triangle{first, first + 1, first + 2});
+  }
+  int hits = 0;
+  int misses = 0;
+  for (const TriangleMesh* mesh : {&sphere, &soup}) {
+    const TriangleBvh tree(*mesh);
+    for (int r = 0; r < 400; ++r) {
+      // Origins outside and inside; some rays along a coordinate axis (zero direction components).
+      const Vec3 origin = random.vector(r % 2 == 0 ? 6.0 : 0.5);
+      Vec3 direction = random.vector(1.0);
+      if (r % 7 == 0) direction = Vec3(0, 0, r % 14 == 0 ? 1.0 : -1.0);
+      if (r % 3 == 0) direction = (random.vector(0.6) - origin);  // aimed at the object
+      const auto expected = bruteForceFirstHit(*mesh, origin, direction);
+      const auto found = tree.firstHit(origin, direction);
+      ASSERT_EQ(found.has_value(), expected.has_value()) << "ray " << r;
+      if (!expected) {
+        ++misses;
+        continue;
+      }
+      ++hits;
+      EXPECT_EQ(found->triangle, expected->triangle) << "ray " << r;
+      EXPECT_EQ(found->barycentric, expected->barycentric) << "ray " << r;
+      EXPECT_EQ(found->point, expected->point) << "ray " << r;
+      EXPECT_EQ(found->squaredDistance, expected->squaredDistance) << "ray " << r;
+    }
+  }
+  EXPECT_GT(hits, 200);
+  EXPECT_GT(misses, 50);
+  const TriangleBvh tree(sphere);
+  EXPECT_THROW(tree.firstHit(Vec3::Zero(), Vec3::Zero()), ms::InvalidInputError);
+  EXPECT_THROW(tree.firstHit(Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0), Vec3::UnitX()), ms::InvalidInputError);
+}
+
+TEST(TriangleBvh, RayThroughASharedEdgeHitsTheLowerIndexedTriangle) {
+  TriangleMesh square;
+  square.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
+  square.triangles = {{0, 2, 3}, {0, 1, 2}};  // the diagonal (0,0)-(1,1) is shared
+  const TriangleBvh tree(square);
+  const auto hit = tree.firstHit(Vec3(0.5, 0.5, 3.0), Vec3(0, 0, -1));
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->triangle, 0);
+  EXPECT_NEAR((hit->point - Vec3(0.5, 0.5, 0)).norm(), 0.0, 1e-15);
+  EXPECT_DOUBLE_EQ(hit->distance(), 3.0);
 }
 
 }  // namespace

@@ -2,3 +2,4 @@
 # skip, or fail when MORPHOSPHERE_REQUIRE_DISPLAY=1.
 morphosphere_test(test_render SOURCES test_render.cpp LIBS ms_viz_render ms_core_mesh LABELS "viz;render")
 
+morphosphere_test(test_scene_layers SOURCES test_scene_layers.cpp LIBS ms_viz_render ms_core_mesh ms_core_landmarks LABELS "viz;render")

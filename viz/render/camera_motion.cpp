@@ -46,11 +46,16 @@ void placeCamera(vtkCamera& camera, const BoundingBox& box, StandardView view) {
     case StandardView::MinusZ: fromCentre = {0, 0, -1}; up = {0, 1, 0}; break;
     case StandardView::Isometric: fromCentre = Vec3(1, -1, 1).normalized(); up = {0, 0, 1}; break;
   }
+  placeCamera(camera, box, fromCentre, up);
+}
+
+void placeCamera(vtkCamera& camera, const BoundingBox& box, const Vec3& fromCentre, const Vec3& up) {
   const Vec3 centre = 0.5 * (box.min + box.max);
   const Vec3 position = centre + fromCentre;
+  const Vec3 orthogonalUp = (up - up.dot(fromCentre) * fromCentre).normalized();
   camera.SetFocalPoint(centre.data());
   camera.SetPosition(position.data());
-  camera.SetViewUp(up.data());
+  camera.SetViewUp(orthogonalUp.data());
   fitCamera(camera, box);
 }
 

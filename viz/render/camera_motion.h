@@ -12,6 +12,8 @@ namespace ms::viz::detail {
 void fitCamera(vtkCamera& camera, const BoundingBox& box);
 // Looks at the box centre from the named side, then fits.
 void placeCamera(vtkCamera& camera, const BoundingBox& box, StandardView view);
+// Camera on the side `fromCentre` (unit) of the box centre, `up` made orthogonal, then fitted.
+void placeCamera(vtkCamera& camera, const BoundingBox& box, const Vec3& fromCentre, const Vec3& up);
 
 // dx, dy: pointer motion in pixels (y down, as Qt); width, height: the viewport in pixels.
 void rotateCamera(vtkCamera& camera, int dx, int dy, int width, int height);

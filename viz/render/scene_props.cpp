@@ -1,9 +1,17 @@
 #include "viz/render/scene_props.h"
 
 #include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkArrowSource.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCellArray.h>
+#include <vtkCoordinate.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
+#include <vtkLight.h>
 #include <vtkLightKit.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
@@ -14,9 +22,12 @@
 #include <vtkProperty.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTexture.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/common/errors.h"
@@ -25,17 +36,12 @@ namespace ms::viz::detail {
 namespace {
 
 constexpr int kLookupTableColors = 256;
-
-// Black text on light backgrounds, white on dark ones (Rec. 709 luma of the mean background).
-Rgb textColorFor(const SceneContent& content) {
-  Rgb mean = content.background;
-  if (content.backgroundTop) {
-    mean = {(mean.r + content.backgroundTop->r) / 2, (mean.g + content.backgroundTop->g) / 2,
-            (mean.b + content.backgroundTop->b) / 2};
-  }
-  const double luma = 0.2126 * mean.r + 0.7152 * mean.g + 0.0722 * mean.b;
-  return luma > 0.5 ? Rgb{0.08, 0.08, 0.10} : Rgb{0.95, 0.95, 0.95};
-}
+// The scalar bar's box in normalized image coordinates; its title ends at kTitleRight.
+constexpr double kBarLeft = 0.86;
+constexpr double kBarBottom = 0.14;
+constexpr double kBarWidth = 0.12;
+constexpr double kBarHeight = 0.66;
+constexpr double kTitleRight = 0.975;
 
 void styleText(vtkTextProperty& text, const Rgb& color, int size, bool bold) {
   text.SetColor(color.r, color.g, color.b);
@@ -46,12 +52,26 @@ void styleText(vtkTextProperty& text, const Rgb& color, int size, bool bold) {
   text.SetFontFamilyToArial();
 }
 
-vtkSmartPointer<vtkActor> surfaceActor(const SurfaceEntry& surface) {
+// A double array that reads and writes `values` in place (VTK does not free it).
+vtkSmartPointer<vtkDoubleArray> wrap(std::vector<Vec3>& values, const char* name) {
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetArray(values.empty() ? nullptr : values.front().data(), 3 * static_cast<vtkIdType>(values.size()),
+                  /*save=*/1);
+  return array;
+}
+
+vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(surface.polyData);
-  if (surface.coloring) {
-    mapper->SetLookupTable(lookupTable(surface.coloring->map, surface.rangeMin, surface.rangeMax));
-    mapper->SetScalarRange(surface.rangeMin, surface.rangeMax);
+  // Surfaces are pushed back in depth a little so lines lying on them are never hidden (the lines'
+  // own offset pulls them forward: see lineActor).
+  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(1.0, 1.0);
+  const bool textured = surface.texture != nullptr;
+  if (surface.coloring && !textured) {
+    mapper->SetLookupTable(surface.lookup);
+    mapper->UseLookupTableScalarRangeOn();  // setScalarRange changes the shared table only
     mapper->SetScalarModeToUsePointData();
     mapper->SetColorModeToMapScalars();
     // Interpolating the scalar (not the colour) across triangles keeps the map's colours exact.
@@ -63,14 +83,16 @@ vtkSmartPointer<vtkActor> surfaceActor(const SurfaceEntry& surface) {
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   vtkProperty* property = actor->GetProperty();
-  property->SetColor(surface.style.color.r, surface.style.color.g, surface.style.color.b);
+  const Rgb color = textured ? Rgb{1.0, 1.0, 1.0} : surface.style.color;
+  property->SetColor(color.r, color.g, color.b);
   property->SetOpacity(surface.style.opacity);
   property->SetInterpolationToPhong();
   if (surface.style.lit) {
-    property->SetAmbient(0.08);
-    property->SetDiffuse(0.85);
-    property->SetSpecular(0.12);
-    property->SetSpecularPower(24.0);
+    // Moderate diffuse plus some ambient: shape reads without bleaching the colour map.
+    property->SetAmbient(0.12);
+    property->SetDiffuse(0.78);
+    property->SetSpecular(0.10);
+    property->SetSpecularPower(30.0);
   } else {
     property->LightingOff();
     property->SetAmbient(0.0);
@@ -82,34 +104,69 @@ vtkSmartPointer<vtkActor> surfaceActor(const SurfaceEntry& surface) {
     property->SetEdgeColor(0.25, 0.25, 0.28);
     property->SetLineWidth(1.0f);
   }
+  if (textured) {
+    vtkNew<vtkTexture> texture;  // per renderer: an OpenGL texture belongs to one context
+    texture->SetInputData(surface.texture);
+    texture->InterpolateOn();
+    texture->RepeatOff();
+    texture->EdgeClampOn();
+    actor->SetTexture(texture);
+  }
   return actor;
 }
 
-vtkSmartPointer<vtkScalarBarActor> scalarBar(const SurfaceEntry& surface, const Rgb& textColor) {
-  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
-  bar->SetLookupTable(lookupTable(surface.coloring->map, surface.rangeMin, surface.rangeMax));
-  bar->SetTitle(surface.coloring->name.c_str());
-  bar->SetNumberOfLabels(5);
-  bar->SetLabelFormat("%-#6.3g");
-  bar->SetOrientationToVertical();
-  bar->SetUnconstrainedFontSize(true);
-  bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  bar->GetPositionCoordinate()->SetValue(0.88, 0.18);
-  bar->SetWidth(0.10);
-  bar->SetHeight(0.64);
-  bar->SetBarRatio(0.28);
-  bar->SetTextPositionToPrecedeScalarBar();
-  styleText(*bar->GetTitleTextProperty(), textColor, 14, true);
-  styleText(*bar->GetLabelTextProperty(), textColor, 12, false);
-  return bar;
+vtkSmartPointer<vtkActor> lineActor(const LineLayer& lines) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(lines.polyData);
+  mapper->ScalarVisibilityOff();
+  // Pulled towards the camera by a few depth units: no z-fighting with a surface they lie on.
+  mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2.0, -4.0);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  vtkProperty* property = actor->GetProperty();
+  property->SetColor(lines.style.color.r, lines.style.color.g, lines.style.color.b);
+  property->SetOpacity(lines.style.opacity);
+  property->SetRenderLinesAsTubes(lines.style.renderAsTubes);
+  if (!lines.style.renderAsTubes) property->LightingOff();  // flat lines keep their exact colour
+  property->SetLineWidth(static_cast<float>(lines.style.width));
+  return actor;
 }
 
-void addLandmarks(vtkRenderer& renderer, const SceneContent& content) {
+vtkSmartPointer<vtkActor> arrowActor(const ArrowLayer& arrows) {
+  vtkNew<vtkArrowSource> arrow;
+  arrow->SetShaftRadius(arrows.style.shaftRadiusRelative);
+  arrow->SetTipRadius(arrows.style.tipRadiusRelative);
+  arrow->SetTipLength(arrows.style.tipLengthRelative);
+  arrow->SetShaftResolution(16);
+  arrow->SetTipResolution(24);
+  vtkNew<vtkGlyph3DMapper> mapper;  // instanced: new vectors are one small upload
+  mapper->SetInputData(arrows.polyData);
+  mapper->SetSourceConnection(arrow->GetOutputPort());
+  mapper->SetOrientationArray("vectors");
+  mapper->SetOrientationModeToDirection();
+  mapper->SetScaleArray("vectors");
+  mapper->SetScaleModeToScaleByMagnitude();
+  mapper->SetScaleFactor(arrows.style.scale);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  vtkProperty* property = actor->GetProperty();
+  property->SetColor(arrows.style.color.r, arrows.style.color.g, arrows.style.color.b);
+  property->SetAmbient(0.2);
+  property->SetDiffuse(0.75);
+  property->SetSpecular(0.2);
+  property->SetSpecularPower(30.0);
+  return actor;
+}
+
+std::vector<vtkSmartPointer<vtkProp>> landmarkProps(const SceneContent& content) {
+  std::vector<vtkSmartPointer<vtkProp>> props;
   const auto bounds = sceneBounds(content);
   const double diagonal = bounds ? std::max(bounds->diagonal(), 1e-12) : 1.0;
   const LandmarkStyle& style = content.landmarkStyle;
-  const double radius = style.radiusRelative * diagonal;
   for (const Landmark& landmark : content.landmarks) {
+    const bool proposed = landmark.state == LandmarkState::Proposed;
+    const double radius = style.radiusRelative * diagonal * (landmark.current ? style.currentScale : 1.0);
     vtkNew<vtkSphereSource> sphere;
     sphere->SetCenter(landmark.position.x(), landmark.position.y(), landmark.position.z());
     sphere->SetRadius(radius);
@@ -117,61 +174,178 @@ void addLandmarks(vtkRenderer& renderer, const SceneContent& content) {
     sphere->SetPhiResolution(16);
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputConnection(sphere->GetOutputPort());
-    vtkNew<vtkActor> actor;
+    auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(style.color.r, style.color.g, style.color.b);
+    const Rgb color = landmark.current ? style.currentColor : (proposed ? style.proposedColor : style.color);
+    actor->GetProperty()->SetColor(color.r, color.g, color.b);
     actor->GetProperty()->SetSpecular(0.3);
     actor->GetProperty()->SetSpecularPower(30.0);
-    renderer.AddActor(actor);
+    if (proposed) {  // hollow: a cage of meridians and parallels, the surface visible through it
+      actor->GetProperty()->SetRepresentationToWireframe();
+      actor->GetProperty()->SetLineWidth(2.0f);
+      actor->GetProperty()->LightingOff();
+    }
+    props.push_back(actor);
     if (style.showLabels && !landmark.label.empty()) {
-      vtkNew<vtkBillboardTextActor3D> label;
+      auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
       label->SetInput(landmark.label.c_str());
       label->SetPosition(landmark.position.x(), landmark.position.y(), landmark.position.z());
-      label->SetDisplayOffset(8, 8);
       styleText(*label->GetTextProperty(), {0.97, 0.97, 0.97}, 13, true);
       // A dark box keeps the label readable over light surfaces and light backgrounds alike.
       label->GetTextProperty()->SetBackgroundColor(0.08, 0.09, 0.11);
       label->GetTextProperty()->SetBackgroundOpacity(0.72);
       label->PickableOff();
-      renderer.AddActor(label);
+      props.push_back(label);
     }
   }
+  return props;
+}
+
+const SurfaceLayer* scalarBarSurface(const SceneContent& content) {
+  for (const auto& [id, surface] : content.surfaces) {
+    if (surface.visible && surface.coloring && !surface.texture && surface.coloring->showScalarBar) return &surface;
+  }
+  return nullptr;
+}
+
+std::string scalarBarTitle(const ScalarColoring& coloring) {
+  if (coloring.units.empty()) return coloring.name;
+  return coloring.name + " (" + coloring.units + ")";
+}
+
+// The bar and its title; the title is a separate right-aligned text so a long title with units is
+// never clipped by the image edge (the bar actor centres its own title over the narrow bar).
+std::vector<vtkSmartPointer<vtkProp>> scalarBarProps(const SceneContent& content) {
+  const SurfaceLayer* surface = scalarBarSurface(content);
+  if (!surface) return {};
+  const Rgb textColor = textColorFor(content);
+  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+  bar->SetLookupTable(surface->lookup);
+  bar->SetNumberOfLabels(5);
+  bar->SetLabelFormat("%-#6.3g");
+  bar->SetOrientationToVertical();
+  bar->SetUnconstrainedFontSize(true);
+  bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  bar->SetBarRatio(0.30);
+  bar->SetTextPositionToPrecedeScalarBar();
+  styleText(*bar->GetLabelTextProperty(), textColor, 12, false);
+  auto title = vtkSmartPointer<vtkTextActor>::New();
+  title->SetInput(scalarBarTitle(*surface->coloring).c_str());
+  title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  styleText(*title->GetTextProperty(), textColor, 14, true);
+  title->GetTextProperty()->SetJustificationToRight();
+  title->GetTextProperty()->SetVerticalJustificationToBottom();
+  return {bar, title};
 }
 
 }  // namespace
 
-vtkSmartPointer<vtkPolyData> polyDataFromMesh(const TriangleMesh& mesh) {
+void initializeSurface(SurfaceLayer& layer, TriangleMesh mesh) {
   const int vertexCount = mesh.vertexCount();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(vertexCount);
-  for (int v = 0; v < vertexCount; ++v) points->SetPoint(v, mesh.vertices[v].data());
-  vtkNew<vtkCellArray> cells;
-  cells->AllocateExact(mesh.triangleCount(), 3 * static_cast<vtkIdType>(mesh.triangleCount()));
   for (int t = 0; t < mesh.triangleCount(); ++t) {
-    const Triangle& triangle = mesh.triangles[t];
-    vtkIdType ids[3];
     for (int k = 0; k < 3; ++k) {
-      if (triangle[k] < 0 || triangle[k] >= vertexCount) {
-        throw InvalidInputError("Triangle " + std::to_string(t) + " refers to vertex " + std::to_string(triangle[k]) +
+      const int v = mesh.triangles[t][k];
+      if (v < 0 || v >= vertexCount) {
+        throw InvalidInputError("Triangle " + std::to_string(t) + " refers to vertex " + std::to_string(v) +
                                 ", but the surface has " + std::to_string(vertexCount) + " vertices.");
       }
-      ids[k] = triangle[k];
     }
-    cells->InsertNextCell(3, ids);
   }
-  // Smooth shading from the core's area-weighted vertex normals.
-  const std::vector<Vec3> normals = vertexNormals(mesh);
-  vtkNew<vtkDoubleArray> normalArray;
-  normalArray->SetName("Normals");
-  normalArray->SetNumberOfComponents(3);
-  normalArray->SetNumberOfTuples(vertexCount);
-  for (int v = 0; v < vertexCount; ++v) normalArray->SetTuple(v, normals[v].data());
-  auto polyData = vtkSmartPointer<vtkPolyData>::New();
-  polyData->SetPoints(points);
-  polyData->SetPolys(cells);
-  polyData->GetPointData()->SetNormals(normalArray);
-  return polyData;
+  layer.mesh = std::move(mesh);
+  layer.normals = vertexNormals(layer.mesh);  // smooth shading from the core's area-weighted normals
+  vtkNew<vtkCellArray> cells;
+  {
+    vtkNew<vtkIdTypeArray> offsets;
+    vtkNew<vtkIdTypeArray> connectivity;
+    offsets->SetNumberOfValues(layer.mesh.triangleCount() + 1);
+    connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(layer.mesh.triangleCount()));
+    for (int t = 0; t < layer.mesh.triangleCount(); ++t) {
+      offsets->SetValue(t, 3 * static_cast<vtkIdType>(t));
+      for (int k = 0; k < 3; ++k) connectivity->SetValue(3 * static_cast<vtkIdType>(t) + k, layer.mesh.triangles[t][k]);
+    }
+    offsets->SetValue(layer.mesh.triangleCount(), 3 * static_cast<vtkIdType>(layer.mesh.triangleCount()));
+    cells->SetData(offsets, connectivity);
+  }
+  vtkNew<vtkPoints> points;
+  points->SetData(wrap(layer.mesh.vertices, "Points"));
+  layer.polyData = vtkSmartPointer<vtkPolyData>::New();
+  layer.polyData->SetPoints(points);
+  layer.polyData->SetPolys(cells);
+  layer.polyData->GetPointData()->SetNormals(wrap(layer.normals, "Normals"));
+  layer.lookup = lookupTable(ColorMap::Viridis, 0.0, 1.0);
+}
+
+void updateSurfacePositions(SurfaceLayer& layer, const std::vector<Vec3>& positions) {
+  std::copy(positions.begin(), positions.end(), layer.mesh.vertices.begin());  // same storage: still wrapped
+  const std::vector<Vec3> normals = vertexNormals(layer.mesh);
+  std::copy(normals.begin(), normals.end(), layer.normals.begin());
+  layer.polyData->GetPoints()->Modified();
+  layer.polyData->GetPointData()->GetNormals()->Modified();
+  layer.polyData->Modified();
+  layer.bvh.reset();
+}
+
+void initializeLines(LineLayer& layer, const LineSet& lines) {
+  const int count = static_cast<int>(lines.points.size());
+  vtkNew<vtkCellArray> cells;
+  for (std::size_t l = 0; l < lines.polylines.size(); ++l) {
+    const std::vector<int>& polyline = lines.polylines[l];
+    if (polyline.size() < 2) {
+      throw InvalidInputError("Polyline " + std::to_string(l) + " has " + std::to_string(polyline.size()) +
+                              " points; a line needs at least 2.");
+    }
+    cells->InsertNextCell(static_cast<vtkIdType>(polyline.size()));
+    for (int index : polyline) {
+      if (index < 0 || index >= count) {
+        throw InvalidInputError("Polyline " + std::to_string(l) + " refers to point " + std::to_string(index) +
+                                ", but the line set has " + std::to_string(count) + " points.");
+      }
+      cells->InsertCellPoint(index);
+    }
+  }
+  for (const Vec3& p : lines.points) {
+    if (!p.allFinite()) throw InvalidInputError("A line point has a non-finite coordinate.");
+  }
+  layer.points = lines.points;
+  vtkNew<vtkPoints> points;
+  points->SetData(wrap(layer.points, "Points"));
+  layer.polyData = vtkSmartPointer<vtkPolyData>::New();
+  layer.polyData->SetPoints(points);
+  layer.polyData->SetLines(cells);
+}
+
+void updateArrows(ArrowLayer& layer, const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors) {
+  if (origins.size() != vectors.size()) {
+    throw InvalidInputError("Arrows: " + std::to_string(origins.size()) + " origins but " +
+                            std::to_string(vectors.size()) + " vectors.");
+  }
+  for (std::size_t i = 0; i < origins.size(); ++i) {
+    if (!origins[i].allFinite() || !vectors[i].allFinite()) {
+      throw InvalidInputError("Arrow " + std::to_string(i) + " has a non-finite origin or vector.");
+    }
+  }
+  if (!layer.polyData) {
+    layer.polyData = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    layer.polyData->SetPoints(points);
+    vtkNew<vtkDoubleArray> vectorArray;
+    vectorArray->SetName("vectors");
+    vectorArray->SetNumberOfComponents(3);
+    layer.polyData->GetPointData()->AddArray(vectorArray);
+  }
+  vtkPoints* points = layer.polyData->GetPoints();
+  auto* vectorArray = vtkDoubleArray::SafeDownCast(layer.polyData->GetPointData()->GetArray("vectors"));
+  const auto n = static_cast<vtkIdType>(origins.size());
+  points->SetNumberOfPoints(n);  // keeps the allocation when the count is unchanged
+  vectorArray->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    points->SetPoint(i, origins[static_cast<std::size_t>(i)].data());
+    vectorArray->SetTuple(i, vectors[static_cast<std::size_t>(i)].data());
+  }
+  points->Modified();
+  vectorArray->Modified();
+  layer.polyData->Modified();
 }
 
 vtkSmartPointer<vtkLookupTable> lookupTable(ColorMap map, double minimum, double maximum) {
@@ -202,33 +376,133 @@ std::optional<BoundingBox> sceneBounds(const SceneContent& content) {
     include(box.min);
     include(box.max);
   }
+  for (const auto& [id, lines] : content.lines) {
+    if (!lines.visible) continue;
+    for (const Vec3& p : lines.points) include(p);
+  }
   for (const Landmark& landmark : content.landmarks) include(landmark.position);
   return result;
 }
 
-void populateRenderer(vtkRenderer& renderer, const SceneContent& content) {
-  renderer.RemoveAllViewProps();
-  renderer.RemoveAllLights();
-  renderer.SetBackground(content.background.r, content.background.g, content.background.b);
+Rgb textColorFor(const SceneContent& content) {
+  Rgb mean = content.background;
   if (content.backgroundTop) {
-    renderer.GradientBackgroundOn();
-    renderer.SetBackground2(content.backgroundTop->r, content.backgroundTop->g, content.backgroundTop->b);
-  } else {
-    renderer.GradientBackgroundOff();
+    mean = {(mean.r + content.backgroundTop->r) / 2, (mean.g + content.backgroundTop->g) / 2,
+            (mean.b + content.backgroundTop->b) / 2};
   }
-  // A key/fill/back light kit that follows the camera reads shape better than one headlight.
-  vtkNew<vtkLightKit> lights;
-  lights->AddLightsToRenderer(&renderer);
+  const double luma = 0.2126 * mean.r + 0.7152 * mean.g + 0.0722 * mean.b;  // Rec. 709
+  return luma > 0.5 ? Rgb{0.08, 0.08, 0.10} : Rgb{0.95, 0.95, 0.95};
+}
 
-  const Rgb textColor = textColorFor(content);
-  const SurfaceEntry* barSurface = nullptr;
-  for (const auto& [id, surface] : content.surfaces) {
-    if (!surface.visible) continue;
-    renderer.AddActor(surfaceActor(surface));
-    if (!barSurface && surface.coloring && surface.coloring->showScalarBar) barSurface = &surface;
+RendererProps::RendererProps(vtkRenderer& renderer) : renderer_(renderer) {}
+
+RendererProps::~RendererProps() {
+  for (auto* group : {&surfaces_, &lines_, &arrows_}) {
+    for (auto& [id, built] : *group) removeAll(built);
   }
-  if (barSurface) renderer.AddActor2D(scalarBar(*barSurface, textColor));
-  addLandmarks(renderer, content);
+  removeAll(landmarks_);
+  removeAll(scalarBar_);
+}
+
+void RendererProps::removeAll(Built& built) {
+  for (const auto& prop : built.props) renderer_.RemoveViewProp(prop);
+  built.props.clear();
+}
+
+void RendererProps::replace(Built& built, std::vector<vtkSmartPointer<vtkProp>> props, unsigned version) {
+  removeAll(built);
+  built.props = std::move(props);
+  built.version = version;
+  for (const auto& prop : built.props) renderer_.AddViewProp(prop);
+}
+
+template <typename Layers, typename Make>
+void RendererProps::syncLayers(std::map<int, Built>& built, const Layers& layers, Make make) {
+  for (auto it = built.begin(); it != built.end();) {
+    const auto layer = layers.find(it->first);
+    if (layer == layers.end() || !layer->second.visible) {
+      removeAll(it->second);
+      it = built.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  for (const auto& [id, layer] : layers) {
+    if (!layer.visible) continue;
+    Built& entry = built[id];
+    if (entry.version != layer.version) replace(entry, {make(layer)}, layer.version);
+  }
+}
+
+void RendererProps::sync(const SceneContent& content) {
+  renderer_.SetBackground(content.background.r, content.background.g, content.background.b);
+  if (content.backgroundTop) {
+    renderer_.GradientBackgroundOn();
+    renderer_.SetBackground2(content.backgroundTop->r, content.backgroundTop->g, content.backgroundTop->b);
+  } else {
+    renderer_.GradientBackgroundOff();
+  }
+  if (!lightsAdded_) {
+    // A key/fill/back light kit that follows the camera reads shape better than one headlight; the
+    // key a little dimmer than VTK's default so light surfaces are not washed out.
+    vtkNew<vtkLightKit> lights;
+    lights->SetKeyLightIntensity(0.85);
+    lights->SetKeyToFillRatio(2.5);
+    lights->SetKeyToHeadRatio(3.5);
+    lights->AddLightsToRenderer(&renderer_);
+    lightsAdded_ = true;
+  }
+  syncLayers(surfaces_, content.surfaces, [](const SurfaceLayer& l) -> vtkSmartPointer<vtkProp> { return surfaceActor(l); });
+  syncLayers(lines_, content.lines, [](const LineLayer& l) -> vtkSmartPointer<vtkProp> { return lineActor(l); });
+  syncLayers(arrows_, content.arrows, [](const ArrowLayer& l) -> vtkSmartPointer<vtkProp> { return arrowActor(l); });
+  if (landmarks_.version != content.landmarkVersion) replace(landmarks_, landmarkProps(content), content.landmarkVersion);
+  if (scalarBar_.version != content.scalarBarVersion) replace(scalarBar_, scalarBarProps(content), content.scalarBarVersion);
+}
+
+void RendererProps::adaptToImage(const SceneContent& content, int width, int height) {
+  (void)width;
+  // Sizes are stated for a 1000-pixel-high image and scale with the height, never below legible.
+  const double scale = std::max(1.0, height / 1000.0);
+  for (auto& [id, built] : lines_) {
+    const auto layer = content.lines.find(id);
+    if (layer == content.lines.end()) continue;
+    for (const auto& prop : built.props) {
+      if (auto* actor = vtkActor::SafeDownCast(prop)) {
+        actor->GetProperty()->SetLineWidth(static_cast<float>(layer->second.style.width * scale));
+      }
+    }
+  }
+  const int labelSize = std::max(12, static_cast<int>(std::lround(content.landmarkStyle.labelHeightRelative * height)));
+  for (const auto& prop : landmarks_.props) {
+    if (auto* label = vtkBillboardTextActor3D::SafeDownCast(prop)) {
+      label->GetTextProperty()->SetFontSize(labelSize);
+      label->SetDisplayOffset(labelSize / 2, labelSize / 2);
+    }
+  }
+  const int titleSize = std::max(13, static_cast<int>(std::lround(0.03 * height)));
+  const int tickSize = std::max(11, static_cast<int>(std::lround(0.025 * height)));
+  for (const auto& prop : scalarBar_.props) {
+    if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
+      bar->GetLabelTextProperty()->SetFontSize(tickSize);
+    } else if (auto* title = vtkTextActor::SafeDownCast(prop)) {
+      title->GetTextProperty()->SetFontSize(titleSize);
+    }
+  }
+}
+
+void RendererProps::placeOverlays(int fullWidth, int fullHeight, int x0, int y0, int tileWidth, int tileHeight) {
+  // Normalized positions of the full image, re-expressed in the tile's normalized viewport.
+  const auto toTileX = [&](double u) { return (u * fullWidth - x0) / tileWidth; };
+  const auto toTileY = [&](double v) { return (v * fullHeight - y0) / tileHeight; };
+  for (const auto& prop : scalarBar_.props) {
+    if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
+      bar->GetPositionCoordinate()->SetValue(toTileX(kBarLeft), toTileY(kBarBottom));
+      bar->SetWidth(kBarWidth * fullWidth / tileWidth);
+      bar->SetHeight(kBarHeight * fullHeight / tileHeight);
+    } else if (auto* title = vtkTextActor::SafeDownCast(prop)) {
+      title->GetPositionCoordinate()->SetValue(toTileX(kTitleRight), toTileY(kBarBottom + kBarHeight + 0.02));
+    }
+  }
 }
 
 }  // namespace ms::viz::detail

@@ -1,49 +1,123 @@
 #pragma once
-// Internal to viz/render: the scene as data, and the VTK props built from it. A renderer is
-// filled from this description, so the on-screen and offscreen renderers show the same scene
-// without sharing graphics resources between OpenGL contexts.
+// Internal to viz/render: the scene as persistent layers (VTK data objects that are updated in
+// place), and the props of one renderer built from them. Each render window (the attached one, the
+// offscreen one) has its own RendererProps: actors and mappers are per OpenGL context, the data
+// objects are shared, so an in-place update costs one upload per window and never a rebuilt prop.
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "core/mesh/triangle_bvh.h"
 #include "viz/render/scene_view.h"
 
+class vtkDoubleArray;
+class vtkFloatArray;
+class vtkImageData;
 class vtkLookupTable;
 class vtkPolyData;
+class vtkProp;
 
 namespace ms::viz::detail {
 
-struct SurfaceEntry {
-  TriangleMesh mesh;  // kept for bounds
+// Version counters: a RendererProps rebuilds a layer's props only when its version changed
+// (structure or style); data written in place only marks the VTK objects modified.
+struct SurfaceLayer {
+  TriangleMesh mesh;          // the VTK points array wraps mesh.vertices' storage (no second copy)
+  std::vector<Vec3> normals;  // wrapped by the normals array
   vtkSmartPointer<vtkPolyData> polyData;
+  vtkSmartPointer<vtkLookupTable> lookup;  // shared by every mapper and the scalar bar; its range is the colour range
   SurfaceStyle style;
-  std::optional<ScalarColoring> coloring;
-  double rangeMin = 0.0;  // effective scalar range (after defaults and symmetry)
-  double rangeMax = 1.0;
+  std::optional<ScalarColoring> coloring;  // values live in the VTK array only
+  vtkSmartPointer<vtkImageData> texture;   // null: no texture
+  vtkSmartPointer<vtkFloatArray> textureCoordinates;
   bool visible = true;
+  unsigned version = 1;
+  // The picking tree, built on first use and dropped when positions change.
+  mutable std::unique_ptr<TriangleBvh> bvh;
+};
+
+struct LineLayer {
+  std::vector<Vec3> points;  // wrapped by the VTK points array
+  vtkSmartPointer<vtkPolyData> polyData;
+  LineStyle style;
+  bool visible = true;
+  unsigned version = 1;
+};
+
+struct ArrowLayer {
+  vtkSmartPointer<vtkPolyData> polyData;  // points: origins; point data "vectors"
+  ArrowStyle style;
+  bool visible = true;
+  unsigned version = 1;
 };
 
 struct SceneContent {
-  std::map<int, SurfaceEntry> surfaces;  // ordered by id: deterministic drawing order
+  std::map<int, SurfaceLayer> surfaces;  // ordered by id: deterministic drawing order
+  std::map<int, LineLayer> lines;
+  std::map<int, ArrowLayer> arrows;
   std::vector<Landmark> landmarks;
   LandmarkStyle landmarkStyle;
+  unsigned landmarkVersion = 1;
+  unsigned scalarBarVersion = 1;  // which surface has a bar, its title
   Rgb background{0.32, 0.34, 0.43};
   std::optional<Rgb> backgroundTop;
 };
 
-// Throws InvalidInputError when a triangle index is out of range.
-vtkSmartPointer<vtkPolyData> polyDataFromMesh(const TriangleMesh& mesh);
+// Builds the persistent data of a surface in place (the layer must not move afterwards: the VTK
+// arrays wrap its vectors). Throws InvalidInputError when a triangle index is out of range.
+void initializeSurface(SurfaceLayer& layer, TriangleMesh mesh);
+// New positions (same count): points and normals rewritten, the picking tree dropped.
+void updateSurfacePositions(SurfaceLayer& layer, const std::vector<Vec3>& positions);
+
+void initializeLines(LineLayer& layer, const LineSet& lines);
+void updateArrows(ArrowLayer& layer, const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors);
 
 // 256 colours sampled from colorMapAt, spanning [minimum, maximum].
 vtkSmartPointer<vtkLookupTable> lookupTable(ColorMap map, double minimum, double maximum);
 
-// Bounds of the visible surfaces and the landmarks; nullopt when the scene is empty.
+// Bounds of the visible surfaces, lines, arrows and the landmarks; nullopt when the scene is empty.
 std::optional<BoundingBox> sceneBounds(const SceneContent& content);
 
-// Removes every prop and light of `renderer` and adds those of `content`.
-void populateRenderer(vtkRenderer& renderer, const SceneContent& content);
+// Text drawn over `content`'s background: dark on light backgrounds, light on dark ones.
+Rgb textColorFor(const SceneContent& content);
+
+// The props of one renderer. sync() adds, removes and rebuilds only what changed; adaptToImage()
+// sets the sizes that follow the image (fonts, line widths) before a render at that size.
+class RendererProps {
+public:
+  explicit RendererProps(vtkRenderer& renderer);
+  ~RendererProps();
+  RendererProps(const RendererProps&) = delete;
+  RendererProps& operator=(const RendererProps&) = delete;
+
+  void sync(const SceneContent& content);
+  void adaptToImage(const SceneContent& content, int width, int height);
+  // Places the 2D overlays (scalar bar, its title) of a fullWidth x fullHeight image for the tile
+  // whose lower-left pixel is (x0, y0) (the whole image: 0, 0, fullWidth, fullHeight).
+  void placeOverlays(int fullWidth, int fullHeight, int x0, int y0, int tileWidth, int tileHeight);
+
+private:
+  struct Built {
+    unsigned version = 0;
+    std::vector<vtkSmartPointer<vtkProp>> props;
+  };
+  void replace(Built& built, std::vector<vtkSmartPointer<vtkProp>> props, unsigned version);
+  void removeAll(Built& built);
+  template <typename Layers, typename Make>
+  void syncLayers(std::map<int, Built>& built, const Layers& layers, Make make);
+
+  vtkRenderer& renderer_;
+  std::map<int, Built> surfaces_;
+  std::map<int, Built> lines_;
+  std::map<int, Built> arrows_;
+  Built landmarks_;
+  Built scalarBar_;
+  unsigned scalarBarKey_ = 0;  // content.scalarBarVersion it was built for
+  bool lightsAdded_ = false;
+};
 
 }  // namespace ms::viz::detail

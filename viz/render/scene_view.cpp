@@ -2,15 +2,20 @@
 
 #include <vtkCamera.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkImageData.h>
+#include <vtkLookupTable.h>
+#include <vtkMapper.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLState.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
+#include <vtk_glew.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,9 +23,9 @@
 #include <cstring>
 #include <limits>
 
-#include "core/common/atomic_file.h"
 #include "core/common/errors.h"
 #include "viz/render/camera_motion.h"
+#include "viz/render/figure_writer.h"
 #include "viz/render/orientation_axes.h"
 #include "viz/render/scene_props.h"
 #include "viz/render/x_display.h"
@@ -28,28 +33,39 @@
 namespace ms::viz {
 namespace {
 
-constexpr int kMaxImageSide = 16384;
-
-// Grabs the back buffer of a rendered window as VTK image data (origin bottom-left).
-vtkSmartPointer<vtkImageData> grabWindow(vtkRenderWindow& window) {
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(&window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
-}
-
 void requireSize(int width, int height) {
-  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
+  if (width < 1 || height < 1 || width > kMaxFigureSide || height > kMaxFigureSide) {
     throw InvalidInputError("An image of " + std::to_string(width) + " x " + std::to_string(height) +
                             " pixels was requested; each side must be between 1 and " +
-                            std::to_string(kMaxImageSide) + ".");
+                            std::to_string(kMaxFigureSide) + ".");
   }
 }
+
+Vec3 toVec(const double* v) { return {v[0], v[1], v[2]}; }
+
+// One render window with its scene renderer, the corner triad and the props built from the layers.
+struct Target {
+  vtkSmartPointer<vtkRenderWindow> window;
+  vtkSmartPointer<vtkRenderer> renderer;
+  vtkSmartPointer<vtkRenderer> axes;
+  std::unique_ptr<detail::RendererProps> props;  // declared last: released before the renderer
+
+  void create(void* display) {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetDisplayId(display);
+    renderer = vtkSmartPointer<vtkRenderer>::New();
+    window->AddRenderer(renderer);
+    props = std::make_unique<detail::RendererProps>(*renderer);
+  }
+  void release() {
+    if (!window) return;
+    props.reset();
+    window->Finalize();
+    axes = nullptr;
+    renderer = nullptr;
+    window = nullptr;
+  }
+};
 
 }  // namespace
 
@@ -60,29 +76,34 @@ struct SceneView::Impl {
   vtkNew<vtkCamera> camera;
   bool cameraPlaced = false;
 
-  vtkSmartPointer<vtkRenderWindow> window;
-  vtkSmartPointer<vtkRenderer> renderer;
-  vtkSmartPointer<vtkRenderer> axesRenderer;
+  Target attached;
+  Target offscreen;  // kept between renders: its props and uploads persist
+  int maxTileSide = 0;  // queried from OpenGL on the first offscreen render
   bool showAxes = false;
-  bool sceneChanged = true;
-  int width = 1;
+  int width = 1;   // viewport in device pixels
   int height = 1;
+  double pixelRatio = 1.0;
 
   enum class Motion { None, Rotate, Pan, Zoom };
   Motion motion = Motion::None;
   int lastX = 0;
   int lastY = 0;
 
-  detail::SurfaceEntry& surface(SurfaceId id) {
+  detail::SurfaceLayer& surface(SurfaceId id) {
     auto it = content.surfaces.find(id);
     if (it == content.surfaces.end()) {
       throw InvalidInputError("The scene has no surface with id " + std::to_string(id) + ".");
     }
     return it->second;
   }
+  template <typename Layer>
+  Layer& layer(std::map<int, Layer>& layers, LayerId id, const char* what) {
+    auto it = layers.find(id);
+    if (it == layers.end()) throw InvalidInputError(std::string("The scene has no ") + what + " layer with id " + std::to_string(id) + ".");
+    return it->second;
+  }
 
   void changed() {
-    sceneChanged = true;
     if (!cameraPlaced) {
       if (const auto bounds = detail::sceneBounds(content)) {
         detail::placeCamera(*camera, *bounds, StandardView::PlusZ);
@@ -101,32 +122,174 @@ struct SceneView::Impl {
     return display.get();
   }
 
-  // The renderer settings every frame needs, on screen or off.
-  void prepare(vtkRenderer& target) const {
-    target.SetActiveCamera(camera);
-    target.ResetCameraClippingRange();
+  // Camera axes: rows right, up, back.
+  Eigen::Matrix3d rotation() const {
+    vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+    Eigen::Matrix3d r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(i, j) = view->GetElement(i, j);
+    return r;
   }
+  double tanHalfAngle() const { return std::tan(camera->GetViewAngle() * M_PI / 360.0); }
+
+  // Normalized device coordinates [-1, 1] (y up) of a logical position, and back.
+  Vec2 ndcOf(double x, double y) const {
+    const double dx = x * pixelRatio;
+    const double dy = height - y * pixelRatio;
+    return {2.0 * dx / width - 1.0, 2.0 * dy / height - 1.0};
+  }
+  std::pair<Vec3, Vec3> ray(double x, double y) const {
+    const Vec2 ndc = ndcOf(x, y);
+    const Eigen::Matrix3d r = rotation();
+    const Vec3 right = r.row(0).transpose();
+    const Vec3 up = r.row(1).transpose();
+    const Vec3 forward = -r.row(2).transpose();
+    const double aspect = static_cast<double>(width) / height;
+    const Vec3 position = toVec(camera->GetPosition());
+    if (camera->GetParallelProjection()) {
+      const double scale = camera->GetParallelScale();
+      return {position + ndc.x() * scale * aspect * right + ndc.y() * scale * up, forward};
+    }
+    const double t = tanHalfAngle();
+    return {position, (forward + ndc.x() * t * aspect * right + ndc.y() * t * up).normalized()};
+  }
+
+  void syncTarget(Target& target, int imageWidth, int imageHeight) {
+    target.props->sync(content);
+    target.renderer->SetActiveCamera(camera);
+    target.renderer->ResetCameraClippingRange();
+    target.props->adaptToImage(content, imageWidth, imageHeight);
+  }
+
+  void ensureOffscreen() {
+    if (offscreen.window) return;
+    offscreen.create(requireDisplay());
+    offscreen.window->SetOffScreenRendering(1);
+    offscreen.window->SetMultiSamples(0);  // identical images on every OpenGL implementation
+    offscreen.window->SetAlphaBitPlanes(1);
+    offscreen.window->SetSize(1, 1);
+    offscreen.window->Render();  // creates the context
+    offscreen.window->MakeCurrent();
+    GLint renderbuffer = 0;
+    GLint viewport[2] = {0, 0};
+    if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(offscreen.window)) {
+      gl->GetState()->vtkglGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+      gl->GetState()->vtkglGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+    }
+    maxTileSide = std::max(64, std::min({static_cast<int>(renderbuffer), static_cast<int>(viewport[0]),
+                                         static_cast<int>(viewport[1]), kMaxFigureSide}));
+  }
+
+  // The scene at width x height, bottom row first, 3 or 4 channels; tiles no larger than tileLimit.
+  std::vector<std::uint8_t> renderOffscreen(int imageWidth, int imageHeight, bool rgba, bool transparent, int tileLimit);
 };
+
+std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int imageHeight, bool rgba, bool transparent,
+                                                           int tileLimit) {
+  requireSize(imageWidth, imageHeight);
+  ensureOffscreen();
+  const int limit = tileLimit > 0 ? std::min(tileLimit, maxTileSide) : maxTileSide;
+  const int columns = (imageWidth + limit - 1) / limit;
+  const int rows = (imageHeight + limit - 1) / limit;
+  const int channels = rgba ? 4 : 3;
+  Target& target = offscreen;
+  syncTarget(target, imageWidth, imageHeight);
+  target.renderer->SetBackgroundAlpha(transparent ? 0.0 : 1.0);
+  if (transparent) target.renderer->GradientBackgroundOff();
+  if (showAxes && !target.axes) target.axes = detail::addOrientationAxes(*target.window);
+  if (target.axes) target.axes->SetDraw(showAxes);
+
+  // A tile is the full image's view frustum cut down: the view angle (or parallel scale) shrinks
+  // to the tile's height and the window centre moves to the tile's centre (vtkCamera's frustum is
+  // [(c - 1) w, (c + 1) w] for window centre c and half-width w).
+  vtkNew<vtkCamera> tileCamera;
+  const double fullTan = tanHalfAngle();
+  std::vector<std::uint8_t> image(static_cast<std::size_t>(channels) * imageWidth * imageHeight);
+  vtkNew<vtkUnsignedCharArray> tilePixels;
+  for (int row = 0; row < rows; ++row) {
+    for (int column = 0; column < columns; ++column) {
+      const int x0 = column * imageWidth / columns;
+      const int x1 = (column + 1) * imageWidth / columns;
+      const int y0 = row * imageHeight / rows;
+      const int y1 = (row + 1) * imageHeight / rows;
+      const int tileWidth = x1 - x0;
+      const int tileHeight = y1 - y0;
+      target.window->SetSize(tileWidth, tileHeight);
+      const bool tiled = columns > 1 || rows > 1;
+      if (tiled) {
+        tileCamera->DeepCopy(camera);
+        const double fraction = static_cast<double>(tileHeight) / imageHeight;
+        tileCamera->SetViewAngle(2.0 * std::atan(fullTan * fraction) * 180.0 / M_PI);
+        tileCamera->SetParallelScale(camera->GetParallelScale() * fraction);
+        const double centreX = 2.0 * (x0 + 0.5 * tileWidth) / imageWidth - 1.0;
+        const double centreY = 2.0 * (y0 + 0.5 * tileHeight) / imageHeight - 1.0;
+        tileCamera->SetWindowCenter(centreX * imageWidth / tileWidth, centreY * imageHeight / tileHeight);
+        target.renderer->SetActiveCamera(tileCamera);
+        target.renderer->ResetCameraClippingRange();
+      }
+      target.props->placeOverlays(imageWidth, imageHeight, x0, y0, tileWidth, tileHeight);
+      if (target.axes && showAxes) {
+        // The corner triad belongs to the lower-left tile only.
+        target.axes->SetDraw(x0 == 0 && y0 == 0);
+        detail::updateOrientationAxes(*target.axes, *camera, tileWidth, tileHeight);
+      }
+      target.window->Render();
+      if (rgba) {
+        target.window->GetRGBACharPixelData(0, 0, tileWidth - 1, tileHeight - 1, 0, tilePixels);
+      } else {
+        target.window->GetPixelData(0, 0, tileWidth - 1, tileHeight - 1, 0, tilePixels);
+      }
+      const auto* source = tilePixels->GetPointer(0);
+      const std::size_t rowBytes = static_cast<std::size_t>(channels) * tileWidth;
+      for (int y = 0; y < tileHeight; ++y) {
+        std::memcpy(image.data() + static_cast<std::size_t>(channels) * (static_cast<std::size_t>(y0 + y) * imageWidth + x0),
+                    source + rowBytes * y, rowBytes);
+      }
+    }
+  }
+  target.renderer->SetActiveCamera(camera);
+  target.renderer->SetBackgroundAlpha(1.0);
+  return image;
+}
 
 SceneView::SceneView() : impl_(std::make_unique<Impl>()) {
   impl_->camera->SetViewAngle(30.0);
+  // Coincident lines and surfaces are resolved by depth offsets (set per mapper in scene_props).
+  vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
 }
 
-SceneView::~SceneView() { detachFromWindow(); }
+SceneView::~SceneView() {
+  detachFromWindow();
+  impl_->offscreen.release();
+}
 
 SceneView::SurfaceId SceneView::addSurface(const TriangleMesh& mesh, const SurfaceStyle& style) {
-  detail::SurfaceEntry entry;
-  entry.polyData = detail::polyDataFromMesh(mesh);
-  entry.mesh = mesh;
-  entry.style = style;
   const SurfaceId id = impl_->nextId++;
-  impl_->content.surfaces.emplace(id, std::move(entry));
+  detail::SurfaceLayer& layer = impl_->content.surfaces[id];  // in place: its arrays wrap its vectors
+  try {
+    detail::initializeSurface(layer, mesh);
+  } catch (...) {
+    impl_->content.surfaces.erase(id);
+    throw;
+  }
+  layer.style = style;
   impl_->changed();
   return id;
 }
 
+void SceneView::setSurfacePositions(SurfaceId id, const std::vector<Vec3>& positions) {
+  detail::SurfaceLayer& layer = impl_->surface(id);
+  if (positions.size() != layer.mesh.vertices.size()) {
+    throw InvalidInputError("New positions: " + std::to_string(positions.size()) + " given, but the surface has " +
+                            std::to_string(layer.mesh.vertices.size()) + " vertices.");
+  }
+  detail::updateSurfacePositions(layer, positions);
+}
+
+const TriangleMesh& SceneView::surfaceMesh(SurfaceId id) const { return impl_->surface(id).mesh; }
+
 void SceneView::setScalars(SurfaceId id, const ScalarColoring& coloring) {
-  detail::SurfaceEntry& entry = impl_->surface(id);
+  detail::SurfaceLayer& entry = impl_->surface(id);
   if (coloring.values.size() != entry.mesh.vertices.size()) {
     throw InvalidInputError("The scalar field '" + coloring.name + "' has " + std::to_string(coloring.values.size()) +
                             " values, but the surface has " + std::to_string(entry.mesh.vertices.size()) +
@@ -152,45 +315,127 @@ void SceneView::setScalars(SurfaceId id, const ScalarColoring& coloring) {
     low -= pad;
     high += pad;
   }
-  vtkNew<vtkDoubleArray> values;
+  vtkPointData* pointData = entry.polyData->GetPointData();
+  auto* values = vtkDoubleArray::SafeDownCast(pointData->GetScalars());
+  if (values == nullptr) {
+    vtkNew<vtkDoubleArray> created;
+    pointData->SetScalars(created);
+    values = created;
+  }
   values->SetName(coloring.name.empty() ? "scalars" : coloring.name.c_str());
-  values->SetNumberOfValues(static_cast<vtkIdType>(coloring.values.size()));
-  for (std::size_t i = 0; i < coloring.values.size(); ++i) values->SetValue(static_cast<vtkIdType>(i), coloring.values[i]);
-  entry.polyData->GetPointData()->SetScalars(values);
+  values->SetNumberOfValues(static_cast<vtkIdType>(coloring.values.size()));  // same count: same storage
+  std::copy(coloring.values.begin(), coloring.values.end(), values->GetPointer(0));
+  values->Modified();
+  const bool barChanged = !entry.coloring || entry.coloring->name != coloring.name ||
+                          entry.coloring->units != coloring.units ||
+                          entry.coloring->showScalarBar != coloring.showScalarBar;
+  const bool propsChanged = !entry.coloring;
+  // The table is shared by every mapper and the bar: new colours or range are written into it.
+  const vtkSmartPointer<vtkLookupTable> colors = detail::lookupTable(coloring.map, low, high);
+  entry.lookup->DeepCopy(colors);
+  entry.lookup->Modified();
   entry.coloring = coloring;
   entry.coloring->values.clear();  // kept once, in the VTK array
-  entry.rangeMin = low;
-  entry.rangeMax = high;
-  impl_->changed();
+  if (propsChanged) ++entry.version;
+  if (barChanged) ++impl_->content.scalarBarVersion;
+}
+
+void SceneView::setScalarRange(SurfaceId id, double low, double high) {
+  detail::SurfaceLayer& entry = impl_->surface(id);
+  if (!std::isfinite(low) || !std::isfinite(high) || !(low < high)) {
+    throw InvalidInputError("A colour range needs finite bounds with low < high; got [" + std::to_string(low) + ", " +
+                            std::to_string(high) + "].");
+  }
+  entry.lookup->SetTableRange(low, high);
+  entry.lookup->Modified();
 }
 
 void SceneView::clearScalars(SurfaceId id) {
-  detail::SurfaceEntry& entry = impl_->surface(id);
+  detail::SurfaceLayer& entry = impl_->surface(id);
   entry.polyData->GetPointData()->SetScalars(nullptr);
   entry.coloring.reset();
-  impl_->changed();
+  ++entry.version;
+  ++impl_->content.scalarBarVersion;
+}
+
+namespace {
+void writeTextureCoordinates(detail::SurfaceLayer& layer, const std::vector<Vec2>& uv) {
+  if (uv.size() != layer.mesh.vertices.size()) {
+    throw InvalidInputError("Texture coordinates: " + std::to_string(uv.size()) + " given, but the surface has " +
+                            std::to_string(layer.mesh.vertices.size()) + " vertices.");
+  }
+  if (!layer.textureCoordinates) {
+    layer.textureCoordinates = vtkSmartPointer<vtkFloatArray>::New();
+    layer.textureCoordinates->SetName("TextureCoordinates");
+    layer.textureCoordinates->SetNumberOfComponents(2);
+  }
+  layer.textureCoordinates->SetNumberOfTuples(static_cast<vtkIdType>(uv.size()));
+  float* target = layer.textureCoordinates->GetPointer(0);
+  for (std::size_t i = 0; i < uv.size(); ++i) {
+    target[2 * i] = static_cast<float>(uv[i].x());
+    target[2 * i + 1] = static_cast<float>(uv[i].y());
+  }
+  layer.textureCoordinates->Modified();
+  layer.polyData->GetPointData()->SetTCoords(layer.textureCoordinates);
+}
+}  // namespace
+
+void SceneView::setTexture(SurfaceId id, const TextureImage& image, const std::vector<Vec2>& uvPerVertex) {
+  detail::SurfaceLayer& layer = impl_->surface(id);
+  if (image.width < 1 || image.height < 1 ||
+      image.rgba.size() != 4 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
+    throw InvalidInputError("A texture of " + std::to_string(image.width) + " x " + std::to_string(image.height) +
+                            " texels needs " + std::to_string(4LL * image.width * image.height) + " RGBA bytes; got " +
+                            std::to_string(image.rgba.size()) + ".");
+  }
+  writeTextureCoordinates(layer, uvPerVertex);
+  auto texture = vtkSmartPointer<vtkImageData>::New();
+  texture->SetDimensions(image.width, image.height, 1);
+  texture->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  std::memcpy(texture->GetScalarPointer(), image.rgba.data(), image.rgba.size());
+  layer.texture = texture;
+  ++layer.version;
+  ++impl_->content.scalarBarVersion;
+}
+
+void SceneView::setTextureCoordinates(SurfaceId id, const std::vector<Vec2>& uvPerVertex) {
+  writeTextureCoordinates(impl_->surface(id), uvPerVertex);
+}
+
+void SceneView::clearTexture(SurfaceId id) {
+  detail::SurfaceLayer& layer = impl_->surface(id);
+  layer.texture = nullptr;
+  layer.polyData->GetPointData()->SetTCoords(nullptr);
+  layer.textureCoordinates = nullptr;
+  ++layer.version;
+  ++impl_->content.scalarBarVersion;
 }
 
 void SceneView::setStyle(SurfaceId id, const SurfaceStyle& style) {
-  impl_->surface(id).style = style;
-  impl_->changed();
+  detail::SurfaceLayer& layer = impl_->surface(id);
+  layer.style = style;
+  ++layer.version;
 }
 
 void SceneView::setVisible(SurfaceId id, bool visible) {
   impl_->surface(id).visible = visible;
+  ++impl_->content.scalarBarVersion;
   impl_->changed();
 }
 
 void SceneView::removeSurface(SurfaceId id) {
   impl_->surface(id);  // throws for an unknown id
   impl_->content.surfaces.erase(id);
-  impl_->changed();
+  ++impl_->content.scalarBarVersion;
 }
 
 void SceneView::clear() {
   impl_->content.surfaces.clear();
+  impl_->content.lines.clear();
+  impl_->content.arrows.clear();
   impl_->content.landmarks.clear();
-  impl_->changed();
+  ++impl_->content.landmarkVersion;
+  ++impl_->content.scalarBarVersion;
 }
 
 int SceneView::surfaceCount() const { return static_cast<int>(impl_->content.surfaces.size()); }
@@ -198,7 +443,68 @@ int SceneView::surfaceCount() const { return static_cast<int>(impl_->content.sur
 void SceneView::setLandmarks(const std::vector<Landmark>& landmarks, const LandmarkStyle& style) {
   impl_->content.landmarks = landmarks;
   impl_->content.landmarkStyle = style;
+  ++impl_->content.landmarkVersion;
   impl_->changed();
+}
+
+SceneView::LayerId SceneView::addLines(const LineSet& lines, const LineStyle& style) {
+  const LayerId id = impl_->nextId++;
+  detail::LineLayer& layer = impl_->content.lines[id];
+  try {
+    detail::initializeLines(layer, lines);
+  } catch (...) {
+    impl_->content.lines.erase(id);
+    throw;
+  }
+  layer.style = style;
+  impl_->changed();
+  return id;
+}
+
+void SceneView::setLinePoints(LayerId id, const std::vector<Vec3>& points) {
+  detail::LineLayer& layer = impl_->layer(impl_->content.lines, id, "line");
+  if (points.size() != layer.points.size()) {
+    throw InvalidInputError("New line points: " + std::to_string(points.size()) + " given, but the line set has " +
+                            std::to_string(layer.points.size()) + ".");
+  }
+  std::copy(points.begin(), points.end(), layer.points.begin());  // same storage: still wrapped
+  layer.polyData->GetPoints()->Modified();
+  layer.polyData->Modified();
+}
+
+void SceneView::setLineStyle(LayerId id, const LineStyle& style) {
+  detail::LineLayer& layer = impl_->layer(impl_->content.lines, id, "line");
+  layer.style = style;
+  ++layer.version;
+}
+
+SceneView::LayerId SceneView::addArrows(const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors,
+                                        const ArrowStyle& style) {
+  detail::ArrowLayer layer;
+  detail::updateArrows(layer, origins, vectors);  // validates before anything is added
+  layer.style = style;
+  const LayerId id = impl_->nextId++;
+  impl_->content.arrows.emplace(id, std::move(layer));
+  impl_->changed();
+  return id;
+}
+
+void SceneView::setArrows(LayerId id, const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors) {
+  detail::updateArrows(impl_->layer(impl_->content.arrows, id, "arrow"), origins, vectors);
+}
+
+void SceneView::setLayerVisible(LayerId id, bool visible) {
+  if (auto it = impl_->content.lines.find(id); it != impl_->content.lines.end()) {
+    it->second.visible = visible;
+  } else {
+    impl_->layer(impl_->content.arrows, id, "line or arrow").visible = visible;
+  }
+}
+
+void SceneView::removeLayer(LayerId id) {
+  if (impl_->content.lines.erase(id) == 0 && impl_->content.arrows.erase(id) == 0) {
+    throw InvalidInputError("The scene has no line or arrow layer with id " + std::to_string(id) + ".");
+  }
 }
 
 void SceneView::setOrientationAxesVisible(bool visible) { impl_->showAxes = visible; }
@@ -206,7 +512,8 @@ void SceneView::setOrientationAxesVisible(bool visible) { impl_->showAxes = visi
 void SceneView::setBackground(const Rgb& bottom, const std::optional<Rgb>& top) {
   impl_->content.background = bottom;
   impl_->content.backgroundTop = top;
-  impl_->changed();
+  ++impl_->content.scalarBarVersion;  // the bar's text colour follows the background
+  ++impl_->content.landmarkVersion;
 }
 
 void SceneView::resetCamera() {
@@ -215,6 +522,96 @@ void SceneView::resetCamera() {
 
 void SceneView::setStandardView(StandardView view) {
   if (const auto bounds = detail::sceneBounds(impl_->content)) detail::placeCamera(*impl_->camera, *bounds, view);
+}
+
+CameraPose SceneView::camera() const {
+  CameraPose pose;
+  pose.position = toVec(impl_->camera->GetPosition());
+  pose.focalPoint = toVec(impl_->camera->GetFocalPoint());
+  pose.viewUp = toVec(impl_->camera->GetViewUp());
+  pose.viewAngleDegrees = impl_->camera->GetViewAngle();
+  return pose;
+}
+
+void SceneView::setCamera(const CameraPose& pose) {
+  const Vec3 direction = pose.focalPoint - pose.position;
+  if (!pose.position.allFinite() || !pose.focalPoint.allFinite() || !pose.viewUp.allFinite() ||
+      !(direction.norm() > 0.0) || !(direction.normalized().cross(pose.viewUp).norm() > 1e-9) ||
+      !(pose.viewAngleDegrees > 0.0 && pose.viewAngleDegrees < 180.0)) {
+    throw InvalidInputError("A camera needs distinct finite position and focal point, a view-up not parallel to the "
+                            "viewing direction and a view angle in (0, 180) degrees.");
+  }
+  impl_->camera->SetPosition(pose.position.data());
+  impl_->camera->SetFocalPoint(pose.focalPoint.data());
+  impl_->camera->SetViewUp(pose.viewUp.data());
+  impl_->camera->SetViewAngle(pose.viewAngleDegrees);
+  impl_->camera->OrthogonalizeViewUp();
+  impl_->cameraPlaced = true;
+}
+
+void SceneView::setCameraFitting(const Vec3& direction, const Vec3& up) {
+  if (!direction.allFinite() || !up.allFinite() || !(direction.norm() > 0.0) ||
+      !(direction.normalized().cross(up).norm() > 1e-9)) {
+    throw InvalidInputError("setCameraFitting needs a non-zero direction and an up vector not parallel to it.");
+  }
+  const auto bounds = detail::sceneBounds(impl_->content);
+  const BoundingBox box = bounds ? *bounds : BoundingBox{Vec3::Constant(-1), Vec3::Constant(1)};
+  detail::placeCamera(*impl_->camera, box, direction.normalized(), up);
+  impl_->cameraPlaced = true;
+}
+
+Eigen::Matrix3d SceneView::cameraRotation() const { return impl_->rotation(); }
+
+void SceneView::setDevicePixelRatio(double ratio) {
+  if (!(ratio > 0.0) || !std::isfinite(ratio)) {
+    throw InvalidInputError("The device pixel ratio must be positive; got " + std::to_string(ratio) + ".");
+  }
+  impl_->pixelRatio = ratio;
+}
+
+void SceneView::setViewportSize(int width, int height) {
+  impl_->width = std::max(width, 1);
+  impl_->height = std::max(height, 1);
+}
+
+std::pair<Vec3, Vec3> SceneView::displayToWorldRay(double x, double y) const { return impl_->ray(x, y); }
+
+std::optional<Vec2> SceneView::worldToDisplay(const Vec3& point) const {
+  const Eigen::Matrix3d r = impl_->rotation();
+  const Vec3 position = toVec(impl_->camera->GetPosition());
+  const Vec3 local = r * (point - position);  // x right, y up, z back
+  const double aspect = static_cast<double>(impl_->width) / impl_->height;
+  double ndcX = 0.0;
+  double ndcY = 0.0;
+  if (impl_->camera->GetParallelProjection()) {
+    const double scale = impl_->camera->GetParallelScale();
+    ndcX = local.x() / (scale * aspect);
+    ndcY = local.y() / scale;
+  } else {
+    const double depth = -local.z();
+    if (!(depth > 0.0)) return std::nullopt;
+    const double t = impl_->tanHalfAngle();
+    ndcX = local.x() / (depth * t * aspect);
+    ndcY = local.y() / (depth * t);
+  }
+  const double deviceX = 0.5 * (ndcX + 1.0) * impl_->width;
+  const double deviceY = impl_->height - 0.5 * (ndcY + 1.0) * impl_->height;
+  return Vec2(deviceX / impl_->pixelRatio, deviceY / impl_->pixelRatio);
+}
+
+std::optional<SceneView::SurfacePick> SceneView::pick(double x, double y) const {
+  const auto [origin, direction] = impl_->ray(x, y);
+  std::optional<SurfacePick> best;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (const auto& [id, layer] : impl_->content.surfaces) {
+    if (!layer.visible || layer.style.opacity <= 0.0 || layer.mesh.triangles.empty()) continue;
+    if (!layer.bvh) layer.bvh = std::make_unique<TriangleBvh>(layer.mesh);
+    const auto hit = layer.bvh->firstHit(origin, direction);
+    if (!hit || !(hit->squaredDistance < bestDistance)) continue;
+    bestDistance = hit->squaredDistance;
+    best = SurfacePick{id, SurfacePoint{hit->triangle, hit->barycentric}, hit->point};
+  }
+  return best;
 }
 
 void SceneView::mousePress(MouseButton button, int x, int y, KeyModifiers modifiers) {
@@ -257,107 +654,87 @@ void SceneView::wheel(double steps) { detail::zoomCamera(*impl_->camera, std::po
 
 void SceneView::attachToNativeWindow(std::uintptr_t windowId, int width, int height) {
   detachFromWindow();
-  void* display = impl_->requireDisplay();
-  impl_->window = vtkSmartPointer<vtkRenderWindow>::New();
-  impl_->window->SetDisplayId(display);
-  impl_->window->SetWindowId(reinterpret_cast<void*>(windowId));
-  impl_->renderer = vtkSmartPointer<vtkRenderer>::New();
-  impl_->window->AddRenderer(impl_->renderer);
-  impl_->axesRenderer = detail::addOrientationAxes(*impl_->window);
-  impl_->sceneChanged = true;
+  impl_->attached.create(impl_->requireDisplay());
+  impl_->attached.window->SetWindowId(reinterpret_cast<void*>(windowId));
+  impl_->attached.axes = detail::addOrientationAxes(*impl_->attached.window);
   resizeWindow(width, height);
 }
 
 void SceneView::resizeWindow(int width, int height) {
-  impl_->width = std::max(width, 1);
-  impl_->height = std::max(height, 1);
-  if (impl_->window) impl_->window->SetSize(impl_->width, impl_->height);
+  setViewportSize(width, height);
+  if (impl_->attached.window) impl_->attached.window->SetSize(impl_->width, impl_->height);
 }
 
-void SceneView::detachFromWindow() {
-  if (!impl_->window) return;
-  impl_->window->Finalize();
-  impl_->axesRenderer = nullptr;
-  impl_->renderer = nullptr;
-  impl_->window = nullptr;
-}
+void SceneView::detachFromWindow() { impl_->attached.release(); }
 
-bool SceneView::isAttached() const { return impl_->window != nullptr; }
+bool SceneView::isAttached() const { return impl_->attached.window != nullptr; }
 
 void SceneView::render() {
-  if (!impl_->window) return;
-  if (impl_->sceneChanged) {
-    detail::populateRenderer(*impl_->renderer, impl_->content);
-    impl_->sceneChanged = false;
-  }
-  impl_->prepare(*impl_->renderer);
-  impl_->axesRenderer->SetDraw(impl_->showAxes);
-  if (impl_->showAxes) detail::updateOrientationAxes(*impl_->axesRenderer, *impl_->camera, impl_->width, impl_->height);
-  impl_->window->Render();
+  Target& target = impl_->attached;
+  if (!target.window) return;
+  impl_->syncTarget(target, impl_->width, impl_->height);
+  target.props->placeOverlays(impl_->width, impl_->height, 0, 0, impl_->width, impl_->height);
+  target.axes->SetDraw(impl_->showAxes);
+  if (impl_->showAxes) detail::updateOrientationAxes(*target.axes, *impl_->camera, impl_->width, impl_->height);
+  target.window->Render();
   detail::syncXDisplay(impl_->display.get());  // the frame is on screen when render() returns
 }
 
 RgbImage SceneView::renderImage(int width, int height) const {
-  requireSize(width, height);
-  void* display = impl_->requireDisplay();
-  vtkNew<vtkRenderWindow> window;
-  window->SetDisplayId(display);
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);  // identical images on every OpenGL implementation
-  window->SetSize(width, height);
-  vtkNew<vtkRenderer> renderer;
-  window->AddRenderer(renderer);
-  detail::populateRenderer(*renderer, impl_->content);
-  impl_->prepare(*renderer);
-  if (impl_->showAxes) {
-    const vtkSmartPointer<vtkRenderer> axes = detail::addOrientationAxes(*window);
-    detail::updateOrientationAxes(*axes, *impl_->camera, width, height);
-  }
-  window->Render();
-  const vtkSmartPointer<vtkImageData> image = grabWindow(*window);
-  window->Finalize();
-
-  int dims[3];
-  image->GetDimensions(dims);
-  if (dims[0] != width || dims[1] != height) {
-    throw Error("The offscreen renderer produced " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
-                " pixels instead of the requested " + std::to_string(width) + " x " + std::to_string(height) + ".");
-  }
+  const std::vector<std::uint8_t> bottomUp = impl_->renderOffscreen(width, height, false, false, 0);
   RgbImage result;
   result.width = width;
   result.height = height;
-  result.pixels.resize(3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
-  const auto* source = static_cast<const std::uint8_t*>(image->GetScalarPointer());
+  result.pixels.resize(bottomUp.size());
   const std::size_t rowBytes = 3 * static_cast<std::size_t>(width);
   for (int row = 0; row < height; ++row) {  // VTK's rows start at the bottom
     std::memcpy(result.pixels.data() + rowBytes * static_cast<std::size_t>(row),
-                source + rowBytes * static_cast<std::size_t>(height - 1 - row), rowBytes);
+                bottomUp.data() + rowBytes * static_cast<std::size_t>(height - 1 - row), rowBytes);
   }
   return result;
 }
 
+std::vector<std::uint8_t> SceneView::renderRgba(int width, int height, bool transparentBackground, int maxTileSide) const {
+  std::vector<std::uint8_t> bottomUp = impl_->renderOffscreen(width, height, true, transparentBackground, maxTileSide);
+  const std::size_t rowBytes = 4 * static_cast<std::size_t>(width);
+  for (int row = 0; row < height / 2; ++row) {
+    std::swap_ranges(bottomUp.begin() + static_cast<std::ptrdiff_t>(rowBytes * row),
+                     bottomUp.begin() + static_cast<std::ptrdiff_t>(rowBytes * (row + 1)),
+                     bottomUp.begin() + static_cast<std::ptrdiff_t>(rowBytes * (height - 1 - row)));
+  }
+  return bottomUp;
+}
+
+int SceneView::maximumTileSide() const {
+  impl_->ensureOffscreen();
+  return impl_->maxTileSide;
+}
+
 void SceneView::exportPng(const std::filesystem::path& path, int width, int height) const {
-  const RgbImage pixels = renderImage(width, height);
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(width, height, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* target = static_cast<std::uint8_t*>(image->GetScalarPointer());
-  const std::size_t rowBytes = 3 * static_cast<std::size_t>(width);
-  for (int row = 0; row < height; ++row) {
-    std::memcpy(target + rowBytes * static_cast<std::size_t>(height - 1 - row),
-                pixels.pixels.data() + rowBytes * static_cast<std::size_t>(row), rowBytes);
+  FigureOutput out;
+  out.path = path;
+  out.width = width;
+  out.height = height;
+  exportFigure(out);
+}
+
+void SceneView::exportFigure(const FigureOutput& out) const {
+  requireSize(out.width, out.height);
+  if (out.format == FigureOutput::Format::Png) {
+    const bool alpha = out.transparentBackground;
+    std::vector<std::uint8_t> pixels =
+        impl_->renderOffscreen(out.width, out.height, alpha, out.transparentBackground, out.maxTileSide);
+    detail::writePng(out, pixels, alpha ? 4 : 3, /*bottomRowFirst=*/true);
+    return;
   }
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->WriteToMemoryOn();
-  writer->Write();
-  vtkUnsignedCharArray* encoded = writer->GetResult();
-  if (encoded == nullptr || encoded->GetNumberOfValues() == 0) {
-    throw FileError(path, "The PNG encoder produced no data.");
-  }
-  const auto* bytes = reinterpret_cast<const char*>(encoded->GetPointer(0));
-  const auto count = static_cast<std::streamsize>(encoded->GetNumberOfValues());
-  writeFileAtomically(path, [bytes, count](std::ostream& out) { out.write(bytes, count); }, /*binary=*/true);
+  impl_->ensureOffscreen();
+  Target& target = impl_->offscreen;
+  target.window->SetSize(out.width, out.height);
+  impl_->syncTarget(target, out.width, out.height);
+  target.props->placeOverlays(out.width, out.height, 0, 0, out.width, out.height);
+  if (target.axes) target.axes->SetDraw(false);
+  target.window->Render();
+  detail::writeVectorFigure(out, *target.window);
 }
 
 }  // namespace ms::viz

@@ -1,8 +1,11 @@
 #pragma once
-// SceneView: the one rendering facade of MorphoSphere. It shows triangle surfaces (optionally
-// colour-mapped by a per-vertex scalar), landmark spheres with labels and a scalar bar, renders
-// into a native window handed over by the GUI, and renders offscreen for figures and tests.
-// No VTK type appears here: the GUI includes this header and nothing of VTK.
+// SceneView: the one rendering facade of MorphoSphere. It shows layers — triangle surfaces
+// (optionally colour-mapped by a per-vertex scalar or textured), landmark glyphs with labels, line
+// sets, arrow glyphs and a labelled scalar bar — renders into a native window handed over by the
+// GUI, and renders offscreen for figures and tests. Layers keep their VTK data objects: new
+// positions, scalars, ranges or texture coordinates are written in place and cost one upload and
+// one render, never a rebuilt prop. Picking is an exact CPU ray cast (core TriangleBvh::firstHit).
+// No VTK type appears here: the GUI includes this header and nothing of VTK. See docs/visualization.md.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -11,8 +14,13 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+#include <utility>
+
+#include "core/landmarks/surface_point.h"
 #include "core/mesh/triangle_mesh.h"
 #include "viz/render/color_map.h"
+#include "viz/render/figure_output.h"
 
 namespace ms::viz {
 
@@ -25,6 +33,7 @@ struct SurfaceStyle {
 
 struct ScalarColoring {
   std::string name;            // title of the scalar bar
+  std::string units;           // shown after the name: "Normal displacement (mm)"; empty: none
   std::vector<double> values;  // one per vertex of the surface
   ColorMap map = ColorMap::Viridis;
   std::optional<double> minimum;  // default: smallest value
@@ -33,15 +42,64 @@ struct ScalarColoring {
   bool showScalarBar = true;
 };
 
+// Placed: confirmed by the user. Proposed: suggested (e.g. transferred from a template), drawn in
+// another colour as a hollow ring, until confirmed.
+enum class LandmarkState { Placed, Proposed };
+
 struct Landmark {
   std::string label;
   Vec3 position = Vec3::Zero();
+  LandmarkState state = LandmarkState::Placed;
+  bool current = false;  // highlighted: larger, in `currentColor`
 };
 
 struct LandmarkStyle {
-  Rgb color{0.80, 0.16, 0.14};
+  Rgb color{0.80, 0.16, 0.14};          // placed
+  Rgb proposedColor{0.10, 0.55, 0.95};  // proposed (blue: distinct from red for colour-blind readers too)
+  Rgb currentColor{1.00, 0.80, 0.05};   // the current landmark
   double radiusRelative = 0.012;  // sphere radius as a fraction of the scene's bounding-box diagonal
+  double currentScale = 1.6;      // the current landmark's radius relative to the others
   bool showLabels = true;
+  // Label height as a fraction of the image height (at least 12 px), so labels stay readable at
+  // any figure size.
+  double labelHeightRelative = 0.022;
+};
+
+// Polylines through `points`: each entry of `polylines` lists point indices in drawing order.
+struct LineSet {
+  std::vector<Vec3> points;
+  std::vector<std::vector<int>> polylines;
+};
+
+struct LineStyle {
+  Rgb color{0.1, 0.1, 0.1};
+  double width = 2.0;           // pixels at a 1000-pixel-high image; scaled with the image height
+  bool renderAsTubes = false;   // shaded tubes (impostors) instead of flat lines
+  double opacity = 1.0;
+};
+
+// One arrow per origin, of length scale * |vector|, pointing along the vector. The caller lifts
+// origins off a surface when the arrows should lie on it.
+struct ArrowStyle {
+  Rgb color{0.1, 0.1, 0.1};
+  double scale = 1.0;
+  double shaftRadiusRelative = 0.035;  // radii and head length relative to the arrow's length
+  double tipRadiusRelative = 0.10;
+  double tipLengthRelative = 0.30;
+};
+
+// 8-bit RGBA texels, row-major, the first row is v = 0 (the bottom of the image in VTK's sense).
+struct TextureImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;  // 4 * width * height
+};
+
+struct CameraPose {
+  Vec3 position = Vec3(0, 0, 1);
+  Vec3 focalPoint = Vec3::Zero();
+  Vec3 viewUp = Vec3(0, 1, 0);
+  double viewAngleDegrees = 30.0;  // vertical
 };
 
 // Camera placements looking at the scene centre from the named side (+X: camera on the +X axis).
@@ -71,6 +129,13 @@ std::string renderingUnavailableReason();
 class SceneView {
 public:
   using SurfaceId = int;
+  using LayerId = int;  // line and arrow layers; ids never collide with surface ids
+
+  struct SurfacePick {
+    SurfaceId surface = 0;
+    SurfacePoint point;            // exact triangle + barycentric weights (never snapped to a vertex)
+    Vec3 position = Vec3::Zero();  // the world point: the barycentric combination of the corners
+  };
 
   SceneView();
   ~SceneView();
@@ -82,13 +147,35 @@ public:
   SurfaceId addSurface(const TriangleMesh& mesh, const SurfaceStyle& style = {});
   // Throws InvalidInputError when the value count differs from the surface's vertex count.
   void setScalars(SurfaceId surface, const ScalarColoring& coloring);
+  // New vertex positions, same count (morph frames): points and normals are rewritten in place.
+  // Throws InvalidInputError for another count.
+  void setSurfacePositions(SurfaceId surface, const std::vector<Vec3>& positions);
+  // The colour range of the surface's scalars (and its scalar bar); low < high, both finite.
+  void setScalarRange(SurfaceId surface, double low, double high);
   void clearScalars(SurfaceId surface);
+  // An RGBA image on the surface with one (u, v) per vertex; replaces the scalar colouring while
+  // set. setTextureCoordinates rewrites the coordinates in place (e.g. a camera-fixed grid).
+  void setTexture(SurfaceId surface, const TextureImage& image, const std::vector<Vec2>& uvPerVertex);
+  void setTextureCoordinates(SurfaceId surface, const std::vector<Vec2>& uvPerVertex);
+  void clearTexture(SurfaceId surface);
+  const TriangleMesh& surfaceMesh(SurfaceId surface) const;
   void setStyle(SurfaceId surface, const SurfaceStyle& style);
   void setVisible(SurfaceId surface, bool visible);
   void removeSurface(SurfaceId surface);
   void clear();  // surfaces and landmarks
   int surfaceCount() const;
   void setLandmarks(const std::vector<Landmark>& landmarks, const LandmarkStyle& style = {});
+
+  // Lines drawn over surfaces without z-fighting (depth offset towards the camera).
+  // Throws InvalidInputError for an index out of range or a polyline of fewer than 2 points.
+  LayerId addLines(const LineSet& lines, const LineStyle& style = {});
+  void setLinePoints(LayerId layer, const std::vector<Vec3>& points);  // same count, in place
+  void setLineStyle(LayerId layer, const LineStyle& style);
+  // Throws InvalidInputError when the counts differ or a value is not finite.
+  LayerId addArrows(const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors, const ArrowStyle& style = {});
+  void setArrows(LayerId layer, const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors);
+  void setLayerVisible(LayerId layer, bool visible);
+  void removeLayer(LayerId layer);
 
   // A small X/Y/Z triad in the lower-left corner (off by default).
   void setOrientationAxesVisible(bool visible);
@@ -99,6 +186,28 @@ public:
   // --- camera ----------------------------------------------------------------------------------
   void resetCamera();  // whole scene in view, keeps the viewing direction
   void setStandardView(StandardView view);
+  CameraPose camera() const;
+  void setCamera(const CameraPose& pose);
+  // Camera at centre + d * direction looking at the scene centre, `up` (made orthogonal) upwards,
+  // the whole scene in view. Throws InvalidInputError for a zero direction or up parallel to it.
+  void setCameraFitting(const Vec3& direction, const Vec3& up);
+  // Rows: the camera's right, up and back (towards the viewer) axes in world coordinates, so
+  // cameraRotation() * p gives p in camera axes.
+  Eigen::Matrix3d cameraRotation() const;
+
+  // --- picking and display <-> world ---------------------------------------------------------
+  // Coordinates are LOGICAL pixels, origin top-left, continuous (pixel (i, j) spans [i, i+1) x
+  // [j, j+1)), as Qt reports them. The viewport is resizeWindow's (or setViewportSize's) size in
+  // DEVICE pixels; logical = device / devicePixelRatio. No window is needed.
+  void setDevicePixelRatio(double ratio);  // > 0; default 1
+  void setViewportSize(int width, int height);  // device pixels, for use without an attached window
+  // The front-most visible surface point under (x, y): an exact ray cast through a triangle tree
+  // per surface, built on first use and rebuilt lazily after setSurfacePositions.
+  std::optional<SurfacePick> pick(double x, double y) const;
+  // Logical pixel of a world point; nullopt behind the camera.
+  std::optional<Vec2> worldToDisplay(const Vec3& point) const;
+  // The viewing ray through (x, y): origin (on the camera's near side) and unit direction.
+  std::pair<Vec3, Vec3> displayToWorldRay(double x, double y) const;
 
   // Mouse interaction in window pixels, origin top-left (as Qt reports them). Left drag rotates
   // (shift+left or middle pans, control+left or right zooms); wheel steps > 0 zoom in.
@@ -119,8 +228,16 @@ public:
   // --- offscreen rendering ---------------------------------------------------------------------
   // The same scene and camera at the given size. Throws ms::Error when no display is reachable.
   RgbImage renderImage(int width, int height) const;
+  // RGBA (alpha 0 where only background shows when transparentBackground), row-major, top row first.
+  std::vector<std::uint8_t> renderRgba(int width, int height, bool transparentBackground, int maxTileSide = 0) const;
   // Writes a PNG of the given size (atomically). Throws FileError when it cannot be written.
   void exportPng(const std::filesystem::path& path, int width, int height) const;
+  // The figure as out.format at exactly out.width x out.height (see figure_export.h). Throws
+  // InvalidInputError for a size outside [1, kMaxFigureSide], FileError when it cannot be written
+  // (no partial file is left), ms::Error when no display is reachable.
+  void exportFigure(const FigureOutput& out) const;
+  // The largest tile side OpenGL renders here (min of the renderbuffer and viewport limits).
+  int maximumTileSide() const;
 
 private:
   struct Impl;

@@ -1,0 +1,354 @@
+// SceneView's layers and picking: in-place updates change the image where geometry predicts,
+// picking returns the triangle the renderer drew under the pixel (decoded from a colour per
+// triangle) with barycentrics reproducing the world point, also at device pixel ratio 2.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "core/common/errors.h"
+#include "core/landmarks/surface_point.h"
+#include "core/mesh/icosphere.h"
+#include "tests/render/require_display.h"
+#include "tests/render/test_meshes.h"
+#include "viz/render/color_map.h"
+#include "viz/render/scene_view.h"
+
+namespace {
+
+using ms::Vec2;
+using ms::Vec3;
+using ms::viz::ColorMap;
+using ms::viz::Rgb;
+using ms::viz::RgbImage;
+using ms::viz::SceneView;
+
+const Rgb kBackground{0.2, 0.4, 0.6};
+
+std::array<int, 3> bytes(const Rgb& c) {
+  return {static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
+          static_cast<int>(std::lround(c.b * 255))};
+}
+std::array<int, 3> pixel(const RgbImage& image, int x, int y) {
+  const auto p = image.at(x, y);
+  return {p[0], p[1], p[2]};
+}
+int difference(const std::array<int, 3>& a, const std::array<int, 3>& b) {
+  int d = 0;
+  for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(a[k] - b[k]));
+  return d;
+}
+
+// Every triangle with its own three vertices, so a per-vertex scalar can be constant per triangle.
+ms::TriangleMesh separateTriangles(const ms::TriangleMesh& mesh) {
+  ms::TriangleMesh result;
+  for (const ms::Triangle& t : mesh.triangles) {
+    const int base = result.vertexCount();
+    for (int k = 0; k < 3; ++k) result.vertices.push_back(mesh.vertices[t[k]]);
+    result.triangles.push_back({base, base + 1, base + 2});
+  }
+  return result;
+}
+
+// A sphere of 80 triangles, triangle t drawn unlit in the viridis colour of t / 79.
+struct TriangleColouredSphere {
+  SceneView view;
+  ms::TriangleMesh mesh = separateTriangles(ms::makeIcosphere(1));
+  SceneView::SurfaceId id = 0;
+  std::vector<std::array<int, 3>> colours;
+
+  TriangleColouredSphere() {
+    view.setBackground(kBackground);
+    ms::viz::SurfaceStyle style;
+    style.lit = false;
+    id = view.addSurface(mesh, style);
+    ms::viz::ScalarColoring coloring;
+    coloring.showScalarBar = false;
+    const int n = mesh.triangleCount();
+    for (int t = 0; t < n; ++t) coloring.values.insert(coloring.values.end(), 3, static_cast<double>(t));
+    coloring.minimum = 0.0;
+    coloring.maximum = n - 1.0;
+    view.setScalars(id, coloring);
+    for (int t = 0; t < n; ++t) colours.push_back(bytes(ms::viz::colorMapAt(ColorMap::Viridis, t / (n - 1.0))));
+    view.setCameraFitting(Vec3(0.3, 0.5, 1.0), Vec3(0, 1, 0));
+  }
+  // The triangle whose colour is nearest to the pixel's, or -1 when no colour is within 2.
+  int decode(const std::array<int, 3>& c) const {
+    int best = -1;
+    int bestDifference = 3;
+    for (int t = 0; t < static_cast<int>(colours.size()); ++t) {
+      const int d = difference(colours[t], c);
+      if (d < bestDifference) {
+        bestDifference = d;
+        best = t;
+      }
+    }
+    return best;
+  }
+};
+
+bool uniformNeighbourhood(const RgbImage& image, int x, int y) {
+  if (x < 1 || y < 1 || x + 1 >= image.width || y + 1 >= image.height) return false;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (difference(pixel(image, x + dx, y + dy), pixel(image, x, y)) > 0) return false;
+  return true;
+}
+
+void expectPickingMatchesTheImage(double pixelRatio) {
+  TriangleColouredSphere scene;
+  const int width = 240;
+  const int height = 180;
+  scene.view.setDevicePixelRatio(pixelRatio);
+  scene.view.setViewportSize(width, height);  // device pixels
+  const RgbImage image = scene.view.renderImage(width, height);
+  int checked = 0;
+  int background = 0;
+  for (int y = 2; y < height - 2; y += 3) {
+    for (int x = 2; x < width - 2; x += 3) {
+      if (!uniformNeighbourhood(image, x, y)) continue;  // edges: rasterization may go either way
+      const double logicalX = (x + 0.5) / pixelRatio;
+      const double logicalY = (y + 0.5) / pixelRatio;
+      const auto picked = scene.view.pick(logicalX, logicalY);
+      if (difference(pixel(image, x, y), bytes(kBackground)) <= 1) {
+        EXPECT_FALSE(picked) << "background at (" << x << ", " << y << ") picked triangle " << picked->point.triangle;
+        ++background;
+        continue;
+      }
+      const int drawn = scene.decode(pixel(image, x, y));
+      ASSERT_GE(drawn, 0) << "pixel (" << x << ", " << y << ") has no triangle colour";
+      ASSERT_TRUE(picked) << "nothing picked at (" << x << ", " << y << ")";
+      EXPECT_EQ(picked->point.triangle, drawn) << "at (" << x << ", " << y << ")";
+      EXPECT_EQ(picked->surface, scene.id);
+      // The barycentrics reproduce the world point, which projects back onto the clicked position.
+      const Vec3 fromWeights = ms::evaluateSurfacePoint(scene.mesh, picked->point);
+      EXPECT_LT((fromWeights - picked->position).norm(), 1e-6);
+      EXPECT_GE(picked->point.barycentric.minCoeff(), 0.0);
+      EXPECT_NEAR(picked->point.barycentric.sum(), 1.0, 1e-12);
+      const auto back = scene.view.worldToDisplay(picked->position);
+      ASSERT_TRUE(back);
+      EXPECT_NEAR(back->x(), logicalX, 1e-6);
+      EXPECT_NEAR(back->y(), logicalY, 1e-6);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 300);
+  EXPECT_GT(background, 100);
+}
+
+TEST(ScenePicking, PickedTriangleIsTheOneDrawnUnderThePixel) {
+  REQUIRE_DISPLAY();
+  expectPickingMatchesTheImage(1.0);
+}
+
+TEST(ScenePicking, LogicalPixelsAreScaledByTheDevicePixelRatio) {
+  REQUIRE_DISPLAY();
+  expectPickingMatchesTheImage(2.0);
+}
+
+TEST(ScenePicking, FrontMostSurfaceWinsAndRaysAreUnit) {
+  SceneView view;  // no display needed: picking is geometry only
+  ms::TriangleMesh back = ms::test::twoPanels();
+  ms::TriangleMesh front = ms::test::twoPanels();
+  for (Vec3& v : front.vertices) v.z() += 0.5;  // nearer to the +z camera
+  const auto backId = view.addSurface(back);
+  const auto frontId = view.addSurface(front);
+  view.setCameraFitting(Vec3(0, 0, 1), Vec3(0, 1, 0));
+  view.setViewportSize(400, 300);
+  const auto hit = view.pick(100, 150);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->surface, frontId);
+  EXPECT_NEAR(hit->position.z(), 0.5, 1e-12);
+  view.setVisible(frontId, false);
+  const auto behind = view.pick(100, 150);
+  ASSERT_TRUE(behind);
+  EXPECT_EQ(behind->surface, backId);
+  EXPECT_FALSE(view.pick(200, 150));  // the gap between the panels
+  const auto [origin, direction] = view.displayToWorldRay(200, 150);
+  EXPECT_NEAR(direction.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(direction.z(), -1.0, 1e-12);  // the centre ray looks along -z
+  // Moving the surface is seen by the next pick (the tree is refreshed lazily).
+  std::vector<Vec3> moved = back.vertices;
+  for (Vec3& v : moved) v.z() -= 2.0;
+  view.setSurfacePositions(backId, moved);
+  const Vec2 target = *view.worldToDisplay(Vec3(-1.1, 0.1, -2.0));
+  const auto movedHit = view.pick(target.x(), target.y());
+  ASSERT_TRUE(movedHit);
+  EXPECT_LT((movedHit->position - Vec3(-1.1, 0.1, -2.0)).norm(), 1e-9);
+}
+
+TEST(SceneCamera, FittingPresetsAndRotationAxes) {
+  SceneView view;
+  view.addSurface(ms::makeIcosphere(2));
+  view.setCameraFitting(Vec3(2, 0, 0), Vec3(0.3, 0, 1));
+  const Eigen::Matrix3d r = view.cameraRotation();
+  EXPECT_LT((r.row(2).transpose() - Vec3(1, 0, 0)).norm(), 1e-12);  // back: towards the camera
+  EXPECT_LT((r.row(1).transpose() - Vec3(0, 0, 1)).norm(), 1e-12);  // up, made orthogonal
+  EXPECT_LT((r.row(0).transpose() - Vec3(0, 1, 0)).norm(), 1e-12);  // right = up x back
+  const ms::viz::CameraPose pose = view.camera();
+  EXPECT_LT((pose.focalPoint - Vec3::Zero()).norm(), 1e-9);
+  EXPECT_GT(pose.position.x(), 3.0);
+  ms::viz::CameraPose other = pose;
+  other.position = Vec3(0, -7, 0);
+  other.viewUp = Vec3(0, 0, 1);
+  view.setCamera(other);
+  EXPECT_LT((view.camera().position - other.position).norm(), 1e-12);
+  EXPECT_THROW(view.setCameraFitting(Vec3(0, 0, 1), Vec3(0, 0, 2)), ms::InvalidInputError);
+  EXPECT_THROW(view.setDevicePixelRatio(0.0), ms::InvalidInputError);
+}
+
+int leftEdge(const RgbImage& image, int row) {
+  for (int x = 0; x < image.width; ++x) {
+    if (difference(pixel(image, x, row), bytes(kBackground)) > 3) return x;
+  }
+  return -1;
+}
+
+TEST(SceneLayers, NewPositionsMoveTheSilhouetteByTheProjectedShift) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setBackground(kBackground);
+  const ms::TriangleMesh sphere = ms::makeIcosphere(3);
+  const auto id = view.addSurface(sphere);
+  view.setViewportSize(320, 240);
+  const int before = leftEdge(view.renderImage(320, 240), 120);
+  std::vector<Vec3> moved = sphere.vertices;
+  for (Vec3& v : moved) v.x() += 0.3;
+  view.setSurfacePositions(id, moved);
+  const int after = leftEdge(view.renderImage(320, 240), 120);
+  // Camera fitted to the unit sphere's box: distance 1.08 sqrt(3) / sin 15 deg; at the focal plane
+  // one world unit spans 240 / (2 d tan 15 deg) pixels (the silhouette lies slightly nearer).
+  const double distance = 1.08 * std::sqrt(3.0) / std::sin(15.0 * M_PI / 180.0);
+  const double pixelsPerUnit = 240.0 / (2.0 * distance * std::tan(15.0 * M_PI / 180.0));
+  EXPECT_NEAR(after - before, 0.3 * pixelsPerUnit, 2.0);
+  EXPECT_THROW(view.setSurfacePositions(id, std::vector<Vec3>(3)), ms::InvalidInputError);
+}
+
+TEST(SceneLayers, ScalarRangeChangeRecoloursInPlace) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setBackground(kBackground);
+  ms::viz::SurfaceStyle style;
+  style.lit = false;
+  const auto id = view.addSurface(ms::test::twoPanels(), style);
+  ms::viz::ScalarColoring coloring;
+  coloring.values = {-5, -5, -5, -5, 3, 3, 3, 3};
+  coloring.showScalarBar = false;
+  view.setScalars(id, coloring);
+  const RgbImage first = view.renderImage(400, 300);
+  EXPECT_LE(difference(pixel(first, 140, 150), bytes(ms::viz::colorMapAt(ColorMap::Viridis, 0.0))), 2);
+  view.setScalarRange(id, -10.0, 10.0);
+  const RgbImage second = view.renderImage(400, 300);
+  EXPECT_LE(difference(pixel(second, 140, 150), bytes(ms::viz::colorMapAt(ColorMap::Viridis, 0.25))), 2);
+  EXPECT_LE(difference(pixel(second, 260, 150), bytes(ms::viz::colorMapAt(ColorMap::Viridis, 0.65))), 2);
+  // New values of the same count are written into the same array.
+  coloring.values = {3, 3, 3, 3, -5, -5, -5, -5};
+  view.setScalars(id, coloring);
+  const RgbImage third = view.renderImage(400, 300);
+  EXPECT_LE(difference(pixel(third, 260, 150), bytes(ms::viz::colorMapAt(ColorMap::Viridis, 0.0))), 2);
+  EXPECT_THROW(view.setScalarRange(id, 1.0, 1.0), ms::InvalidInputError);
+}
+
+TEST(SceneLayers, LinesOnASurfaceAreDrawnWholeAndFollowNewPoints) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setBackground(kBackground);
+  view.addSurface(ms::test::twoPanels());
+  // A line lying exactly in the left panel's plane, through its middle row.
+  ms::viz::LineSet lines;
+  for (int i = 0; i <= 20; ++i) lines.points.push_back(Vec3(-1.9 + 1.55 * i / 20.0, 0.0, 0.0));
+  lines.polylines.push_back({});
+  for (int i = 0; i <= 20; ++i) lines.polylines.back().push_back(i);
+  ms::viz::LineStyle style;
+  style.color = {0.9, 0.05, 0.05};
+  style.width = 3.0;
+  const auto layer = view.addLines(lines, style);
+  view.setViewportSize(400, 300);
+  auto redPixelsOnRow = [&view](const RgbImage& image, const Vec3& a, const Vec3& b) {
+    int red = 0;
+    int total = 0;
+    const Vec2 pa = *view.worldToDisplay(a);
+    const Vec2 pb = *view.worldToDisplay(b);
+    for (int x = static_cast<int>(pa.x()) + 2; x < static_cast<int>(pb.x()) - 2; ++x, ++total) {
+      const auto p = pixel(image, x, static_cast<int>(pa.y()));
+      if (p[0] > 200 && p[1] < 60 && p[2] < 60) ++red;
+    }
+    return std::pair{red, total};
+  };
+  const RgbImage image = view.renderImage(400, 300);
+  const auto [red, total] = redPixelsOnRow(image, lines.points.front(), lines.points.back());
+  EXPECT_GT(total, 50);
+  EXPECT_EQ(red, total) << "the line is hidden by the surface it lies on in places";
+  std::vector<Vec3> moved = lines.points;
+  for (Vec3& p : moved) p.y() = 0.5;
+  view.setLinePoints(layer, moved);
+  const RgbImage after = view.renderImage(400, 300);
+  const auto [movedRed, movedTotal] = redPixelsOnRow(after, moved.front(), moved.back());
+  EXPECT_EQ(movedRed, movedTotal);
+  const auto [oldRed, oldTotal] = redPixelsOnRow(after, lines.points.front(), lines.points.back());
+  EXPECT_EQ(oldRed, 0);
+  view.setLayerVisible(layer, false);
+  const auto [hiddenRed, hiddenTotal] = redPixelsOnRow(view.renderImage(400, 300), moved.front(), moved.back());
+  EXPECT_EQ(hiddenRed, 0);
+  lines.polylines.push_back({0, 99});
+  EXPECT_THROW(view.addLines(lines), ms::InvalidInputError);
+}
+
+TEST(SceneLayers, ArrowsStandOutInFrontOfTheSurfaceAndFollowNewVectors) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setBackground(kBackground);
+  view.addSurface(ms::makeIcosphere(3));
+  view.setViewportSize(400, 300);
+  ms::viz::ArrowStyle style;
+  style.color = {0.05, 0.05, 0.9};
+  style.shaftRadiusRelative = 0.08;
+  const std::vector<Vec3> origins{Vec3(0, 0, 1.01)};
+  const auto layer = view.addArrows(origins, {Vec3(0.6, 0, 0)}, style);
+  auto blueAt = [&view](const RgbImage& image, const Vec3& p) {
+    const Vec2 d = *view.worldToDisplay(p);
+    const auto c = pixel(image, static_cast<int>(d.x()), static_cast<int>(d.y()));
+    return c[2] > 120 && c[0] < 60 && c[1] < 60;
+  };
+  const RgbImage image = view.renderImage(400, 300);
+  EXPECT_TRUE(blueAt(image, Vec3(0.2, 0, 1.01)));  // the shaft
+  EXPECT_TRUE(blueAt(image, Vec3(0.5, 0, 1.01)));  // the head
+  EXPECT_FALSE(blueAt(image, Vec3(-0.2, 0, 1.01)));
+  view.setArrows(layer, origins, {Vec3(-0.6, 0, 0)});
+  const RgbImage flipped = view.renderImage(400, 300);
+  EXPECT_FALSE(blueAt(flipped, Vec3(0.3, 0, 1.01)));
+  EXPECT_TRUE(blueAt(flipped, Vec3(-0.3, 0, 1.01)));
+  EXPECT_THROW(view.setArrows(layer, origins, {}), ms::InvalidInputError);
+}
+
+TEST(SceneLayers, TextureShowsItsTexelsAndNewCoordinatesMoveThem) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setBackground(kBackground);
+  ms::viz::SurfaceStyle style;
+  style.lit = false;
+  const auto id = view.addSurface(ms::test::twoPanels(), style);
+  ms::viz::TextureImage texture;
+  texture.width = 2;
+  texture.height = 1;
+  texture.rgba = {230, 20, 20, 255, 20, 20, 230, 255};  // red texel, blue texel
+  std::vector<Vec2> uv(8, Vec2(0.25, 0.5));              // left panel: the red texel's centre
+  for (int v = 4; v < 8; ++v) uv[v] = Vec2(0.75, 0.5);    // right panel: the blue one
+  view.setTexture(id, texture, uv);
+  const RgbImage image = view.renderImage(400, 300);
+  EXPECT_LE(difference(pixel(image, 140, 150), {230, 20, 20}), 2);
+  EXPECT_LE(difference(pixel(image, 260, 150), {20, 20, 230}), 2);
+  std::swap_ranges(uv.begin(), uv.begin() + 4, uv.begin() + 4);
+  view.setTextureCoordinates(id, uv);
+  const RgbImage swapped = view.renderImage(400, 300);
+  EXPECT_LE(difference(pixel(swapped, 140, 150), {20, 20, 230}), 2);
+  view.clearTexture(id);
+  const RgbImage plain = view.renderImage(400, 300);
+  EXPECT_GT(difference(pixel(plain, 140, 150), {20, 20, 230}), 40);
+  EXPECT_THROW(view.setTextureCoordinates(id, std::vector<Vec2>(2)), ms::InvalidInputError);
+}
+
+}  // namespace
