@@ -188,7 +188,7 @@ TEST(SceneView, ScalarBarIsDrawnOnTheRightOnlyWhenAsked) {
   for (int y = 0; y < 300; ++y) {
     for (int x = 0; x < 400; ++x) {
       if (maxChannelDifference(pixel(with, x, y), pixel(without, x, y)) == 0) continue;
-      (x > 340 ? changedRight : changedLeft)++;
+      (x > 320 ? changedRight : changedLeft)++;  // bar, tick labels and title: the right fifth
     }
   }
   EXPECT_GT(changedRight, 500);

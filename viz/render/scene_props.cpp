@@ -37,9 +37,7 @@ namespace {
 
 constexpr int kLookupTableColors = 256;
 // The scalar bar's box in normalized image coordinates; its title ends at kTitleRight.
-constexpr double kBarLeft = 0.86;
 constexpr double kBarBottom = 0.14;
-constexpr double kBarWidth = 0.12;
 constexpr double kBarHeight = 0.66;
 constexpr double kTitleRight = 0.975;
 
@@ -89,10 +87,10 @@ vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
   property->SetInterpolationToPhong();
   if (surface.style.lit) {
     // Moderate diffuse plus some ambient: shape reads without bleaching the colour map.
-    property->SetAmbient(0.12);
-    property->SetDiffuse(0.78);
-    property->SetSpecular(0.10);
-    property->SetSpecularPower(30.0);
+    property->SetAmbient(0.15);
+    property->SetDiffuse(0.68);
+    property->SetSpecular(0.06);
+    property->SetSpecularPower(40.0);
   } else {
     property->LightingOff();
     property->SetAmbient(0.0);
@@ -227,7 +225,7 @@ std::vector<vtkSmartPointer<vtkProp>> scalarBarProps(const SceneContent& content
   bar->SetUnconstrainedFontSize(true);
   bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   bar->SetBarRatio(0.30);
-  bar->SetTextPositionToPrecedeScalarBar();
+  bar->SetTextPositionToSucceedScalarBar();
   styleText(*bar->GetLabelTextProperty(), textColor, 12, false);
   auto title = vtkSmartPointer<vtkTextActor>::New();
   title->SetInput(scalarBarTitle(*surface->coloring).c_str());
@@ -481,6 +479,7 @@ void RendererProps::adaptToImage(const SceneContent& content, int width, int hei
   }
   const int titleSize = std::max(13, static_cast<int>(std::lround(0.03 * height)));
   const int tickSize = std::max(11, static_cast<int>(std::lround(0.025 * height)));
+  tickFontSize_ = tickSize;
   for (const auto& prop : scalarBar_.props) {
     if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
       bar->GetLabelTextProperty()->SetFontSize(tickSize);
@@ -496,9 +495,15 @@ void RendererProps::placeOverlays(int fullWidth, int fullHeight, int x0, int y0,
   const auto toTileY = [&](double v) { return (v * fullHeight - y0) / tileHeight; };
   for (const auto& prop : scalarBar_.props) {
     if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
-      bar->GetPositionCoordinate()->SetValue(toTileX(kBarLeft), toTileY(kBarBottom));
-      bar->SetWidth(kBarWidth * fullWidth / tileWidth);
+      // The box holds the colour bar and the tick labels left of it, sized from the font so that
+      // nothing is clipped at the image edge: labels like "-0.500" are about 3.6 em wide.
+      const double barPixels = std::max(12.0, 0.032 * fullHeight);
+      const double boxPixels = barPixels + 4.2 * tickFontSize_;
+      const double left = kTitleRight - boxPixels / fullWidth;
+      bar->GetPositionCoordinate()->SetValue(toTileX(left), toTileY(kBarBottom));
+      bar->SetWidth(boxPixels / tileWidth);
       bar->SetHeight(kBarHeight * fullHeight / tileHeight);
+      bar->SetBarRatio(barPixels / boxPixels);
     } else if (auto* title = vtkTextActor::SafeDownCast(prop)) {
       title->GetPositionCoordinate()->SetValue(toTileX(kTitleRight), toTileY(kBarBottom + kBarHeight + 0.02));
     }

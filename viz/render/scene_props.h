@@ -118,6 +118,7 @@ private:
   Built scalarBar_;
   unsigned scalarBarKey_ = 0;  // content.scalarBarVersion it was built for
   bool lightsAdded_ = false;
+  int tickFontSize_ = 12;  // of the scalar bar's labels at the current image size
 };
 
 }  // namespace ms::viz::detail
