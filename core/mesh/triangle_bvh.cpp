@@ -246,9 +246,11 @@ std::optional<TriangleHit> TriangleBvh::firstHit(const Vec3& origin, const Vec3&
   Entry stack[kMaxDepth];
   int top = 0;
   stack[top++] = {0, rayEntry(nodes_[0], origin, inverseDirection)};
+  // A box the ray misses has entry +infinity and is never searched, also before the first hit.
+  const auto searchable = [&bestT](double enter) { return enter != std::numeric_limits<double>::infinity() && enter <= bestT; };
   while (top > 0) {
     const Entry entry = stack[--top];
-    if (entry.enter > bestT) continue;
+    if (!searchable(entry.enter)) continue;
     const Node& node = nodes_[entry.node];
     if (node.count > 0) {
       for (int slot = node.first; slot < node.first + node.count; ++slot) {
@@ -269,8 +271,8 @@ std::optional<TriangleHit> TriangleBvh::firstHit(const Vec3& origin, const Vec3&
     const Entry right{node.right, rayEntry(nodes_[node.right], origin, inverseDirection)};
     const Entry& nearer = left.enter <= right.enter ? left : right;
     const Entry& farther = left.enter <= right.enter ? right : left;
-    if (farther.enter <= bestT) stack[top++] = farther;
-    if (nearer.enter <= bestT) stack[top++] = nearer;
+    if (searchable(farther.enter)) stack[top++] = farther;
+    if (searchable(nearer.enter)) stack[top++] = nearer;
   }
   if (bestSlot < 0) return std::nullopt;
   const auto& c = corners_[bestSlot];

@@ -13,3 +13,5 @@ foreach(source IN LISTS bench_sources)
   target_compile_definitions(${name} PRIVATE MORPHOSPHERE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   morphosphere_warnings(${name})
 endforeach()
+# The rendering benchmark needs the viz engine (VTK); the others stay core-only.
+target_link_libraries(bench_render PRIVATE ms_viz_render)

@@ -35,7 +35,10 @@ FigureOutput::Format figureFormatFromPath(const std::filesystem::path& path) {
 
 namespace detail {
 
-void writePng(const FigureOutput& out, std::vector<std::uint8_t>& pixels, int channels, bool bottomRowFirst) {
+void writePng(const FigureOutput& out, std::vector<std::uint8_t>& pixels, int channels, bool bottomRowFirst,
+              double* encodeSeconds, double* writeSeconds) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
   const std::size_t rowBytes = static_cast<std::size_t>(channels) * out.width;
   if (!bottomRowFirst) {  // VTK images start at the bottom row
     for (int row = 0; row < out.height / 2; ++row) {
@@ -61,9 +64,12 @@ void writePng(const FigureOutput& out, std::vector<std::uint8_t>& pixels, int ch
   if (encoded == nullptr || encoded->GetNumberOfValues() == 0) {
     throw FileError(out.path, "The PNG encoder produced no data.");
   }
+  const auto encodedAt = Clock::now();
   const auto* bytes = reinterpret_cast<const char*>(encoded->GetPointer(0));
   const auto count = static_cast<std::streamsize>(encoded->GetNumberOfValues());
   writeFileAtomically(out.path, [bytes, count](std::ostream& stream) { stream.write(bytes, count); }, /*binary=*/true);
+  if (encodeSeconds) *encodeSeconds = std::chrono::duration<double>(encodedAt - start).count();
+  if (writeSeconds) *writeSeconds = std::chrono::duration<double>(Clock::now() - encodedAt).count();
 }
 
 void writeVectorFigure(const FigureOutput& out, vtkRenderWindow& window) {

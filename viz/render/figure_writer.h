@@ -12,7 +12,9 @@ namespace ms::viz::detail {
 
 // Encodes width x height pixels of `channels` (3: RGB, 4: RGBA) bytes as PNG at out.path.
 // Throws FileError when it cannot be written.
-void writePng(const FigureOutput& out, std::vector<std::uint8_t>& pixels, int channels, bool bottomRowFirst);
+// encodeSeconds / writeSeconds (optional) receive the time of the compression and of the write.
+void writePng(const FigureOutput& out, std::vector<std::uint8_t>& pixels, int channels, bool bottomRowFirst,
+              double* encodeSeconds = nullptr, double* writeSeconds = nullptr);
 
 // SVG, PDF or EPS of what `window` shows (just rendered at out's size), text as text, through GL2PS.
 void writeVectorFigure(const FigureOutput& out, vtkRenderWindow& window);

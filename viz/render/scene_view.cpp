@@ -18,6 +18,7 @@
 #include <vtk_glew.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -79,6 +80,7 @@ struct SceneView::Impl {
   Target attached;
   Target offscreen;  // kept between renders: its props and uploads persist
   int maxTileSide = 0;  // queried from OpenGL on the first offscreen render
+  RenderTimings timings;
   bool showAxes = false;
   int width = 1;   // viewport in device pixels
   int height = 1;
@@ -186,14 +188,18 @@ struct SceneView::Impl {
 
 std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int imageHeight, bool rgba, bool transparent,
                                                            int tileLimit) {
+  using Clock = std::chrono::steady_clock;
   requireSize(imageWidth, imageHeight);
+  timings = RenderTimings{};
   ensureOffscreen();
   const int limit = tileLimit > 0 ? std::min(tileLimit, maxTileSide) : maxTileSide;
   const int columns = (imageWidth + limit - 1) / limit;
   const int rows = (imageHeight + limit - 1) / limit;
   const int channels = rgba ? 4 : 3;
   Target& target = offscreen;
+  const auto syncStart = Clock::now();
   syncTarget(target, imageWidth, imageHeight);
+  timings.renderSeconds += std::chrono::duration<double>(Clock::now() - syncStart).count();
   target.renderer->SetBackgroundAlpha(transparent ? 0.0 : 1.0);
   if (transparent) target.renderer->GradientBackgroundOff();
   if (showAxes && !target.axes) target.axes = detail::addOrientationAxes(*target.window);
@@ -233,7 +239,10 @@ std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int i
         target.axes->SetDraw(x0 == 0 && y0 == 0);
         detail::updateOrientationAxes(*target.axes, *camera, tileWidth, tileHeight);
       }
+      const auto renderStart = Clock::now();
       target.window->Render();
+      const auto readStart = Clock::now();
+      timings.renderSeconds += std::chrono::duration<double>(readStart - renderStart).count();
       if (rgba) {
         target.window->GetRGBACharPixelData(0, 0, tileWidth - 1, tileHeight - 1, 0, tilePixels);
       } else {
@@ -245,8 +254,10 @@ std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int i
         std::memcpy(image.data() + static_cast<std::size_t>(channels) * (static_cast<std::size_t>(y0 + y) * imageWidth + x0),
                     source + rowBytes * y, rowBytes);
       }
+      timings.readBackSeconds += std::chrono::duration<double>(Clock::now() - readStart).count();
     }
   }
+  timings.tiles = rows * columns;
   target.renderer->SetActiveCamera(camera);
   target.renderer->SetBackgroundAlpha(1.0);
   return image;
@@ -705,6 +716,8 @@ std::vector<std::uint8_t> SceneView::renderRgba(int width, int height, bool tran
   return bottomUp;
 }
 
+RenderTimings SceneView::lastRenderTimings() const { return impl_->timings; }
+
 int SceneView::maximumTileSide() const {
   impl_->ensureOffscreen();
   return impl_->maxTileSide;
@@ -724,7 +737,8 @@ void SceneView::exportFigure(const FigureOutput& out) const {
     const bool alpha = out.transparentBackground;
     std::vector<std::uint8_t> pixels =
         impl_->renderOffscreen(out.width, out.height, alpha, out.transparentBackground, out.maxTileSide);
-    detail::writePng(out, pixels, alpha ? 4 : 3, /*bottomRowFirst=*/true);
+    detail::writePng(out, pixels, alpha ? 4 : 3, /*bottomRowFirst=*/true, &impl_->timings.encodeSeconds,
+                     &impl_->timings.writeSeconds);
     return;
   }
   impl_->ensureOffscreen();

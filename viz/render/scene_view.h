@@ -123,6 +123,15 @@ struct RgbImage {
   }
 };
 
+// Where the time of the last offscreen render or export went (wall clock, seconds).
+struct RenderTimings {
+  double renderSeconds = 0.0;    // syncing the layers and rendering (first render: context + upload)
+  double readBackSeconds = 0.0;  // pixels from OpenGL (and tile assembly)
+  double encodeSeconds = 0.0;    // PNG compression, or the vector exporter
+  double writeSeconds = 0.0;     // the atomic file write
+  int tiles = 1;
+};
+
 // Empty when an OpenGL window can be opened here (an X display is reachable), else the reason.
 std::string renderingUnavailableReason();
 
@@ -236,6 +245,7 @@ public:
   // InvalidInputError for a size outside [1, kMaxFigureSide], FileError when it cannot be written
   // (no partial file is left), ms::Error when no display is reachable.
   void exportFigure(const FigureOutput& out) const;
+  RenderTimings lastRenderTimings() const;
   // The largest tile side OpenGL renders here (min of the renderbuffer and viewport limits).
   int maximumTileSide() const;
 

@@ -1,0 +1,295 @@
+// Rendering speed of the viz engine (SceneView), measured under the X display of the run
+// (xvfb-run with Mesa llvmpipe here). Run:
+//   xvfb-run -a -s "-screen 0 1920x1080x24" build/bin/bench_render --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+// (a) one 4000 x 3000 PNG of a 163,842-vertex surface with a line layer through SceneView, beside
+//     a bare VTK offscreen render of the same surface written by vtkPNGWriter; counters split the
+//     time into first render, read-back and PNG compression;
+// (b) a morph frame: new positions -> render at 1280 x 800, same surface and lines;
+// (c) picking on a 2 M-triangle sphere-like mesh (no display needed), and the tree build apart.
+#include <benchmark/benchmark.h>
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkLightKit.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "core/mesh/icosphere.h"
+#include "core/mesh/triangle_bvh.h"
+#include "tests/bench/bench_meshes.h"
+#include "viz/render/scene_view.h"
+#include "viz/render/x_display.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+const ms::TriangleMesh& remesh() {  // the size of a level-7 remesh: 163,842 vertices
+  static const ms::TriangleMesh mesh = [] {
+    ms::TriangleMesh m = ms::makeIcosphere(7);
+    for (ms::Vec3& v : m.vertices) v *= 1.0 + 0.15 * std::sin(3 * v.x()) * std::cos(2 * v.y());  // not a plain sphere
+    return m;
+  }();
+  return mesh;
+}
+
+// A 10-degree latitude/longitude grid just above the unit sphere (about 6,500 points).
+ms::viz::LineSet gridLines() {
+  ms::viz::LineSet lines;
+  const double pi = std::acos(-1.0);
+  auto point = [](double theta, double phi) -> ms::Vec3 {
+    return 1.16 * ms::Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+  };
+  for (int k = 1; k < 18; ++k) {
+    lines.polylines.emplace_back();
+    for (int s = 0; s <= 360; ++s) {
+      lines.polylines.back().push_back(static_cast<int>(lines.points.size()));
+      lines.points.push_back(point(pi * k / 18, 2 * pi * s / 360));
+    }
+  }
+  for (int k = 0; k < 36; ++k) {
+    lines.polylines.emplace_back();
+    for (int s = 0; s <= 180; ++s) {
+      lines.polylines.back().push_back(static_cast<int>(lines.points.size()));
+      lines.points.push_back(point(pi * s / 180, 2 * pi * k / 36));
+    }
+  }
+  return lines;
+}
+
+bool displayOrSkip(benchmark::State& state) {
+  const std::string why = ms::viz::renderingUnavailableReason();
+  if (why.empty()) return true;
+  state.SkipWithError(why.c_str());
+  return false;
+}
+
+const std::filesystem::path kOutput = std::filesystem::temp_directory_path() / "morphosphere_bench_render.png";
+
+void BM_FigurePng4000x3000_SceneView(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  double render = 0, readBack = 0, encode = 0;
+  for (auto _ : state) {
+    ms::viz::SceneView view;  // a new view each time: the first render (context, upload) is counted
+    view.setBackground({1, 1, 1});
+    view.addSurface(remesh());
+    view.addLines(gridLines());
+    view.setStandardView(ms::viz::StandardView::Isometric);
+    ms::viz::FigureOutput out;
+    out.path = kOutput;
+    out.width = 4000;
+    out.height = 3000;
+    view.exportFigure(out);
+    const ms::viz::RenderTimings t = view.lastRenderTimings();
+    render += t.renderSeconds;
+    readBack += t.readBackSeconds;
+    encode += t.encodeSeconds + t.writeSeconds;
+  }
+  state.counters["first_render_s"] = benchmark::Counter(render, benchmark::Counter::kAvgIterations);
+  state.counters["read_back_s"] = benchmark::Counter(readBack, benchmark::Counter::kAvgIterations);
+  state.counters["png_s"] = benchmark::Counter(encode, benchmark::Counter::kAvgIterations);
+  state.counters["png_MB"] = static_cast<double>(std::filesystem::file_size(kOutput)) / 1e6;
+}
+
+// The same surface straight through VTK: points, triangles and normals, one actor, the light kit,
+// an offscreen window of the given size.
+struct BareVtkScene {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkDoubleArray> normalArray;
+  vtkNew<vtkPolyData> poly;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+
+  BareVtkScene(const ms::TriangleMesh& mesh, void* display, int width, int height) {
+    const std::vector<ms::Vec3> normals = ms::vertexNormals(mesh);
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(mesh.vertexCount());
+    normalArray->SetNumberOfComponents(3);
+    normalArray->SetNumberOfTuples(mesh.vertexCount());
+    for (int v = 0; v < mesh.vertexCount(); ++v) {
+      points->SetPoint(v, mesh.vertices[v].data());
+      normalArray->SetTuple(v, normals[v].data());
+    }
+    vtkNew<vtkCellArray> cells;
+    for (const ms::Triangle& t : mesh.triangles) {
+      const vtkIdType ids[3] = {t[0], t[1], t[2]};
+      cells->InsertNextCell(3, ids);
+    }
+    poly->SetPoints(points);
+    poly->SetPolys(cells);
+    poly->GetPointData()->SetNormals(normalArray);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(poly);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    renderer->AddActor(actor);
+    renderer->SetBackground(1, 1, 1);
+    vtkNew<vtkLightKit> lights;
+    lights->AddLightsToRenderer(renderer);
+    renderer->GetActiveCamera()->SetPosition(1, -1, 1);
+    renderer->GetActiveCamera()->SetViewUp(0, 0, 1);
+    renderer->ResetCamera();
+    window->SetDisplayId(display);
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(width, height);
+    window->AddRenderer(renderer);
+  }
+  ~BareVtkScene() { window->Finalize(); }
+};
+
+// Bare VTK figure: the scene built and rendered, vtkWindowToImageFilter, vtkPNGWriter at its
+// default compression.
+void BM_FigurePng4000x3000_BareVtk(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  std::string why;
+  const std::shared_ptr<void> display = ms::viz::detail::openXDisplay(&why);
+  double render = 0, readBack = 0, encode = 0;
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    BareVtkScene scene(remesh(), display.get(), 4000, 3000);
+    vtkRenderWindow* window = scene.window;
+    window->Render();
+    const auto rendered = Clock::now();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->ReadFrontBufferOff();
+    grab->ShouldRerenderOff();
+    grab->Update();
+    const auto grabbed = Clock::now();
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->SetFileName(kOutput.string().c_str());
+    writer->Write();
+    const auto written = Clock::now();
+    render += seconds(start, rendered);
+    readBack += seconds(rendered, grabbed);
+    encode += seconds(grabbed, written);
+  }
+  state.counters["first_render_s"] = benchmark::Counter(render, benchmark::Counter::kAvgIterations);
+  state.counters["read_back_s"] = benchmark::Counter(readBack, benchmark::Counter::kAvgIterations);
+  state.counters["png_s"] = benchmark::Counter(encode, benchmark::Counter::kAvgIterations);
+  state.counters["png_MB"] = static_cast<double>(std::filesystem::file_size(kOutput)) / 1e6;
+}
+
+// One morph frame: positions interpolated between two shapes, written in place, rendered.
+void BM_MorphFrame1280x800(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  const ms::TriangleMesh& from = remesh();
+  std::vector<ms::Vec3> to = from.vertices;
+  for (ms::Vec3& v : to) v = v.cwiseProduct(ms::Vec3(1.3, 0.8, 1.0));
+  ms::viz::SceneView view;
+  const auto id = view.addSurface(from);
+  ms::viz::LineSet lines = gridLines();
+  const std::vector<ms::Vec3> linesFrom = lines.points;
+  const auto grid = view.addLines(lines);
+  view.setStandardView(ms::viz::StandardView::Isometric);
+  view.renderImage(1280, 800);  // context and first upload outside the loop
+  std::vector<ms::Vec3> positions(from.vertices.size());
+  std::vector<ms::Vec3> linePoints(linesFrom.size());
+  int frame = 0;
+  double render = 0, readBack = 0;
+  for (auto _ : state) {
+    const double t = 0.5 - 0.5 * std::cos(0.2 * frame++);
+    for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = (1 - t) * from.vertices[i] + t * to[i];
+    for (std::size_t i = 0; i < linePoints.size(); ++i)
+      linePoints[i] = linesFrom[i].cwiseProduct(ms::Vec3(1 + 0.3 * t, 1 - 0.2 * t, 1.0));
+    view.setSurfacePositions(id, positions);
+    view.setLinePoints(grid, linePoints);
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
+    render += view.lastRenderTimings().renderSeconds;
+    readBack += view.lastRenderTimings().readBackSeconds;
+  }
+  state.counters["render_s"] = benchmark::Counter(render, benchmark::Counter::kAvgIterations);
+  state.counters["read_back_s"] = benchmark::Counter(readBack, benchmark::Counter::kAvgIterations);
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The bare VTK equivalent of a morph frame: new points and normals into the arrays, Render, the
+// pixels read back (without lines: a lower bound for what VTK itself costs).
+void BM_MorphFrame1280x800_BareVtk(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  std::string why;
+  const std::shared_ptr<void> display = ms::viz::detail::openXDisplay(&why);
+  ms::TriangleMesh mesh = remesh();
+  const std::vector<ms::Vec3> from = mesh.vertices;
+  BareVtkScene scene(mesh, display.get(), 1280, 800);
+  scene.window->Render();
+  vtkNew<vtkUnsignedCharArray> pixels;
+  int frame = 0;
+  for (auto _ : state) {
+    const double t = 0.5 - 0.5 * std::cos(0.2 * frame++);
+    for (std::size_t i = 0; i < from.size(); ++i) mesh.vertices[i] = from[i].cwiseProduct(ms::Vec3(1 + 0.3 * t, 1 - 0.2 * t, 1));
+    const std::vector<ms::Vec3> normals = ms::vertexNormals(mesh);
+    for (int v = 0; v < mesh.vertexCount(); ++v) {
+      scene.points->SetPoint(v, mesh.vertices[v].data());
+      scene.normalArray->SetTuple(v, normals[v].data());
+    }
+    scene.points->Modified();
+    scene.normalArray->Modified();
+    scene.window->Render();
+    scene.window->GetPixelData(0, 0, 1279, 799, 0, pixels);
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+const ms::TriangleMesh& twoMillionTriangles() {
+  static const ms::TriangleMesh mesh = [] {
+    ms::TriangleMesh m = ms::bench::latLongSphere(708, 1414);  // 2,000,000 triangles
+    for (ms::Vec3& v : m.vertices) v *= 1.0 + 0.1 * std::sin(5 * v.x()) * std::sin(4 * v.z());
+    return m;
+  }();
+  return mesh;
+}
+
+void BM_PickTreeBuild2M(benchmark::State& state) {
+  const ms::TriangleMesh& mesh = twoMillionTriangles();
+  for (auto _ : state) benchmark::DoNotOptimize(ms::TriangleBvh(mesh));
+  state.counters["triangles"] = mesh.triangleCount();
+}
+
+// pick() at pixels spread over the view; the first call (the tree build) happens before the loop.
+void BM_Pick2M(benchmark::State& state) {
+  ms::viz::SceneView view;
+  view.addSurface(twoMillionTriangles());
+  view.setViewportSize(1280, 800);
+  view.setStandardView(ms::viz::StandardView::Isometric);
+  benchmark::DoNotOptimize(view.pick(640, 400));
+  int i = 0;
+  int hits = 0;
+  for (auto _ : state) {
+    const double x = 440 + (i * 37) % 400;
+    const double y = 200 + (i * 53) % 400;
+    ++i;
+    hits += view.pick(x, y).has_value();
+  }
+  state.counters["hit_fraction"] = static_cast<double>(hits) / std::max<std::int64_t>(1, state.iterations());
+  state.counters["triangles"] = twoMillionTriangles().triangleCount();
+}
+
+}  // namespace
+
+BENCHMARK(BM_FigurePng4000x3000_SceneView)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_FigurePng4000x3000_BareVtk)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_MorphFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MorphFrame1280x800_BareVtk)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PickTreeBuild2M)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Pick2M)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
