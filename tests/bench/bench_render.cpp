@@ -221,6 +221,22 @@ void BM_MorphFrame1280x800(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// A frame after a camera turn, nothing uploaded: what the rasterizer alone costs.
+void BM_CameraFrame1280x800(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  ms::viz::SceneView view;
+  view.addSurface(remesh());
+  view.addLines(gridLines());
+  view.setViewportSize(1280, 800);
+  view.setStandardView(ms::viz::StandardView::Isometric);
+  view.renderImage(1280, 800);
+  for (auto _ : state) {
+    view.wheel(0.01);
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // The bare VTK equivalent of a morph frame: new points and normals into the arrays, Render, the
 // pixels read back (without lines: a lower bound for what VTK itself costs).
 void BM_MorphFrame1280x800_BareVtk(benchmark::State& state) {
@@ -288,6 +304,7 @@ void BM_Pick2M(benchmark::State& state) {
 BENCHMARK(BM_FigurePng4000x3000_SceneView)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_FigurePng4000x3000_BareVtk)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_MorphFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CameraFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MorphFrame1280x800_BareVtk)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PickTreeBuild2M)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Pick2M)->Unit(benchmark::kMicrosecond);
