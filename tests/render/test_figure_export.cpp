@@ -50,6 +50,16 @@ RgbImage rgbOf(const std::vector<std::uint8_t>& rgba, int width, int height) {
   return image;
 }
 
+FigureOutput figure(const fs::path& path, int width, int height,
+                    FigureOutput::Format format = FigureOutput::Format::Png) {
+  FigureOutput out;
+  out.path = path;
+  out.width = width;
+  out.height = height;
+  out.format = format;
+  return out;
+}
+
 // A low-poly scene with a colour-mapped surface and its scalar bar, a line and a landmark.
 void buildScene(SceneView& view) {
   view.setBackground({1.0, 1.0, 1.0});
@@ -89,10 +99,7 @@ TEST(FigureExport, TiledPngHasExactlyTheSizeAskedAndMatchesTheSingleRender) {
   EXPECT_LT(d.meanDifference, 0.5);
 
   const fs::path path = scratchFolder() / "tiled.png";
-  FigureOutput out;
-  out.path = path;
-  out.width = width;
-  out.height = height;
+  FigureOutput out = figure(path, width, height);
   out.maxTileSide = 1024;
   view.exportFigure(out);
   EXPECT_EQ(pngSize(path), (std::array<int, 2>{width, height}));
@@ -104,10 +111,7 @@ TEST(FigureExport, TransparentBackgroundHasAlphaZeroOnlyWhereNothingIsDrawn) {
   SceneView view;
   buildScene(view);
   const fs::path path = scratchFolder() / "transparent.png";
-  FigureOutput out;
-  out.path = path;
-  out.width = 320;
-  out.height = 240;
+  FigureOutput out = figure(path, 320, 240);
   out.transparentBackground = true;
   view.exportFigure(out);
   vtkNew<vtkPNGReader> reader;
@@ -127,12 +131,7 @@ TEST(FigureExport, SvgKeepsTheScalarBarTitleAsText) {
   SceneView view;
   buildScene(view);
   const fs::path path = scratchFolder() / "figure.svg";
-  FigureOutput out;
-  out.path = path;
-  out.width = 800;
-  out.height = 600;
-  out.format = FigureOutput::Format::Svg;
-  view.exportFigure(out);
+  view.exportFigure(figure(path, 800, 600, FigureOutput::Format::Svg));
   std::ifstream in(path);
   std::stringstream content;
   content << in.rdbuf();
@@ -154,12 +153,8 @@ TEST(FigureExport, BadSizesAndFoldersGiveTypedErrorsAndNoFile) {
   view.addSurface(ms::makeIcosphere(1));
   const fs::path path = scratchFolder() / "never.png";
   for (const auto& [w, h] : {std::pair{0, 100}, std::pair{100000, 100}, std::pair{100, -3}}) {
-    FigureOutput out;
-    out.path = path;
-    out.width = w;
-    out.height = h;
     try {
-      view.exportFigure(out);
+      view.exportFigure(figure(path, w, h));
       ADD_FAILURE() << "expected InvalidInputError for " << w << " x " << h;
     } catch (const ms::InvalidInputError& e) {
       EXPECT_NE(std::string(e.what()).find(std::to_string(w) + " x " + std::to_string(h)), std::string::npos) << e.what();

@@ -14,6 +14,7 @@
 
 #include "core/common/errors.h"
 #include "core/mesh/icosphere.h"
+#include "tests/render/pixel_checks.h"
 #include "tests/render/require_display.h"
 #include "tests/render/test_meshes.h"
 #include "viz/render/color_map.h"
@@ -25,23 +26,9 @@ using ms::viz::ColorMap;
 using ms::viz::Rgb;
 using ms::viz::RgbImage;
 using ms::viz::SceneView;
-
-
-std::array<int, 3> bytes(const Rgb& c) {
-  return {static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
-          static_cast<int>(std::lround(c.b * 255))};
-}
-
-std::array<int, 3> pixel(const RgbImage& image, int x, int y) {
-  const auto p = image.at(x, y);
-  return {p[0], p[1], p[2]};
-}
-
-int maxChannelDifference(const std::array<int, 3>& a, const std::array<int, 3>& b) {
-  int d = 0;
-  for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(a[k] - b[k]));
-  return d;
-}
+using ms::test::bytes;
+using ms::test::maxChannelDifference;
+using ms::test::pixel;
 
 #define EXPECT_COLOR_NEAR(actual, expected, tolerance)                                                   \
   EXPECT_LE(maxChannelDifference(actual, expected), tolerance)                                           \

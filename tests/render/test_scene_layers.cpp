@@ -12,6 +12,7 @@
 #include "core/common/errors.h"
 #include "core/landmarks/surface_point.h"
 #include "core/mesh/icosphere.h"
+#include "tests/render/pixel_checks.h"
 #include "tests/render/require_display.h"
 #include "tests/render/test_meshes.h"
 #include "viz/render/color_map.h"
@@ -28,18 +29,16 @@ using ms::viz::SceneView;
 
 const Rgb kBackground{0.2, 0.4, 0.6};
 
-std::array<int, 3> bytes(const Rgb& c) {
-  return {static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
-          static_cast<int>(std::lround(c.b * 255))};
-}
-std::array<int, 3> pixel(const RgbImage& image, int x, int y) {
-  const auto p = image.at(x, y);
-  return {p[0], p[1], p[2]};
-}
-int difference(const std::array<int, 3>& a, const std::array<int, 3>& b) {
-  int d = 0;
-  for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(a[k] - b[k]));
-  return d;
+using ms::test::bytes;
+using ms::test::pixel;
+constexpr auto difference = ms::test::maxChannelDifference;
+
+// Two unlit panels (test_meshes.h) on the test background.
+SceneView::SurfaceId addUnlitPanels(SceneView& view) {
+  view.setBackground(kBackground);
+  ms::viz::SurfaceStyle style;
+  style.lit = false;
+  return view.addSurface(ms::test::twoPanels(), style);
 }
 
 // Every triangle with its own three vertices, so a per-vertex scalar can be constant per triangle.
@@ -230,10 +229,7 @@ TEST(SceneLayers, NewPositionsMoveTheSilhouetteByTheProjectedShift) {
 TEST(SceneLayers, ScalarRangeChangeRecoloursInPlace) {
   REQUIRE_DISPLAY();
   SceneView view;
-  view.setBackground(kBackground);
-  ms::viz::SurfaceStyle style;
-  style.lit = false;
-  const auto id = view.addSurface(ms::test::twoPanels(), style);
+  const auto id = addUnlitPanels(view);
   ms::viz::ScalarColoring coloring;
   coloring.values = {-5, -5, -5, -5, 3, 3, 3, 3};
   coloring.showScalarBar = false;
@@ -327,10 +323,7 @@ TEST(SceneLayers, ArrowsStandOutInFrontOfTheSurfaceAndFollowNewVectors) {
 TEST(SceneLayers, TextureShowsItsTexelsAndNewCoordinatesMoveThem) {
   REQUIRE_DISPLAY();
   SceneView view;
-  view.setBackground(kBackground);
-  ms::viz::SurfaceStyle style;
-  style.lit = false;
-  const auto id = view.addSurface(ms::test::twoPanels(), style);
+  const auto id = addUnlitPanels(view);
   ms::viz::TextureImage texture;
   texture.width = 2;
   texture.height = 1;

@@ -146,6 +146,24 @@ int vtkMarker(ScatterSeries::Marker marker) {
   return vtkPlotPoints::CIRCLE;
 }
 
+// A point plot of `points` (a two-column table: x, `name`).
+vtkPlotPoints* addPointPlot(vtkChartXY& chart, const std::vector<Vec2>& points, const std::string& name) {
+  vtkNew<vtkTable> table;
+  vtkNew<vtkDoubleArray> x;
+  x->SetName("x");
+  vtkNew<vtkDoubleArray> y;
+  y->SetName(name.c_str());
+  for (const Vec2& p : points) {
+    x->InsertNextValue(p.x());
+    y->InsertNextValue(p.y());
+  }
+  table->AddColumn(x);
+  table->AddColumn(y);
+  auto* plot = vtkPlotPoints::SafeDownCast(chart.AddPlot(vtkChart::POINTS));
+  plot->SetInputData(table, 0, 1);
+  return plot;
+}
+
 void styleText(vtkTextProperty* text, int size, bool bold) {
   text->SetFontSize(size);
   text->SetBold(bold);
@@ -194,40 +212,16 @@ struct ChartTarget {
     chart->GetAxis(vtkAxis::LEFT)->SetTitle(data.yTitle);
     chart->SetShowLegend(data.showLegend && !data.series.empty());
     for (const ScatterSeries& series : data.series) {
-      vtkNew<vtkTable> table;
-      vtkNew<vtkDoubleArray> x;
-      x->SetName("x");
-      vtkNew<vtkDoubleArray> y;
-      y->SetName(series.name.empty() ? "y" : series.name.c_str());
-      for (const Vec2& p : series.points) {
-        x->InsertNextValue(p.x());
-        y->InsertNextValue(p.y());
-      }
-      table->AddColumn(x);
-      table->AddColumn(y);
-      auto* plot = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
-      plot->SetInputData(table, 0, 1);
+      vtkPlotPoints* plot = addPointPlot(*chart, series.points, series.name.empty() ? "y" : series.name);
       plot->SetColor(byte(series.color.r), byte(series.color.g), byte(series.color.b), 255);
       plot->SetMarkerStyle(vtkMarker(series.marker));
       plot->SetLabel(series.name);
       plots.emplace_back(plot);
     }
     if (!data.arrows.empty()) {  // the arrows' ends inside the axes' range: an unmarked, unlisted plot
-      vtkNew<vtkTable> table;
-      vtkNew<vtkDoubleArray> x;
-      x->SetName("arrow x");
-      vtkNew<vtkDoubleArray> y;
-      y->SetName("arrow y");
-      for (const auto& [from, to] : data.arrows) {
-        for (const Vec2& p : {from, to}) {
-          x->InsertNextValue(p.x());
-          y->InsertNextValue(p.y());
-        }
-      }
-      table->AddColumn(x);
-      table->AddColumn(y);
-      auto* plot = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
-      plot->SetInputData(table, 0, 1);
+      std::vector<Vec2> ends;
+      for (const auto& [from, to] : data.arrows) ends.insert(ends.end(), {from, to});
+      vtkPlotPoints* plot = addPointPlot(*chart, ends, "arrow ends");
       plot->SetMarkerStyle(vtkPlotPoints::NONE);
       plot->SetLegendVisibility(false);
     }
@@ -285,14 +279,7 @@ struct ChartView::Impl {
   int height = 1;
   double pixelRatio = 1.0;
 
-  void* requireDisplay() {
-    if (!display) {
-      std::string why;
-      display = detail::openXDisplay(&why);
-      if (!display) throw Error(why);
-    }
-    return display.get();
-  }
+  void* requireDisplay() { return detail::requireXDisplay(display); }
   void draw(ChartTarget& target, int w, int h) {
     if (target.version != version) target.build(data, version);
     target.adapt(data, h);
@@ -303,11 +290,7 @@ struct ChartView::Impl {
     target.renderedHeight = h;
   }
   ChartTarget& offscreenAt(int w, int h) {
-    if (w < 1 || h < 1 || w > kMaxFigureSide || h > kMaxFigureSide) {
-      throw InvalidInputError("A chart of " + std::to_string(w) + " x " + std::to_string(h) +
-                              " pixels was requested; each side must be between 1 and " +
-                              std::to_string(kMaxFigureSide) + ".");
-    }
+    detail::requireFigureSize(w, h);
     if (!offscreen.window) {
       offscreen.create(requireDisplay());
       offscreen.window->SetOffScreenRendering(1);
@@ -431,11 +414,7 @@ RgbImage ChartView::renderImage(int width, int height) const {
 }
 
 void ChartView::exportFigure(const FigureOutput& out) const {
-  if (out.width < 1 || out.height < 1 || out.width > kMaxFigureSide || out.height > kMaxFigureSide) {
-    throw InvalidInputError("An image of " + std::to_string(out.width) + " x " + std::to_string(out.height) +
-                            " pixels was requested; each side must be between 1 and " +
-                            std::to_string(kMaxFigureSide) + ".");
-  }
+  detail::requireFigureSize(out.width, out.height);
   if (out.format != FigureOutput::Format::Png) {
     ChartTarget& target = impl_->offscreenAt(out.width, out.height);
     detail::writeVectorFigure(out, *target.window);

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <thread>
 
+#include "core/common/errors.h"
+
 #include <X11/Xlib.h>
 
 namespace ms::viz {
@@ -26,6 +28,15 @@ std::shared_ptr<void> openXDisplay(std::string* whyNot) {
   }
   if (whyNot) *whyNot = std::string("The X display '") + name + "' cannot be opened.";
   return nullptr;
+}
+
+void* requireXDisplay(std::shared_ptr<void>& display) {
+  if (!display) {
+    std::string why;
+    display = openXDisplay(&why);
+    if (!display) throw Error(why);
+  }
+  return display.get();
 }
 
 void syncXDisplay(void* display) {

@@ -35,6 +35,14 @@ FigureOutput::Format figureFormatFromPath(const std::filesystem::path& path) {
 
 namespace detail {
 
+void requireFigureSize(int width, int height) {
+  if (width < 1 || height < 1 || width > kMaxFigureSide || height > kMaxFigureSide) {
+    throw InvalidInputError("An image of " + std::to_string(width) + " x " + std::to_string(height) +
+                            " pixels was requested; each side must be between 1 and " +
+                            std::to_string(kMaxFigureSide) + ".");
+  }
+}
+
 void writePng(const FigureOutput& out, std::vector<std::uint8_t>& pixels, int channels, bool bottomRowFirst,
               double* encodeSeconds, double* writeSeconds) {
   using Clock = std::chrono::steady_clock;

@@ -10,6 +10,9 @@ class vtkRenderWindow;
 
 namespace ms::viz::detail {
 
+// Throws InvalidInputError naming the size unless both sides are in [1, kMaxFigureSide].
+void requireFigureSize(int width, int height);
+
 // Encodes width x height pixels of `channels` (3: RGB, 4: RGBA) bytes as PNG at out.path.
 // Throws FileError when it cannot be written.
 // encodeSeconds / writeSeconds (optional) receive the time of the compression and of the write.

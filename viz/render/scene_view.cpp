@@ -34,14 +34,6 @@
 namespace ms::viz {
 namespace {
 
-void requireSize(int width, int height) {
-  if (width < 1 || height < 1 || width > kMaxFigureSide || height > kMaxFigureSide) {
-    throw InvalidInputError("An image of " + std::to_string(width) + " x " + std::to_string(height) +
-                            " pixels was requested; each side must be between 1 and " +
-                            std::to_string(kMaxFigureSide) + ".");
-  }
-}
-
 Vec3 toVec(const double* v) { return {v[0], v[1], v[2]}; }
 
 // One render window with its scene renderer, the corner triad and the props built from the layers.
@@ -105,6 +97,22 @@ struct SceneView::Impl {
     return it->second;
   }
 
+  // Adds a layer in place (its arrays wrap its own vectors, so it must not move afterwards);
+  // nothing is added when `initialize` throws.
+  template <typename Layer, typename Initialize>
+  int addLayer(std::map<int, Layer>& layers, Initialize initialize) {
+    const int id = nextId++;
+    Layer& layer = layers[id];
+    try {
+      initialize(layer);
+    } catch (...) {
+      layers.erase(id);
+      throw;
+    }
+    changed();
+    return id;
+  }
+
   void changed() {
     if (!cameraPlaced) {
       if (const auto bounds = detail::sceneBounds(content)) {
@@ -114,15 +122,7 @@ struct SceneView::Impl {
     }
   }
 
-  // Opens the X connection on first use; throws ms::Error when there is none.
-  void* requireDisplay() {
-    if (!display) {
-      std::string why;
-      display = detail::openXDisplay(&why);
-      if (!display) throw Error(why);
-    }
-    return display.get();
-  }
+  void* requireDisplay() { return detail::requireXDisplay(display); }
 
   // Camera axes: rows right, up, back.
   Eigen::Matrix3d rotation() const {
@@ -189,7 +189,7 @@ struct SceneView::Impl {
 std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int imageHeight, bool rgba, bool transparent,
                                                            int tileLimit) {
   using Clock = std::chrono::steady_clock;
-  requireSize(imageWidth, imageHeight);
+  detail::requireFigureSize(imageWidth, imageHeight);
   timings = RenderTimings{};
   ensureOffscreen();
   const int limit = tileLimit > 0 ? std::min(tileLimit, maxTileSide) : maxTileSide;
@@ -275,17 +275,10 @@ SceneView::~SceneView() {
 }
 
 SceneView::SurfaceId SceneView::addSurface(const TriangleMesh& mesh, const SurfaceStyle& style) {
-  const SurfaceId id = impl_->nextId++;
-  detail::SurfaceLayer& layer = impl_->content.surfaces[id];  // in place: its arrays wrap its vectors
-  try {
+  return impl_->addLayer(impl_->content.surfaces, [&](detail::SurfaceLayer& layer) {
     detail::initializeSurface(layer, mesh);
-  } catch (...) {
-    impl_->content.surfaces.erase(id);
-    throw;
-  }
-  layer.style = style;
-  impl_->changed();
-  return id;
+    layer.style = style;
+  });
 }
 
 void SceneView::setSurfacePositions(SurfaceId id, const std::vector<Vec3>& positions) {
@@ -459,17 +452,10 @@ void SceneView::setLandmarks(const std::vector<Landmark>& landmarks, const Landm
 }
 
 SceneView::LayerId SceneView::addLines(const LineSet& lines, const LineStyle& style) {
-  const LayerId id = impl_->nextId++;
-  detail::LineLayer& layer = impl_->content.lines[id];
-  try {
+  return impl_->addLayer(impl_->content.lines, [&](detail::LineLayer& layer) {
     detail::initializeLines(layer, lines);
-  } catch (...) {
-    impl_->content.lines.erase(id);
-    throw;
-  }
-  layer.style = style;
-  impl_->changed();
-  return id;
+    layer.style = style;
+  });
 }
 
 void SceneView::setLinePoints(LayerId id, const std::vector<Vec3>& points) {
@@ -491,13 +477,10 @@ void SceneView::setLineStyle(LayerId id, const LineStyle& style) {
 
 SceneView::LayerId SceneView::addArrows(const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors,
                                         const ArrowStyle& style) {
-  detail::ArrowLayer layer;
-  detail::updateArrows(layer, origins, vectors);  // validates before anything is added
-  layer.style = style;
-  const LayerId id = impl_->nextId++;
-  impl_->content.arrows.emplace(id, std::move(layer));
-  impl_->changed();
-  return id;
+  return impl_->addLayer(impl_->content.arrows, [&](detail::ArrowLayer& layer) {
+    detail::updateArrows(layer, origins, vectors);
+    layer.style = style;
+  });
 }
 
 void SceneView::setArrows(LayerId id, const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors) {
@@ -732,7 +715,7 @@ void SceneView::exportPng(const std::filesystem::path& path, int width, int heig
 }
 
 void SceneView::exportFigure(const FigureOutput& out) const {
-  requireSize(out.width, out.height);
+  detail::requireFigureSize(out.width, out.height);
   if (out.format == FigureOutput::Format::Png) {
     const bool alpha = out.transparentBackground;
     std::vector<std::uint8_t> pixels =

@@ -12,6 +12,10 @@ namespace ms::viz::detail {
 // can be reached, with the reason in `whyNot`. Retries briefly, as a server may be mid-reset.
 std::shared_ptr<void> openXDisplay(std::string* whyNot);
 
+// `display` itself when already open, else opens it; throws ms::Error with the reason when no
+// display can be reached. Returns the opaque Display*.
+void* requireXDisplay(std::shared_ptr<void>& display);
+
 // Waits until the X server has processed every request sent on `display` (e.g. a swapped frame),
 // so that another client reading the window back sees the frame just rendered.
 void syncXDisplay(void* display);
