@@ -80,7 +80,7 @@ void buildScene(SceneView& view) {
   equator.polylines.push_back({});
   for (int i = 0; i <= 64; ++i) equator.polylines.back().push_back(i);
   view.addLines(equator);
-  view.setLandmarks({{"Bregma", Vec3(0, 0.6, 0.8), ms::viz::LandmarkState::Placed, true}});
+  view.setLandmarks({{"Bregma", Vec3(0, -0.6, 0.8), ms::viz::LandmarkState::Placed, true}});  // faces the camera
   view.setCameraFitting(Vec3(0.2, -1.0, 0.6), Vec3(0, 0, 1));
 }
 

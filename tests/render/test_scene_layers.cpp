@@ -344,4 +344,29 @@ TEST(SceneLayers, TextureShowsItsTexelsAndNewCoordinatesMoveThem) {
   EXPECT_THROW(view.setTextureCoordinates(id, std::vector<Vec2>(2)), ms::InvalidInputError);
 }
 
+TEST(SceneLayers, LabelsOfLandmarksBehindTheSurfaceAreHidden) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setBackground(kBackground);
+  view.addSurface(ms::makeIcosphere(3));
+  view.setCameraFitting(Vec3(0, 0, 1), Vec3(0, 1, 0));
+  view.setViewportSize(400, 300);
+  const RgbImage bare = view.renderImage(400, 300);
+  const Vec3 front(-0.5, 0, 0.866);
+  const Vec3 back(0.5, 0, -0.866);
+  view.setLandmarks({{"Front", front}, {"Back", back}});
+  const RgbImage labelled = view.renderImage(400, 300);
+  // Changed pixels in the box up and right of each landmark's projection, where its label goes.
+  auto changedBeside = [&](const Vec3& p) {
+    const Vec2 d = *view.worldToDisplay(p);
+    int changed = 0;
+    for (int y = static_cast<int>(d.y()) - 30; y < static_cast<int>(d.y()) - 8; ++y)
+      for (int x = static_cast<int>(d.x()) + 10; x < static_cast<int>(d.x()) + 50; ++x)
+        changed += difference(pixel(bare, x, y), pixel(labelled, x, y)) > 10;
+    return changed;
+  };
+  EXPECT_GT(changedBeside(front), 100);
+  EXPECT_EQ(changedBeside(back), 0);
+}
+
 }  // namespace

@@ -43,6 +43,24 @@ void requireFigureSize(int width, int height) {
   }
 }
 
+std::string encodePng(int width, int height, std::vector<std::uint8_t>& pixels, int channels, int level) {
+  vtkNew<vtkUnsignedCharArray> wrapped;  // the pixels in place, not copied
+  wrapped->SetNumberOfComponents(channels);
+  wrapped->SetArray(pixels.data(), static_cast<vtkIdType>(pixels.size()), /*save=*/1);
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(width, height, 1);
+  image->GetPointData()->SetScalars(wrapped);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetCompressionLevel(std::clamp(level, 0, 9));
+  writer->WriteToMemoryOn();
+  writer->Write();
+  vtkUnsignedCharArray* encoded = writer->GetResult();
+  if (encoded == nullptr || encoded->GetNumberOfValues() == 0) return {};
+  const auto* bytes = reinterpret_cast<const char*>(encoded->GetPointer(0));
+  return std::string(bytes, bytes + encoded->GetNumberOfValues());
+}
+
 void writePng(const FigureOutput& out, std::vector<std::uint8_t>& pixels, int channels, bool bottomRowFirst,
               double* encodeSeconds, double* writeSeconds) {
   using Clock = std::chrono::steady_clock;
@@ -55,32 +73,34 @@ void writePng(const FigureOutput& out, std::vector<std::uint8_t>& pixels, int ch
                        pixels.begin() + static_cast<std::ptrdiff_t>(rowBytes * (out.height - 1 - row)));
     }
   }
-  vtkNew<vtkUnsignedCharArray> wrapped;  // the pixels in place, not copied
-  wrapped->SetNumberOfComponents(channels);
-  wrapped->SetArray(pixels.data(), static_cast<vtkIdType>(pixels.size()), /*save=*/1);
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(out.width, out.height, 1);
-  image->GetPointData()->SetScalars(wrapped);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
   const double megapixels = static_cast<double>(out.width) * out.height / 1e6;
-  writer->SetCompressionLevel(out.pngCompressionLevel >= 0 ? std::min(out.pngCompressionLevel, 9)
-                                                           : (megapixels > 4.0 ? 1 : 6));
-  writer->WriteToMemoryOn();
-  writer->Write();
-  vtkUnsignedCharArray* encoded = writer->GetResult();
-  if (encoded == nullptr || encoded->GetNumberOfValues() == 0) {
-    throw FileError(out.path, "The PNG encoder produced no data.");
-  }
+  const int level = out.pngCompressionLevel >= 0 ? out.pngCompressionLevel : (megapixels > 4.0 ? 1 : 6);
+  const std::string encoded = encodePng(out.width, out.height, pixels, channels, level);
+  if (encoded.empty()) throw FileError(out.path, "The PNG encoder produced no data.");
   const auto encodedAt = Clock::now();
-  const auto* bytes = reinterpret_cast<const char*>(encoded->GetPointer(0));
-  const auto count = static_cast<std::streamsize>(encoded->GetNumberOfValues());
-  writeFileAtomically(out.path, [bytes, count](std::ostream& stream) { stream.write(bytes, count); }, /*binary=*/true);
+  writeFileAtomically(out.path, [&encoded](std::ostream& stream) {
+    stream.write(encoded.data(), static_cast<std::streamsize>(encoded.size()));
+  }, /*binary=*/true);
   if (encodeSeconds) *encodeSeconds = std::chrono::duration<double>(encodedAt - start).count();
   if (writeSeconds) *writeSeconds = std::chrono::duration<double>(Clock::now() - encodedAt).count();
 }
 
-void writeVectorFigure(const FigureOutput& out, vtkRenderWindow& window) {
+namespace {
+std::string base64(const std::string& bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string text;
+  text.reserve(4 * ((bytes.size() + 2) / 3));
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k) v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) text += k <= n ? digits[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return text;
+}
+}  // namespace
+
+void writeVectorFigure(const FigureOutput& out, vtkRenderWindow& window, const std::string* svgUnderlayPng) {
   namespace fs = std::filesystem;
   // GL2PS writes <prefix>.<ext> itself: it writes into a private folder beside the target, whose
   // bytes then go to the target atomically, so a failure never leaves a partial figure.
@@ -121,7 +141,15 @@ void writeVectorFigure(const FigureOutput& out, vtkRenderWindow& window) {
   std::ifstream in(written, std::ios::binary);
   std::ostringstream content;
   content << in.rdbuf();
-  const std::string bytes = content.str();
+  std::string bytes = content.str();
+  if (svgUnderlayPng != nullptr && out.format == FigureOutput::Format::Svg) {
+    const std::size_t group = bytes.find("<g>");
+    if (group == std::string::npos) throw FileError(out.path, "The SVG written by GL2PS has no drawing group.");
+    const std::string image = "<g>\n<image x=\"0\" y=\"0\" width=\"" + std::to_string(out.width) + "\" height=\"" +
+                              std::to_string(out.height) + "\" xlink:href=\"data:image/png;base64," +
+                              base64(*svgUnderlayPng) + "\"/>";
+    bytes.replace(group, 3, image);
+  }
   writeFileAtomically(out.path, [&bytes](std::ostream& stream) { stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); },
                       /*binary=*/true);
 }

@@ -2,6 +2,7 @@
 // Internal to viz/render: the file half of a figure export, shared by SceneView and ChartView.
 // Every file is written atomically (a temporary in the target's folder, renamed over the target).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "viz/render/figure_output.h"
@@ -19,7 +20,13 @@ void requireFigureSize(int width, int height);
 void writePng(const FigureOutput& out, std::vector<std::uint8_t>& pixels, int channels, bool bottomRowFirst,
               double* encodeSeconds = nullptr, double* writeSeconds = nullptr);
 
+// PNG bytes of width x height pixels (bottom row first) at a zlib level (0-9).
+std::string encodePng(int width, int height, std::vector<std::uint8_t>& pixels, int channels, int level);
+
 // SVG, PDF or EPS of what `window` shows (just rendered at out's size), text as text, through GL2PS.
-void writeVectorFigure(const FigureOutput& out, vtkRenderWindow& window);
+// GL2PS (VTK's OpenGL2 exporter) rasterizes 3D props, and its SVG writer cannot embed that raster
+// (Debian's gl2ps has no PNG support): `svgUnderlayPng`, the scene drawn without its text, is then
+// embedded as the SVG's bottom image so surfaces and lines are not silently lost.
+void writeVectorFigure(const FigureOutput& out, vtkRenderWindow& window, const std::string* svgUnderlayPng = nullptr);
 
 }  // namespace ms::viz::detail

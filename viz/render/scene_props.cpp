@@ -3,7 +3,6 @@
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkArrowSource.h>
-#include <vtkBillboardTextActor3D.h>
 #include <vtkCellArray.h>
 #include <vtkCoordinate.h>
 #include <vtkDoubleArray.h>
@@ -185,9 +184,12 @@ std::vector<vtkSmartPointer<vtkProp>> landmarkProps(const SceneContent& content)
     }
     props.push_back(actor);
     if (style.showLabels && !landmark.label.empty()) {
-      auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+      // A 2D text placed at the landmark's projection each frame (placeLabels): drawn over the
+      // surface, hidden only when the landmark itself is hidden behind a surface.
+      auto label = vtkSmartPointer<vtkTextActor>::New();
       label->SetInput(landmark.label.c_str());
-      label->SetPosition(landmark.position.x(), landmark.position.y(), landmark.position.z());
+      label->GetPositionCoordinate()->SetCoordinateSystemToViewport();
+      label->VisibilityOff();
       styleText(*label->GetTextProperty(), {0.97, 0.97, 0.97}, 13, true);
       // A dark box keeps the label readable over light surfaces and light backgrounds alike.
       label->GetTextProperty()->SetBackgroundColor(0.08, 0.09, 0.11);
@@ -472,11 +474,9 @@ void RendererProps::adaptToImage(const SceneContent& content, int width, int hei
   }
   const int labelSize = std::max(12, static_cast<int>(std::lround(content.landmarkStyle.labelHeightRelative * height)));
   for (const auto& prop : landmarks_.props) {
-    if (auto* label = vtkBillboardTextActor3D::SafeDownCast(prop)) {
-      label->GetTextProperty()->SetFontSize(labelSize);
-      label->SetDisplayOffset(labelSize / 2, labelSize / 2);
-    }
+    if (auto* label = vtkTextActor::SafeDownCast(prop)) label->GetTextProperty()->SetFontSize(labelSize);
   }
+  labelOffset_ = labelSize / 2;
   const int titleSize = std::max(13, static_cast<int>(std::lround(0.03 * height)));
   const int tickSize = std::max(11, static_cast<int>(std::lround(0.025 * height)));
   tickFontSize_ = tickSize;
@@ -485,6 +485,46 @@ void RendererProps::adaptToImage(const SceneContent& content, int width, int hei
       bar->GetLabelTextProperty()->SetFontSize(tickSize);
     } else if (auto* title = vtkTextActor::SafeDownCast(prop)) {
       title->GetTextProperty()->SetFontSize(titleSize);
+    }
+  }
+}
+
+std::size_t RendererProps::labelCount(vtkProp* label) const {
+  std::size_t index = 0;
+  for (const auto& prop : landmarks_.props) {
+    if (prop.Get() == label) return index;
+    if (vtkTextActor::SafeDownCast(prop)) ++index;
+  }
+  return index;
+}
+
+void RendererProps::placeLabels(const SceneContent& content, const std::vector<std::optional<Vec2>>& anchors, int x0, int y0) {
+  labelShown_.clear();
+  std::size_t next = 0;  // label actors follow the landmarks with labels, in order
+  std::vector<vtkTextActor*> labels;
+  for (const auto& prop : landmarks_.props) {
+    if (auto* label = vtkTextActor::SafeDownCast(prop)) labels.push_back(label);
+  }
+  for (std::size_t i = 0; i < content.landmarks.size() && i < anchors.size(); ++i) {
+    if (!content.landmarkStyle.showLabels || content.landmarks[i].label.empty()) continue;
+    if (next >= labels.size()) break;
+    vtkTextActor* label = labels[next++];
+    const bool shown = anchors[i].has_value();
+    labelShown_.push_back(shown);
+    label->SetVisibility(shown);
+    if (shown) label->SetPosition(anchors[i]->x() + labelOffset_ - x0, anchors[i]->y() + labelOffset_ - y0);
+  }
+}
+
+void RendererProps::setTextVisible(bool visible) {
+  for (const auto& prop : landmarks_.props) {
+    if (vtkTextActor::SafeDownCast(prop)) prop->SetVisibility(visible && labelShown_[labelCount(prop)]);
+  }
+  for (const auto& prop : scalarBar_.props) {
+    if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
+      bar->SetDrawTickLabels(visible);
+    } else {
+      prop->SetVisibility(visible);
     }
   }
 }

@@ -98,6 +98,11 @@ public:
   void adaptToImage(const SceneContent& content, int width, int height);
   // Places the 2D overlays (scalar bar, its title) of a fullWidth x fullHeight image for the tile
   // whose lower-left pixel is (x0, y0) (the whole image: 0, 0, fullWidth, fullHeight).
+  // Puts each landmark's label beside its anchor (pixels of the full image, origin bottom-left;
+  // nullopt: hidden, e.g. the landmark is behind a surface), for the tile at (x0, y0).
+  void placeLabels(const SceneContent& content, const std::vector<std::optional<Vec2>>& anchors, int x0, int y0);
+  // Shows or hides every text (landmark labels, scalar bar title and tick labels).
+  void setTextVisible(bool visible);
   void placeOverlays(int fullWidth, int fullHeight, int x0, int y0, int tileWidth, int tileHeight);
 
 private:
@@ -118,7 +123,10 @@ private:
   Built scalarBar_;
   unsigned scalarBarKey_ = 0;  // content.scalarBarVersion it was built for
   bool lightsAdded_ = false;
-  int tickFontSize_ = 12;  // of the scalar bar's labels at the current image size
+  int tickFontSize_ = 12;
+  int labelOffset_ = 8;
+  std::vector<bool> labelShown_;  // per label actor, from the last placeLabels
+  std::size_t labelCount(vtkProp* label) const;  // of the scalar bar's labels at the current image size
 };
 
 }  // namespace ms::viz::detail

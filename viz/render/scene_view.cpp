@@ -156,6 +156,53 @@ struct SceneView::Impl {
     return {position, (forward + ndc.x() * t * aspect * right + ndc.y() * t * up).normalized()};
   }
 
+  // Normalized device coordinates of a world point for an image of the given aspect; nullopt
+  // behind a perspective camera.
+  std::optional<Vec2> ndcOfWorld(const Vec3& point, double aspect) const {
+    const Vec3 local = rotation() * (point - toVec(camera->GetPosition()));  // x right, y up, z back
+    if (camera->GetParallelProjection()) {
+      const double scale = camera->GetParallelScale();
+      return Vec2(local.x() / (scale * aspect), local.y() / scale);
+    }
+    const double depth = -local.z();
+    if (!(depth > 0.0)) return std::nullopt;
+    const double t = tanHalfAngle();
+    return Vec2(local.x() / (depth * t * aspect), local.y() / (depth * t));
+  }
+
+  // Whether no visible surface lies between the camera and `point` (beyond `tolerance` of it).
+  bool unoccluded(const Vec3& point, double tolerance) const {
+    const Vec3 forward = -rotation().row(2).transpose();
+    const Vec3 origin = camera->GetParallelProjection() ? Vec3(point - 1e3 * (point - toVec(camera->GetPosition())).norm() * forward)
+                                                        : toVec(camera->GetPosition());
+    const Vec3 toPoint = point - origin;
+    const double distance = toPoint.norm();
+    if (!(distance > tolerance)) return true;
+    for (const auto& [id, layer] : content.surfaces) {
+      if (!layer.visible || layer.style.opacity <= 0.0 || layer.mesh.triangles.empty()) continue;
+      if (!layer.bvh) layer.bvh = std::make_unique<TriangleBvh>(layer.mesh);
+      const auto hit = layer.bvh->firstHit(origin, toPoint / distance);
+      if (hit && hit->distance() < distance - tolerance) return false;
+    }
+    return true;
+  }
+
+  // Label anchors (image pixels, origin bottom-left) of the landmarks seen from the camera.
+  std::vector<std::optional<Vec2>> labelAnchors(int imageWidth, int imageHeight) const {
+    std::vector<std::optional<Vec2>> anchors(content.landmarks.size());
+    if (!content.landmarkStyle.showLabels) return anchors;
+    const auto bounds = detail::sceneBounds(content);
+    const double tolerance = 2.0 * content.landmarkStyle.radiusRelative * (bounds ? bounds->diagonal() : 1.0);
+    for (std::size_t i = 0; i < content.landmarks.size(); ++i) {
+      const Landmark& landmark = content.landmarks[i];
+      if (landmark.label.empty() || !unoccluded(landmark.position, tolerance)) continue;
+      if (const auto ndc = ndcOfWorld(landmark.position, static_cast<double>(imageWidth) / imageHeight)) {
+        anchors[i] = Vec2(0.5 * (ndc->x() + 1.0) * imageWidth, 0.5 * (ndc->y() + 1.0) * imageHeight);
+      }
+    }
+    return anchors;
+  }
+
   void syncTarget(Target& target, int imageWidth, int imageHeight) {
     target.props->sync(content);
     target.renderer->SetActiveCamera(camera);
@@ -208,6 +255,7 @@ std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int i
   // A tile is the full image's view frustum cut down: the view angle (or parallel scale) shrinks
   // to the tile's height and the window centre moves to the tile's centre (vtkCamera's frustum is
   // [(c - 1) w, (c + 1) w] for window centre c and half-width w).
+  const std::vector<std::optional<Vec2>> anchors = labelAnchors(imageWidth, imageHeight);
   vtkNew<vtkCamera> tileCamera;
   const double fullTan = tanHalfAngle();
   std::vector<std::uint8_t> image(static_cast<std::size_t>(channels) * imageWidth * imageHeight);
@@ -234,6 +282,7 @@ std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int i
         target.renderer->ResetCameraClippingRange();
       }
       target.props->placeOverlays(imageWidth, imageHeight, x0, y0, tileWidth, tileHeight);
+      target.props->placeLabels(content, anchors, x0, y0);
       if (target.axes && showAxes) {
         // The corner triad belongs to the lower-left tile only.
         target.axes->SetDraw(x0 == 0 && y0 == 0);
@@ -571,25 +620,10 @@ void SceneView::setViewportSize(int width, int height) {
 std::pair<Vec3, Vec3> SceneView::displayToWorldRay(double x, double y) const { return impl_->ray(x, y); }
 
 std::optional<Vec2> SceneView::worldToDisplay(const Vec3& point) const {
-  const Eigen::Matrix3d r = impl_->rotation();
-  const Vec3 position = toVec(impl_->camera->GetPosition());
-  const Vec3 local = r * (point - position);  // x right, y up, z back
-  const double aspect = static_cast<double>(impl_->width) / impl_->height;
-  double ndcX = 0.0;
-  double ndcY = 0.0;
-  if (impl_->camera->GetParallelProjection()) {
-    const double scale = impl_->camera->GetParallelScale();
-    ndcX = local.x() / (scale * aspect);
-    ndcY = local.y() / scale;
-  } else {
-    const double depth = -local.z();
-    if (!(depth > 0.0)) return std::nullopt;
-    const double t = impl_->tanHalfAngle();
-    ndcX = local.x() / (depth * t * aspect);
-    ndcY = local.y() / (depth * t);
-  }
-  const double deviceX = 0.5 * (ndcX + 1.0) * impl_->width;
-  const double deviceY = impl_->height - 0.5 * (ndcY + 1.0) * impl_->height;
+  const auto ndc = impl_->ndcOfWorld(point, static_cast<double>(impl_->width) / impl_->height);
+  if (!ndc) return std::nullopt;
+  const double deviceX = 0.5 * (ndc->x() + 1.0) * impl_->width;
+  const double deviceY = impl_->height - 0.5 * (ndc->y() + 1.0) * impl_->height;
   return Vec2(deviceX / impl_->pixelRatio, deviceY / impl_->pixelRatio);
 }
 
@@ -668,6 +702,7 @@ void SceneView::render() {
   if (!target.window) return;
   impl_->syncTarget(target, impl_->width, impl_->height);
   target.props->placeOverlays(impl_->width, impl_->height, 0, 0, impl_->width, impl_->height);
+  target.props->placeLabels(impl_->content, impl_->labelAnchors(impl_->width, impl_->height), 0, 0);
   target.axes->SetDraw(impl_->showAxes);
   if (impl_->showAxes) detail::updateOrientationAxes(*target.axes, *impl_->camera, impl_->width, impl_->height);
   target.window->Render();
@@ -724,14 +759,24 @@ void SceneView::exportFigure(const FigureOutput& out) const {
                      &impl_->timings.writeSeconds);
     return;
   }
+  std::string underlay;
+  if (out.format == FigureOutput::Format::Svg) {  // see writeVectorFigure: the 3D part as an image
+    impl_->ensureOffscreen();
+    impl_->offscreen.props->sync(impl_->content);
+    impl_->offscreen.props->setTextVisible(false);
+    std::vector<std::uint8_t> pixels = impl_->renderOffscreen(out.width, out.height, false, false, out.maxTileSide);
+    impl_->offscreen.props->setTextVisible(true);
+    underlay = detail::encodePng(out.width, out.height, pixels, 3, 6);
+  }
   impl_->ensureOffscreen();
   Target& target = impl_->offscreen;
   target.window->SetSize(out.width, out.height);
   impl_->syncTarget(target, out.width, out.height);
   target.props->placeOverlays(out.width, out.height, 0, 0, out.width, out.height);
+  target.props->placeLabels(impl_->content, impl_->labelAnchors(out.width, out.height), 0, 0);
   if (target.axes) target.axes->SetDraw(false);
   target.window->Render();
-  detail::writeVectorFigure(out, *target.window);
+  detail::writeVectorFigure(out, *target.window, underlay.empty() ? nullptr : &underlay);
 }
 
 }  // namespace ms::viz
