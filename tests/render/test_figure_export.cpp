@@ -140,6 +140,11 @@ TEST(FigureExport, SvgKeepsTheScalarBarTitleAsText) {
   EXPECT_NE(svg.find("<text"), std::string::npos);
   EXPECT_NE(svg.find("Normal displacement (mm)"), std::string::npos);
   EXPECT_NE(svg.find("Bregma"), std::string::npos);
+  // The surface, lines and bar (rasterized by GL2PS) are there, as an embedded image below the text.
+  const std::size_t image = svg.find("<image");
+  ASSERT_NE(image, std::string::npos);
+  EXPECT_NE(svg.find("data:image/png;base64,iVBORw0KGgo", image), std::string::npos);  // a PNG signature
+  EXPECT_LT(image, svg.find("<text"));
   // No scratch files are left beside the figure.
   int entries = 0;
   for (const auto& entry : fs::directory_iterator(path.parent_path())) entries += entry.path().filename().string()[0] == '.';
