@@ -369,4 +369,80 @@ TEST(SceneLayers, LabelsOfLandmarksBehindTheSurfaceAreHidden) {
   EXPECT_EQ(changedBeside(back), 0);
 }
 
+TEST(SceneLayers, LandmarkStatesAreDrawnInTheirColoursAndTheCurrentOneLarger) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setBackground(kBackground);
+  view.addSurface(ms::makeIcosphere(3));
+  view.setCameraFitting(Vec3(0, 0, 1), Vec3(0, 1, 0));
+  view.setViewportSize(400, 300);
+  const Vec3 placed(-0.5, 0, 0.87);
+  const Vec3 proposed(0.5, 0, 0.87);
+  const Vec3 current(0, 0.5, 0.87);
+  ms::viz::LandmarkStyle style;
+  style.showLabels = false;
+  view.setLandmarks({{"", placed, ms::viz::LandmarkState::Placed, false},
+                     {"", proposed, ms::viz::LandmarkState::Proposed, false},
+                     {"", current, ms::viz::LandmarkState::Placed, true}},
+                    style);
+  const RgbImage image = view.renderImage(400, 300);
+  auto at = [&](const Vec3& p) {
+    const Vec2 d = *view.worldToDisplay(p);
+    return pixel(image, static_cast<int>(d.x()), static_cast<int>(d.y()));
+  };
+  const auto red = at(placed);
+  EXPECT_GT(red[0], red[1] + 60);
+  EXPECT_GT(red[0], red[2] + 60);
+  // The proposed one is a blue cage: blue on its outline (its centre may show the surface).
+  const Vec2 centre = *view.worldToDisplay(proposed);
+  int blue = 0;
+  for (int y = static_cast<int>(centre.y()) - 6; y <= static_cast<int>(centre.y()) + 6; ++y)
+    for (int x = static_cast<int>(centre.x()) - 6; x <= static_cast<int>(centre.x()) + 6; ++x) {
+      const auto c = pixel(image, x, y);
+      blue += c[2] > c[0] + 60;
+    }
+  EXPECT_GT(blue, 5);
+  const auto yellow = at(current);
+  EXPECT_GT(yellow[0], yellow[2] + 80);
+  EXPECT_GT(yellow[1], yellow[2] + 80);
+  // The current one is drawn larger: its disc covers more pixels of its colour than the placed one's.
+  auto discPixels = [&](const Vec3& p, auto test) {
+    const Vec2 d = *view.worldToDisplay(p);
+    int n = 0;
+    for (int y = static_cast<int>(d.y()) - 15; y <= static_cast<int>(d.y()) + 15; ++y)
+      for (int x = static_cast<int>(d.x()) - 15; x <= static_cast<int>(d.x()) + 15; ++x) n += test(pixel(image, x, y));
+    return n;
+  };
+  const int redDisc = discPixels(placed, [](const std::array<int, 3>& c) { return c[0] > c[1] + 60 && c[0] > c[2] + 60; });
+  const int yellowDisc = discPixels(current, [](const std::array<int, 3>& c) { return c[0] > c[2] + 80 && c[1] > c[2] + 80; });
+  EXPECT_GT(yellowDisc, 2 * redDisc);  // radius x 1.6: area x 2.56
+}
+
+TEST(SceneLayers, TubeLinesAreDrawnOverTheSurface) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setBackground(kBackground);
+  view.addSurface(ms::test::twoPanels());
+  ms::viz::LineSet lines;
+  lines.points = {Vec3(-1.9, 0, 0), Vec3(-0.35, 0, 0)};
+  lines.polylines = {{0, 1}};
+  ms::viz::LineStyle style;
+  style.color = {0.9, 0.05, 0.05};
+  style.width = 6.0;
+  style.renderAsTubes = true;
+  view.addLines(lines, style);
+  view.setViewportSize(400, 300);
+  const RgbImage image = view.renderImage(400, 300);
+  const Vec2 a = *view.worldToDisplay(lines.points[0]);
+  const Vec2 b = *view.worldToDisplay(lines.points[1]);
+  int red = 0;
+  int total = 0;
+  for (int x = static_cast<int>(a.x()) + 3; x < static_cast<int>(b.x()) - 3; ++x, ++total) {
+    const auto c = pixel(image, x, static_cast<int>(a.y()));
+    red += c[0] > c[1] + 80 && c[0] > c[2] + 80;
+  }
+  EXPECT_GT(total, 50);
+  EXPECT_EQ(red, total);
+}
+
 }  // namespace
