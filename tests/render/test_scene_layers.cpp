@@ -2,6 +2,13 @@
 // picking returns the triangle the renderer drew under the pixel (decoded from a colour per
 // triangle) with barycentrics reproducing the world point, also at device pixel ratio 2.
 #include <gtest/gtest.h>
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkLookupTable.h>
+#include <vtkMapper.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
 
 #include <array>
 #include <cmath>
@@ -16,6 +23,7 @@
 #include "tests/render/require_display.h"
 #include "tests/render/test_meshes.h"
 #include "viz/render/color_map.h"
+#include "viz/render/scene_props.h"
 #include "viz/render/scene_view.h"
 
 namespace {
@@ -443,6 +451,54 @@ TEST(SceneLayers, TubeLinesAreDrawnOverTheSurface) {
   }
   EXPECT_GT(total, 50);
   EXPECT_EQ(red, total);
+}
+
+// The in-place contract, checked on the props themselves (no display needed): new positions,
+// scalars of the same count and a new colour range keep every actor and mapper and the data
+// object; only a structural change (a new style) rebuilds the one layer it concerns.
+TEST(SceneLayers, InPlaceUpdatesKeepActorsMappersAndData) {
+  ms::viz::detail::SceneContent content;
+  ms::viz::detail::initializeSurface(content.surfaces[1], ms::makeIcosphere(2));
+  ms::viz::LineSet lines;
+  lines.points = {Vec3(0, 0, 1), Vec3(1, 0, 0)};
+  lines.polylines = {{0, 1}};
+  ms::viz::detail::initializeLines(content.lines[2], lines);
+  vtkNew<vtkRenderer> renderer;
+  ms::viz::detail::RendererProps props(*renderer);
+  props.sync(content);
+  auto actors = [&renderer] {
+    std::vector<std::pair<vtkActor*, vtkMapper*>> result;
+    vtkActorCollection* collection = renderer->GetActors();
+    collection->InitTraversal();
+    while (vtkActor* actor = collection->GetNextActor()) result.emplace_back(actor, actor->GetMapper());
+    return result;
+  };
+  const auto before = actors();
+  ASSERT_EQ(before.size(), 2u);
+  ms::viz::detail::SurfaceLayer& surface = content.surfaces[1];
+  const vtkPolyData* data = surface.polyData;
+  const double* storage = surface.mesh.vertices.front().data();
+  std::vector<Vec3> moved = surface.mesh.vertices;
+  for (Vec3& v : moved) v *= 1.5;
+  const vtkMTimeType stamp = surface.polyData->GetMTime();
+  ms::viz::detail::updateSurfacePositions(surface, moved);
+  EXPECT_GT(surface.polyData->GetMTime(), stamp);  // the mapper will upload
+  surface.lookup->SetTableRange(-3, 3);
+  props.sync(content);
+  EXPECT_EQ(actors(), before);
+  EXPECT_EQ(surface.polyData.Get(), data);
+  EXPECT_EQ(surface.mesh.vertices.front().data(), storage);  // same storage, still wrapped by VTK
+  double point[3];
+  surface.polyData->GetPoint(0, point);
+  EXPECT_EQ(Vec3(point[0], point[1], point[2]), moved[0]);
+  // A style change rebuilds the surface's actor only.
+  ++surface.version;
+  props.sync(content);
+  const auto after = actors();
+  ASSERT_EQ(after.size(), 2u);
+  int kept = 0;
+  for (const auto& entry : after) kept += std::count(before.begin(), before.end(), entry) > 0;
+  EXPECT_EQ(kept, 1);
 }
 
 }  // namespace
