@@ -2,6 +2,9 @@
 // measured in the image), hit-testing finds them, the arrow and the triangle markers of the
 // overlay land on their points, and the SVG export keeps the axis titles as text.
 #include <gtest/gtest.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
 
 #include <filesystem>
 #include <fstream>
@@ -134,6 +137,26 @@ TEST(ChartView, SvgExportKeepsTitlesAndLabelsAsText) {
   }
   EXPECT_NE(svg.find("<text"), std::string::npos);
   std::filesystem::remove(path);
+  // A transparent PNG: alpha 0 in the background corner, opaque on a marker.
+  const auto png = std::filesystem::temp_directory_path() / ("morphosphere_chart_" + std::to_string(::getpid()) + ".png");
+  out.path = png;
+  out.format = ms::viz::FigureOutput::Format::Png;
+  out.transparentBackground = true;
+  ms::viz::exportFigure(view, out);
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(png.string().c_str());
+  reader->Update();
+  vtkImageData* rgba = reader->GetOutput();
+  ASSERT_EQ(rgba->GetNumberOfScalarComponents(), 4);
+  int dims[3];
+  rgba->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 800);
+  EXPECT_EQ(dims[1], 600);
+  EXPECT_EQ(rgba->GetScalarComponentAsDouble(1, 1, 0, 3), 0.0);  // VTK rows from the bottom
+  view.setViewportSize(800, 600);
+  const Vec2 marker = *view.dataToDisplay(Vec2(0, 1));
+  EXPECT_EQ(rgba->GetScalarComponentAsDouble(static_cast<int>(marker.x()), 599 - static_cast<int>(marker.y()), 0, 3), 255.0);
+  std::filesystem::remove(png);
   ScatterChart bad = sampleChart();
   bad.series[0].labels.pop_back();
   EXPECT_THROW(view.setChart(bad), ms::InvalidInputError);

@@ -295,6 +295,7 @@ struct ChartView::Impl {
       offscreen.create(requireDisplay());
       offscreen.window->SetOffScreenRendering(1);
       offscreen.window->SetMultiSamples(0);
+      offscreen.window->SetAlphaBitPlanes(1);  // before the context exists: transparent PNGs
     }
     draw(offscreen, w, h);
     return offscreen;
@@ -425,7 +426,7 @@ void ChartView::exportFigure(const FigureOutput& out) const {
   ChartTarget& target = impl_->offscreenAt(out.width, out.height);
   if (out.transparentBackground) {
     target.renderer->SetBackgroundAlpha(0.0);
-    target.window->SetAlphaBitPlanes(1);
+    target.actor->GetScene()->SetDirty(true);
     target.window->Render();
   }
   vtkNew<vtkUnsignedCharArray> pixels;
