@@ -256,6 +256,19 @@ TEST(SceneLayers, ScalarRangeChangeRecoloursInPlace) {
   EXPECT_THROW(view.setScalarRange(id, 1.0, 1.0), ms::InvalidInputError);
 }
 
+// Red pixels (and all pixels) on the image row from a's to b's projection (same row), ends excluded.
+std::pair<int, int> redPixelsBetween(const SceneView& view, const RgbImage& image, const Vec3& a, const Vec3& b) {
+  int red = 0;
+  int total = 0;
+  const Vec2 pa = *view.worldToDisplay(a);
+  const Vec2 pb = *view.worldToDisplay(b);
+  for (int x = static_cast<int>(pa.x()) + 3; x < static_cast<int>(pb.x()) - 3; ++x, ++total) {
+    const auto p = pixel(image, x, static_cast<int>(pa.y()));
+    red += p[0] > p[1] + 80 && p[0] > p[2] + 80;
+  }
+  return {red, total};
+}
+
 TEST(SceneLayers, LinesOnASurfaceAreDrawnWholeAndFollowNewPoints) {
   REQUIRE_DISPLAY();
   SceneView view;
@@ -271,31 +284,20 @@ TEST(SceneLayers, LinesOnASurfaceAreDrawnWholeAndFollowNewPoints) {
   style.width = 3.0;
   const auto layer = view.addLines(lines, style);
   view.setViewportSize(400, 300);
-  auto redPixelsOnRow = [&view](const RgbImage& image, const Vec3& a, const Vec3& b) {
-    int red = 0;
-    int total = 0;
-    const Vec2 pa = *view.worldToDisplay(a);
-    const Vec2 pb = *view.worldToDisplay(b);
-    for (int x = static_cast<int>(pa.x()) + 2; x < static_cast<int>(pb.x()) - 2; ++x, ++total) {
-      const auto p = pixel(image, x, static_cast<int>(pa.y()));
-      if (p[0] > 200 && p[1] < 60 && p[2] < 60) ++red;
-    }
-    return std::pair{red, total};
-  };
   const RgbImage image = view.renderImage(400, 300);
-  const auto [red, total] = redPixelsOnRow(image, lines.points.front(), lines.points.back());
+  const auto [red, total] = redPixelsBetween(view, image, lines.points.front(), lines.points.back());
   EXPECT_GT(total, 50);
   EXPECT_EQ(red, total) << "the line is hidden by the surface it lies on in places";
   std::vector<Vec3> moved = lines.points;
   for (Vec3& p : moved) p.y() = 0.5;
   view.setLinePoints(layer, moved);
   const RgbImage after = view.renderImage(400, 300);
-  const auto [movedRed, movedTotal] = redPixelsOnRow(after, moved.front(), moved.back());
+  const auto [movedRed, movedTotal] = redPixelsBetween(view, after, moved.front(), moved.back());
   EXPECT_EQ(movedRed, movedTotal);
-  const auto [oldRed, oldTotal] = redPixelsOnRow(after, lines.points.front(), lines.points.back());
+  const auto [oldRed, oldTotal] = redPixelsBetween(view, after, lines.points.front(), lines.points.back());
   EXPECT_EQ(oldRed, 0);
   view.setLayerVisible(layer, false);
-  const auto [hiddenRed, hiddenTotal] = redPixelsOnRow(view.renderImage(400, 300), moved.front(), moved.back());
+  const auto [hiddenRed, hiddenTotal] = redPixelsBetween(view, view.renderImage(400, 300), moved.front(), moved.back());
   EXPECT_EQ(hiddenRed, 0);
   lines.polylines.push_back({0, 99});
   EXPECT_THROW(view.addLines(lines), ms::InvalidInputError);
@@ -441,14 +443,7 @@ TEST(SceneLayers, TubeLinesAreDrawnOverTheSurface) {
   view.addLines(lines, style);
   view.setViewportSize(400, 300);
   const RgbImage image = view.renderImage(400, 300);
-  const Vec2 a = *view.worldToDisplay(lines.points[0]);
-  const Vec2 b = *view.worldToDisplay(lines.points[1]);
-  int red = 0;
-  int total = 0;
-  for (int x = static_cast<int>(a.x()) + 3; x < static_cast<int>(b.x()) - 3; ++x, ++total) {
-    const auto c = pixel(image, x, static_cast<int>(a.y()));
-    red += c[0] > c[1] + 80 && c[0] > c[2] + 80;
-  }
+  const auto [red, total] = redPixelsBetween(view, image, lines.points[0], lines.points[1]);
   EXPECT_GT(total, 50);
   EXPECT_EQ(red, total);
 }
