@@ -100,6 +100,7 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(viz)
 add_subdirectory(app)
+add_subdirectory(packaging)
 
 if(MORPHOSPHERE_BUILD_TESTS)
   find_package(GTest REQUIRED)

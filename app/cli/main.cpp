@@ -7,6 +7,7 @@
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
 #include "core/common/errors.h"
+#include "core/common/version.h"
 #include "core/conformal/blas_policy.h"
 
 namespace {
@@ -30,7 +31,7 @@ const Command kCommands[] = {
 void printUsage(std::FILE* out) {
   std::fprintf(out, "usage: morphosphere-cli COMMAND [ARGS]\n\ncommands:\n");
   for (const Command& c : kCommands) std::fprintf(out, "  %s\n", c.usage);
-  std::fprintf(out, "\nRun 'morphosphere-cli COMMAND --help' for a command's options.\n");
+  std::fprintf(out, "\nRun 'morphosphere-cli COMMAND --help' for a command's options; --version prints the version.\n");
 }
 
 }  // namespace
@@ -44,6 +45,10 @@ int main(int argc, char** argv) {
   const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
     printUsage(stdout);
+    return ms::cli::kExitOk;
+  }
+  if (name == "--version" || name == "version") {
+    std::printf("morphosphere-cli %s\n", ms::kVersion);
     return ms::cli::kExitOk;
   }
   const std::vector<std::string> args(argv + 2, argv + argc);

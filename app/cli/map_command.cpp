@@ -7,6 +7,7 @@
 #include "app/cli/commands.h"
 #include "core/common/atomic_file.h"
 #include "core/common/errors.h"
+#include "core/common/version.h"
 #include "core/conformal/blas_policy.h"
 #include "core/conformal/spherical_conformal_map.h"
 #include "core/io/mesh_io.h"
@@ -80,7 +81,8 @@ int runMap(const Args& args) {
   if (const auto report = arguments.value("--report")) {
     Json stages = Json::object();
     for (const auto& [stage, seconds] : result.stageSeconds) stages[stage] = seconds;
-    Json j{{"input", input},
+    Json j{{"morphosphere_version", kVersion},
+           {"input", input},
            {"output", output},
            {"vertices", surface.vertexCount()},
            {"triangles", surface.triangleCount()},

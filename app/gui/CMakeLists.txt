@@ -4,8 +4,9 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent)
 find_package(VTK 9.1 REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)
 
 file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_executable(morphosphere ${gui_sources})
-set_target_properties(morphosphere PROPERTIES AUTOMOC ON)
+# morphosphere.qrc: the window icon, built into the program (Qt resource system).
+add_executable(morphosphere ${gui_sources} ${CMAKE_CURRENT_SOURCE_DIR}/morphosphere.qrc)
+set_target_properties(morphosphere PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(morphosphere PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(morphosphere PRIVATE
   ms_viz_render ms_viz_io

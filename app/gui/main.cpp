@@ -7,12 +7,14 @@
 #include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QPixmap>
 #include <QScreen>
 #include <QTimer>
 #include <cstdio>
 
 #include "app/gui/main_window.h"
+#include "core/common/version.h"
 
 namespace {
 
@@ -47,8 +49,13 @@ void takeScreenshotAndQuit(ms::gui::MainWindow& window, const QString& path) {
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("MorphoSphere"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  QApplication::setApplicationVersion(QString::fromLatin1(ms::kVersion));
   QApplication::setOrganizationName(QStringLiteral("MorphoSphere"));
+  // The desktop entry's name, so that the window and the launcher are one application on Wayland.
+  QApplication::setDesktopFileName(QStringLiteral("org.morphosphere.MorphoSphere"));
+  QIcon icon;
+  for (int size : {16, 24, 32, 48, 64, 128, 256}) icon.addFile(QStringLiteral(":/icons/morphosphere-%1.png").arg(size));
+  QApplication::setWindowIcon(icon);
 
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral("Geometric morphometrics of closed genus-0 surfaces."));

@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/gui/about_dialog.h"
 #include "app/gui/check_report_html.h"
 #include "app/gui/prepare_reaction.h"
 #include "app/gui/reactions.h"
@@ -178,14 +179,7 @@ void MainWindow::buildMenus() {
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   QAction* about = help->addAction(tr("&About MorphoSphere"));
-  connect(about, &QAction::triggered, this, [this] {
-    QMessageBox::about(this, tr("About MorphoSphere"),
-                       tr("<b>MorphoSphere %1</b><p>Geometric morphometrics of closed genus-0 surfaces by "
-                          "landmark-calibrated spherical conformal parameterization (Specht, Lebrun &amp; "
-                          "Zollikofer 2007).</p><p>3D view: left drag rotates, middle or shift-drag pans, right "
-                          "drag or wheel zooms.</p>")
-                           .arg(QApplication::applicationVersion()));
-  });
+  connect(about, &QAction::triggered, this, [this] { showAboutDialog(this); });
 }
 
 void MainWindow::buildStatusBar() {

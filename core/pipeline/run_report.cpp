@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/common/version.h"
+
 namespace ms::pipeline {
 namespace {
 
@@ -19,6 +21,7 @@ nlohmann::json buildRunReport(const RunFacts& facts, const std::vector<SpecimenW
   json report;
   report["format"] = "morphosphere-run-report";
   report["version"] = 1;
+  report["morphosphere_version"] = kVersion;
   report["project"] = facts.project->file.string();
   // "complete": every specimen of the project is in the output; "partial": some were skipped as
   // invalid or failed (listed under "skipped" and "failed").
