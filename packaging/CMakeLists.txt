@@ -40,11 +40,12 @@ if(EXISTS ${resources}/textures)
 endif()
 
 # Documentation; Debian wants the licence as /usr/share/doc/<package>/copyright.
-install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/debian-copyright DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright COMPONENT runtime)
+set(doc_dir ${CMAKE_INSTALL_DATADIR}/doc/morphosphere)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/debian-copyright DESTINATION ${doc_dir} RENAME copyright COMPONENT runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CITATION.cff ${PROJECT_SOURCE_DIR}/docs/third-party-licenses.md
-        DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs COMPONENT runtime
-        FILES_MATCHING PATTERN "*.md" PATTERN "*.png" PATTERN "*.svg")
+        DESTINATION ${doc_dir} COMPONENT runtime)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${doc_dir}/docs COMPONENT runtime
+        FILES_MATCHING PATTERN "*.md" PATTERN "*.png" PATTERN "*.svg" PATTERN "third-party-licenses.md" EXCLUDE)
 
 # CPack: cpack -G DEB in the build folder.
 set(CPACK_PACKAGE_NAME morphosphere)
