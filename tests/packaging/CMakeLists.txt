@@ -21,3 +21,7 @@ endif()
 add_test(NAME packaging.resources_validate
   COMMAND ${PROJECT_SOURCE_DIR}/packaging/check-resources ${PROJECT_BINARY_DIR}/packaging)
 set_tests_properties(packaging.resources_validate PROPERTIES LABELS "app;packaging" SKIP_RETURN_CODE 77)
+
+# cmake --install into a temporary prefix: the desktop files in place, the installed CLI finds its module.
+add_test(NAME packaging.install_tree COMMAND ${PROJECT_SOURCE_DIR}/packaging/check-install ${PROJECT_BINARY_DIR})
+set_tests_properties(packaging.install_tree PROPERTIES LABELS "app;packaging")
