@@ -9,8 +9,11 @@ namespace ms::test {
 
 std::vector<ColorMapTable> colorMapTables() {
   std::vector<ColorMapTable> tables;
-  // Every value of viz::ColorMap; a new map gets its table by being added here.
-  for (viz::ColorMap map : {viz::ColorMap::CoolWarm, viz::ColorMap::Viridis}) {
+  // Every value of viz::ColorMap: the enumerators run from 0 without gaps, and colorMapName names
+  // each of them ("unknown" past the last), so a new map gets its table without a change here.
+  for (int k = 0;; ++k) {
+    const auto map = static_cast<viz::ColorMap>(k);
+    if (viz::colorMapName(map) == "unknown") break;
     ColorMapTable table{viz::colorMapName(map) + ".csv", "t,r,g,b,r8,g8,b8\n"};
     for (int i = 0; i < 256; ++i) {
       const double t = i / 255.0;
