@@ -69,11 +69,13 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "MorphoSphere")
 set(CPACK_PACKAGE_CONTACT "MorphoSphere developers <morphosphere@users.noreply.github.com>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "geometric morphometrics of closed surfaces such as brain endocasts")
-set(CPACK_PACKAGE_DESCRIPTION "MorphoSphere maps closed genus-0 surfaces (e.g. endocranial casts) conformally
-onto the sphere, calibrates the maps on a few homologous landmarks and remeshes every specimen
-consistently; it then compares shapes by Procrustes analysis, PCA, morphs, deformation grids and
-displacement and growth maps (Specht, Lebrun & Zollikofer 2007). The package holds the desktop
-application morphosphere and the command-line tool morphosphere-cli.")
+set(CPACK_PACKAGE_DESCRIPTION "MorphoSphere maps closed genus-0 surfaces (e.g. endocranial casts)
+conformally onto the sphere, calibrates the maps on a few homologous
+landmarks and remeshes every specimen consistently; it then compares
+shapes by Procrustes analysis, PCA, morphs, deformation grids and
+displacement and growth maps (Specht, Lebrun & Zollikofer 2007).
+The package holds the desktop application morphosphere and the
+command-line tool morphosphere-cli.")
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
@@ -85,4 +87,7 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # Depends: found by dpkg-shlibdeps from every ELF file in the package (the programs and the module).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS OFF)
+# CHOLMOD runs on any BLAS (its own Depends); the threaded OpenBLAS makes the conformal map ~2x faster
+# (docs/developing.md, BLAS), so it is recommended rather than required.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libopenblas0-pthread")
 include(CPack)
