@@ -6,15 +6,16 @@ morphosphere_test(test_packaging
 target_compile_definitions(test_packaging PRIVATE MORPHOSPHERE_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(test_packaging morphosphere-cli morphosphere-vtk-formats)
 if(TARGET morphosphere)
-  target_compile_definitions(test_packaging PRIVATE MORPHOSPHERE_GUI_EXECUTABLE="$<TARGET_FILE:morphosphere>")
-  add_dependencies(test_packaging morphosphere)
-
+  # Labelled gui: Qt's global caches are not freed at exit, so under ASan it runs with the GUI tests
+  # (preset asan-display, no leak checks).
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Widgets)
   morphosphere_test(test_desktop_integration
     SOURCES test_desktop_integration.cpp ${PROJECT_SOURCE_DIR}/app/gui/about_dialog.cpp
-    LIBS ms_core_sample ms_core_common Qt6::Core Qt6::Widgets
-    LABELS "app;packaging")
-  target_compile_definitions(test_desktop_integration PRIVATE MORPHOSPHERE_PROJECT_VERSION="${PROJECT_VERSION}")
+    LIBS ms_core_sample ms_core_mesh ms_core_common Qt6::Core Qt6::Widgets
+    LABELS "app;gui;packaging")
+  target_compile_definitions(test_desktop_integration PRIVATE MORPHOSPHERE_PROJECT_VERSION="${PROJECT_VERSION}"
+    MORPHOSPHERE_GUI_EXECUTABLE="$<TARGET_FILE:morphosphere>")
+  add_dependencies(test_desktop_integration morphosphere)
 endif()
 
 # The desktop entry, the AppStream metainfo and the MIME XML against the freedesktop validators.

@@ -1,5 +1,6 @@
 // What the desktop sees: the MIME type of project files (by name and by content, read by Qt from
-// the shipped shared-mime-info XML, as the desktop reads it), and the About box's facts.
+// the shipped shared-mime-info XML, as the desktop reads it), the About box's facts and the GUI's
+// --version.
 #include <gtest/gtest.h>
 
 #include <QMimeDatabase>
@@ -10,6 +11,7 @@
 
 #include "app/gui/about_dialog.h"
 #include "core/sample/sample_project.h"
+#include "tests/cli_check/cli_runner.h"
 #include "tests/common/process_scratch.h"
 
 namespace {
@@ -55,6 +57,14 @@ TEST_F(ProjectMimeType, AnMsphJsonNameIsAProjectAndOtherJsonIsNot) {
   const QMimeType other = db.mimeTypeForFile(QString::fromStdString((dir / "other.json").string()));
   EXPECT_NE(other.name(), kProjectType);
   EXPECT_TRUE(db.mimeTypeForName(kProjectType).inherits(QStringLiteral("application/json")));
+}
+
+TEST(Version, TheGuiPrintsTheProjectVersion) {
+  // --version is answered before any window exists, so the offscreen platform needs no display.
+  const auto r =
+      ms::testing::runShell("QT_QPA_PLATFORM=offscreen " + ms::testing::quoted(MORPHOSPHERE_GUI_EXECUTABLE) + " --version");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.output, "MorphoSphere " MORPHOSPHERE_PROJECT_VERSION "\n");
 }
 
 TEST(AboutBox, NamesVersionPurposeCitationAndLicence) {

@@ -1,5 +1,5 @@
 // The version in one place, and the resources that are generated or must agree with the code:
-// both programs and every report carry CMake's project(VERSION); the colour-map tables are
+// the CLI and every report carry CMake's project(VERSION) (the GUI: test_desktop_integration); the colour-map tables are
 // colorMapAt's values; the example template names the sample's landmarks; the icon PNGs have
 // their sizes.
 #include <gtest/gtest.h>
@@ -56,22 +56,17 @@ TEST(Version, TheCliPrintsTheProjectVersion) {
   EXPECT_EQ(r.output, "morphosphere-cli " MORPHOSPHERE_PROJECT_VERSION "\n");
 }
 
-#ifdef MORPHOSPHERE_GUI_EXECUTABLE
-TEST(Version, TheGuiPrintsTheProjectVersion) {
-  // --version is answered before any window exists, so the offscreen platform needs no display.
-  const auto r = runShell("QT_QPA_PLATFORM=offscreen " + quoted(MORPHOSPHERE_GUI_EXECUTABLE) + " --version");
-  EXPECT_EQ(r.exitCode, 0);
-  EXPECT_EQ(r.output, "MorphoSphere " MORPHOSPHERE_PROJECT_VERSION "\n");
-}
-#endif
-
 TEST(Version, MapAndRunReportsCarryTheProjectVersion) {
   const fs::path dir = scratch.fresh("reports");
-  // A small sample (two specimens per group at icosphere level 3) keeps `run` to about a second.
+  // A small sample (two specimens per group at icosphere level 3) keeps `run` short ...
   ms::SampleOptions options;
   options.specimensPerGroup = 2;
   options.meshLevel = 3;
   const ms::SampleResult sample = ms::writeSampleProject(dir / "sample", options);
+  // ... and a level-4 remesh instead of the sample's level 7 (the report is what is tested here).
+  nlohmann::json project = readJson(sample.projectFile);
+  project["settings"]["sampling_level"] = 4;
+  std::ofstream(sample.projectFile, std::ios::binary) << project.dump(2) << "\n";
 
   const auto map = runShell(quoted(kCli) + " map " + quoted(sample.meshes.front().string()) + " --out " +
                             quoted((dir / "sphere.ply").string()) + " --report " +
