@@ -1,6 +1,6 @@
 // The version in one place, and the resources that are generated or must agree with the code:
 // the CLI and every report carry CMake's project(VERSION) (the GUI: test_desktop_integration); the colour-map tables are
-// colorMapAt's values; the example template names the sample's landmarks; the icon PNGs have
+// colorMapAt's values; the example template is the sample's; the icon PNGs have
 // their sizes.
 #include <gtest/gtest.h>
 
@@ -14,6 +14,9 @@
 
 #include "core/common/version.h"
 #include "core/sample/sample_project.h"
+#if __has_include("core/landmarks/landmark_template_io.h")
+#include "core/landmarks/landmark_template_io.h"
+#endif
 #include "tests/cli_check/cli_runner.h"
 #include "tests/common/process_scratch.h"
 #include "tests/packaging/colormap_tables.h"
@@ -126,8 +129,23 @@ TEST(Resources, ColourMapTablesEndAtTheMapsPublishedEndpoints) {
   }
 }
 
-TEST(Resources, TheExampleTemplateNamesTheSampleLandmarksInOrderWithDescriptions) {
-  const nlohmann::json t = readJson(kSource / "resources" / "templates" / "braincase-7.json");
+TEST(Resources, TheExampleTemplateIsTheSampleTemplate) {
+  const fs::path file = kSource / "resources" / "templates" / "braincase-7.json";
+#if __has_include("core/landmarks/landmark_template_io.h")
+  // With the template reader and core's sample template (from the annotation work): the file is
+  // exactly that template, read back through the program's own reader. MORPHOSPHERE_WRITE_RESOURCES=1
+  // rewrites it with the program's writer.
+  if (std::getenv("MORPHOSPHERE_WRITE_RESOURCES") != nullptr) ms::writeLandmarkTemplateFile(file, ms::sampleLandmarkTemplate());
+  ms::LandmarkTemplate read = ms::readLandmarkTemplateFile(file);
+  ms::LandmarkTemplate sample = ms::sampleLandmarkTemplate();
+  read.padDetails();
+  sample.padDetails();
+  EXPECT_EQ(read.names, sample.names);
+  EXPECT_EQ(read.descriptions, sample.descriptions);
+  EXPECT_EQ(read.midplane, sample.midplane);
+  EXPECT_EQ(read.directions, sample.directions);
+#else
+  const nlohmann::json t = readJson(file);
   EXPECT_EQ(t.at("format"), "morphosphere-landmark-template");
   const std::vector<std::string> names = ms::sampleLandmarkNames();
   ASSERT_EQ(t.at("landmarks").size(), names.size());
@@ -135,6 +153,7 @@ TEST(Resources, TheExampleTemplateNamesTheSampleLandmarksInOrderWithDescriptions
     EXPECT_EQ(t["landmarks"][k].at("name"), names[k]);
     EXPECT_GT(t["landmarks"][k].at("description").get<std::string>().size(), 20u) << names[k];
   }
+#endif
 }
 
 TEST(Resources, EveryIconPngHasItsSize) {
