@@ -11,6 +11,7 @@
 #include "app/cli/vtk_formats.h"
 #include "core/common/atomic_file.h"
 #include "core/common/errors.h"
+#include "core/common/version.h"
 #include "core/io/mesh_io.h"
 #include "core/prepare/prepare_surface.h"
 #include "core/topology/topology_check.h"
@@ -121,7 +122,7 @@ int runPrepare(const Args& args) {
   if (!isVolume && (arguments.has("--threshold") || arguments.has("--label")))
     throw UsageError("--threshold and --label apply to volumes; '" + in.string() + "' is read as a mesh.");
 
-  nlohmann::json report = {{"input", in.string()}, {"output", out.string()}};
+  nlohmann::json report = {{"morphosphere_version", kVersion}, {"input", in.string()}, {"output", out.string()}};
   auto writeReport = [&]() {
     if (reportPath) writeTextFileAtomically(*reportPath, report.dump(2) + "\n");
   };

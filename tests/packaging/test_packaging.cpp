@@ -59,7 +59,7 @@ TEST(Version, TheCliPrintsTheProjectVersion) {
   EXPECT_EQ(r.output, "morphosphere-cli " MORPHOSPHERE_PROJECT_VERSION "\n");
 }
 
-TEST(Version, MapAndRunReportsCarryTheProjectVersion) {
+TEST(Version, MapPrepareAndRunReportsCarryTheProjectVersion) {
   const fs::path dir = scratch.fresh("reports");
   // A small sample (two specimens per group at icosphere level 3) keeps `run` short ...
   ms::SampleOptions options;
@@ -76,6 +76,12 @@ TEST(Version, MapAndRunReportsCarryTheProjectVersion) {
                             quoted((dir / "map.json").string()) + " >/dev/null 2>&1");
   ASSERT_EQ(map.exitCode, 0);
   EXPECT_EQ(readJson(dir / "map.json").at("morphosphere_version"), MORPHOSPHERE_PROJECT_VERSION);
+
+  const auto prepare = runShell(quoted(kCli) + " prepare " + quoted(sample.meshes.front().string()) + " --out " +
+                                quoted((dir / "prepared.ply").string()) + " --report " +
+                                quoted((dir / "prepare.json").string()) + " --quiet >/dev/null 2>&1");
+  ASSERT_EQ(prepare.exitCode, 0);
+  EXPECT_EQ(readJson(dir / "prepare.json").at("morphosphere_version"), MORPHOSPHERE_PROJECT_VERSION);
 
   const auto run = runShell(quoted(kCli) + " run " + quoted(sample.projectFile.string()) + " --out " +
                             quoted((dir / "result").string()) + " >/dev/null 2>&1");
