@@ -21,14 +21,80 @@ int LandmarkTemplate::indexOf(const std::string& name) const {
   return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
-void validateLandmarkTemplate(const LandmarkTemplate& landmarkTemplate, const std::string& context) {
+const std::string& LandmarkTemplate::description(int index) const {
+  static const std::string none;
+  return index >= 0 && index < static_cast<int>(descriptions.size()) ? descriptions[static_cast<size_t>(index)] : none;
+}
+
+bool LandmarkTemplate::isMidplane(int index) const {
+  return index >= 0 && index < static_cast<int>(midplane.size()) && midplane[static_cast<size_t>(index)];
+}
+
+void LandmarkTemplate::padDetails() {
+  descriptions.resize(names.size());
+  midplane.resize(names.size(), false);
+}
+
+void LandmarkTemplate::insert(int index, const std::string& name, const std::string& description, bool onMidplane) {
+  padDetails();
+  const auto at = static_cast<std::ptrdiff_t>(std::clamp(index, 0, size()));
+  names.insert(names.begin() + at, name);
+  descriptions.insert(descriptions.begin() + at, description);
+  midplane.insert(midplane.begin() + at, onMidplane);
+}
+
+void LandmarkTemplate::erase(int index) {
+  if (index < 0 || index >= size()) return;
+  padDetails();
+  const std::string name = names[static_cast<size_t>(index)];
+  names.erase(names.begin() + index);
+  descriptions.erase(descriptions.begin() + index);
+  midplane.erase(midplane.begin() + index);
+  for (auto it = directions.begin(); it != directions.end();) it = it->second == name ? directions.erase(it) : std::next(it);
+}
+
+void LandmarkTemplate::move(int from, int to) {
+  if (from < 0 || from >= size() || to < 0 || to >= size() || from == to) return;
+  padDetails();
+  const std::string name = names[static_cast<size_t>(from)], text = descriptions[static_cast<size_t>(from)];
+  const bool flag = midplane[static_cast<size_t>(from)];
+  const std::map<std::string, std::string> keptDirections = directions;
+  erase(from);
+  insert(to, name, text, flag);
+  directions = keptDirections;
+}
+
+void LandmarkTemplate::rename(int index, const std::string& newName) {
+  if (index < 0 || index >= size()) return;
+  std::string& name = names[static_cast<size_t>(index)];
+  for (auto& [direction, landmark] : directions)
+    if (landmark == name) landmark = newName;
+  name = newName;
+}
+
+std::vector<std::string> landmarkTemplateProblems(const LandmarkTemplate& landmarkTemplate) {
   std::vector<std::string> problems;
   std::map<std::string, int> seen;
   for (size_t i = 0; i < landmarkTemplate.names.size(); ++i) {
     const std::string& name = landmarkTemplate.names[i];
     if (name.empty()) problems.push_back("landmark " + std::to_string(i + 1) + " has an empty name");
-    if (seen[name]++ == 1 && !name.empty()) problems.push_back("landmark name '" + name + "' appears more than once");
+    else if (++seen[name] == 2) problems.push_back("landmark name '" + name + "' appears more than once");
   }
+  if (landmarkTemplate.descriptions.size() > landmarkTemplate.names.size() ||
+      landmarkTemplate.midplane.size() > landmarkTemplate.names.size())
+    problems.push_back("the template has more descriptions or midplane flags than landmarks");
+  const std::vector<std::string>& known = landmarkDirectionNames();
+  for (const auto& [direction, landmark] : landmarkTemplate.directions) {
+    if (std::find(known.begin(), known.end(), direction) == known.end())
+      problems.push_back("direction '" + direction + "' is not one of " + joinQuoted(known));
+    if (landmarkTemplate.indexOf(landmark) < 0)
+      problems.push_back("direction '" + direction + "' names the landmark '" + landmark + "', which is not in the template");
+  }
+  return problems;
+}
+
+void validateLandmarkTemplate(const LandmarkTemplate& landmarkTemplate, const std::string& context) {
+  const std::vector<std::string> problems = landmarkTemplateProblems(landmarkTemplate);
   if (problems.empty()) return;
   std::string message = context + ": ";
   for (size_t i = 0; i < problems.size(); ++i) message += (i ? "; " : "") + problems[i];

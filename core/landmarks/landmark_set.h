@@ -1,5 +1,6 @@
 #pragma once
 // Landmark names of a study (the template) and the landmarks of one specimen.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,16 +10,43 @@
 
 namespace ms {
 
+// The anatomical directions a template may name, e.g. for camera presets:
+// "anterior" -> the anterior-most landmark.
+inline const std::vector<std::string>& landmarkDirectionNames() {
+  static const std::vector<std::string> names{"anterior", "posterior", "superior", "inferior", "left", "right"};
+  return names;
+}
+
 // The ordered, unique landmark names of a study. Order is the order of every analysis output.
+// Descriptions and midplane flags run parallel to `names`; they may be shorter (a template built
+// from names only): a landmark without an entry has no description and is not on the midplane.
 struct LandmarkTemplate {
   std::vector<std::string> names;
+  std::vector<std::string> descriptions;  // what the landmark is, for the annotator ("most anterior point of ...")
+  std::vector<bool> midplane;             // lies on the mid-sagittal plane (unpaired)
+  // Direction name (one of landmarkDirectionNames()) -> the landmark lying furthest that way.
+  std::map<std::string, std::string> directions;
 
   int size() const { return static_cast<int>(names.size()); }
   // Index of `name`, or -1 when the template has no such landmark.
   int indexOf(const std::string& name) const;
+  const std::string& description(int index) const;  // "" when none
+  bool isMidplane(int index) const;
+  // descriptions and midplane padded to size() (what the editing functions below keep).
+  void padDetails();
+
+  // Editing keeps the parallel vectors and the directions consistent.
+  void insert(int index, const std::string& name, const std::string& description = {}, bool onMidplane = false);
+  void erase(int index);  // directions naming it are dropped
+  void move(int from, int to);
+  void rename(int index, const std::string& newName);  // directions follow
 };
 
-// Throws InvalidInputError naming every empty or duplicate name (`context` names the source, e.g. a file).
+// Every empty or duplicate name, details longer than the names, unknown direction names and
+// directions naming no template landmark, as sentences (empty: valid).
+std::vector<std::string> landmarkTemplateProblems(const LandmarkTemplate& landmarkTemplate);
+
+// Throws InvalidInputError naming every problem above (`context` names the source, e.g. a file).
 void validateLandmarkTemplate(const LandmarkTemplate& landmarkTemplate, const std::string& context = "landmark template");
 
 // A landmark as read from a file: a name and a position in the mesh's coordinates, or no position

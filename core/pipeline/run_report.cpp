@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/landmarks/landmark_template_io.h"
+
 namespace ms::pipeline {
 namespace {
 
@@ -24,6 +26,10 @@ nlohmann::json buildRunReport(const RunFacts& facts, const std::vector<SpecimenW
   // invalid or failed (listed under "skipped" and "failed").
   report["status"] = skipped.empty() && failed.empty() ? "complete" : "partial";
   report["landmarks"] = facts.landmarkNames;
+  // The template in full (descriptions, midplane flags, directions), so a results folder alone is
+  // enough to label and orient its views.
+  report["landmark_template"] = {{"landmarks", landmarkEntriesToJson(facts.project->landmarks)},
+                                 {"directions", landmarkDirectionsToJson(facts.project->landmarks)}};
   report["sampling_level"] = facts.samplingLevel;
   report["remesh_vertices"] = facts.samplingVertices;
   report["kernel"] = {{"type", "Wendland phi_3,2 of the chordal distance"},

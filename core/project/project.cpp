@@ -9,6 +9,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/errors.h"
 #include "core/common/text_location.h"
+#include "core/landmarks/landmark_template_io.h"
 #include "core/mesh/icosphere.h"
 
 namespace ms {
@@ -148,13 +149,7 @@ std::vector<std::string> validateProject(const Project& project, bool checkFiles
 namespace {
 
 std::vector<std::string> validate(const Project& project, bool checkFiles, const ReportedTypes& reported) {
-  std::vector<std::string> problems;
-  std::map<std::string, int> nameCounts;
-  for (size_t i = 0; i < project.landmarks.names.size(); ++i) {
-    const std::string& name = project.landmarks.names[i];
-    if (name.empty()) problems.push_back("landmark " + std::to_string(i + 1) + " has an empty name");
-    else if (++nameCounts[name] == 2) problems.push_back("landmark name " + quoted(name) + " appears more than once");
-  }
+  std::vector<std::string> problems = landmarkTemplateProblems(project.landmarks);
   std::map<std::string, int> idCounts;
   std::set<std::string> groups;
   for (size_t i = 0; i < project.specimens.size(); ++i) {
@@ -228,17 +223,10 @@ Project parseProject(const std::string& text, const fs::path& path, bool checkFi
     problems.push_back("format version " + root["version"].dump() + " is not supported (this program reads version " +
                        std::to_string(kProjectFormatVersion) + ")");
 
-  if (root.contains("landmarks")) {
-    const nlohmann::json& names = root["landmarks"];
-    if (!names.is_array()) problems.push_back("\"landmarks\" must be an array of names, found " + jsonTypeName(names));
-    else
-      for (size_t i = 0; i < names.size(); ++i) {
-        if (names[i].is_string()) project.landmarks.names.push_back(names[i].get<std::string>());
-        else problems.push_back("landmark " + std::to_string(i + 1) + " must be a string, found " + jsonTypeName(names[i]));
-      }
-  } else {
-    problems.push_back("\"landmarks\" (the list of landmark names) is missing");
-  }
+  if (root.contains("landmarks")) readLandmarkEntries(root["landmarks"], project.landmarks, problems);
+  else problems.push_back("\"landmarks\" (the list of landmark names) is missing");
+  if (root.contains("landmark_directions"))
+    readLandmarkDirections(root["landmark_directions"], project.landmarks, problems);
 
   if (root.contains("specimens")) {
     const nlohmann::json& specimens = root["specimens"];
@@ -285,7 +273,9 @@ nlohmann::ordered_json orderedProjectJson(const Project& project, const fs::path
   nlohmann::ordered_json root;
   root["format"] = kProjectFormatName;
   root["version"] = kProjectFormatVersion;
-  root["landmarks"] = project.landmarks.names;
+  root["landmarks"] = nlohmann::ordered_json::parse(landmarkEntriesToJson(project.landmarks).dump());
+  if (!project.landmarks.directions.empty())
+    root["landmark_directions"] = nlohmann::ordered_json::parse(landmarkDirectionsToJson(project.landmarks).dump());
   nlohmann::ordered_json specimens = nlohmann::ordered_json::array();
   for (const SpecimenEntry& specimen : project.specimens) {
     nlohmann::ordered_json item;

@@ -1,6 +1,8 @@
 #include "core/sample/sample_project.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <system_error>
 
 #include <Eigen/Geometry>
@@ -92,6 +94,34 @@ std::vector<std::string> sampleLandmarkNames() {
   return names;
 }
 
+LandmarkTemplate sampleLandmarkTemplate() {
+  struct Detail {
+    const char* name;
+    const char* description;
+    bool midplane;
+  };
+  static const Detail details[] = {
+      {"frontal_pole", "Most anterior point of the frontal lobes, on the midline.", true},
+      {"occipital_pole", "Most posterior point of the occipital lobes, on the midline.", true},
+      {"vertex", "Highest point of the vault on the midline (with the skull in its frame).", true},
+      {"left_euryon", "Most lateral point of the left side of the vault (maximum breadth).", false},
+      {"right_euryon", "Most lateral point of the right side of the vault (maximum breadth).", false},
+      {"left_temporal", "Anterior tip of the left temporal lobe, below and behind the frontal lobe.", false},
+      {"right_temporal", "Anterior tip of the right temporal lobe, below and behind the frontal lobe.", false}};
+  LandmarkTemplate result;
+  for (const std::string& name : sampleLandmarkNames()) {
+    const auto* detail = std::find_if(std::begin(details), std::end(details), [&](const Detail& d) { return name == d.name; });
+    if (detail == std::end(details)) throw InvalidInputError("Sample landmark '" + name + "' has no description.");
+    result.insert(result.size(), name, detail->description, detail->midplane);
+  }
+  result.directions = {{"anterior", "frontal_pole"},
+                       {"posterior", "occipital_pole"},
+                       {"superior", "vertex"},
+                       {"left", "left_euryon"},
+                       {"right", "right_euryon"}};
+  return result;
+}
+
 SampleResult writeSampleProject(const fs::path& dir, const SampleOptions& options, const Progress& progress) {
   if (options.specimensPerGroup < 1 || options.specimensPerGroup > 99)
     throw InvalidInputError("The sample needs 1 to 99 specimens per group.");
@@ -104,7 +134,7 @@ SampleResult writeSampleProject(const fs::path& dir, const SampleOptions& option
   if (error) throw FileError(root, "cannot create the sample folders (" + error.message() + ").");
 
   Project project;
-  project.landmarks.names = sampleLandmarkNames();
+  project.landmarks = sampleLandmarkTemplate();
   project.settings.compareFrom = "A";
   project.settings.compareTo = "B";
   const std::vector<NamedDirection> directions = braincaseLandmarkDirections();

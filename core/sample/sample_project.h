@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/common/progress.h"
+#include "core/landmarks/landmark_set.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms {
@@ -31,5 +32,8 @@ SampleResult writeSampleProject(const std::filesystem::path& dir, const SampleOp
 
 // The seven sample landmark names, in template order.
 std::vector<std::string> sampleLandmarkNames();
+// The sample's template: those names, each described, the three unpaired ones on the midplane, and
+// the anterior/posterior/superior/left/right directions (the braincase frame: +x anterior, +y left, +z superior).
+LandmarkTemplate sampleLandmarkTemplate();
 
 }  // namespace ms

@@ -64,6 +64,41 @@ TEST(Project, LoadResolvesPathsAndParsesSettings) {
   EXPECT_TRUE(project.extraSettings["zeta"].is_null());
 }
 
+TEST(Project, TemplateDetailsRoundTripAndNamesOnlyFilesStayAsTheyWere) {
+  const fs::path folder = scratchFolder();
+  ms::Project project = ms::loadProject(writeValidProject(folder));  // "landmarks": plain names
+  EXPECT_TRUE(project.landmarks.descriptions.empty() || project.landmarks.description(0).empty());
+  const fs::path plain = folder / "plain.json";
+  ms::saveProject(project, plain);
+  EXPECT_EQ(nlohmann::json::parse(ms::readWholeFile(plain))["landmarks"], nlohmann::json::parse(R"(["nasion", "inion"])"));
+  EXPECT_FALSE(nlohmann::json::parse(ms::readWholeFile(plain)).contains("landmark_directions"));
+
+  project.landmarks.padDetails();
+  project.landmarks.descriptions[0] = "Midpoint of the frontonasal suture.";
+  project.landmarks.midplane[1] = true;
+  project.landmarks.directions["anterior"] = "nasion";
+  const fs::path detailed = folder / "detailed.json";
+  ms::saveProject(project, detailed);
+  const nlohmann::json written = nlohmann::json::parse(ms::readWholeFile(detailed));
+  EXPECT_EQ(written["landmarks"][0]["description"], "Midpoint of the frontonasal suture.");
+  EXPECT_EQ(written["landmarks"][1], nlohmann::json::parse(R"({"name": "inion", "midplane": true})"));
+  EXPECT_EQ(written["landmark_directions"]["anterior"], "nasion");
+  const ms::Project reloaded = ms::loadProject(detailed);
+  EXPECT_EQ(reloaded.landmarks.names, project.landmarks.names);
+  EXPECT_EQ(reloaded.landmarks.description(0), "Midpoint of the frontonasal suture.");
+  EXPECT_FALSE(reloaded.landmarks.isMidplane(0));
+  EXPECT_TRUE(reloaded.landmarks.isMidplane(1));
+  EXPECT_EQ(reloaded.landmarks.directions, project.landmarks.directions);
+
+  project.landmarks.directions["superior"] = "vertex";  // not a template landmark
+  try {
+    ms::saveProject(project, folder / "bad.json");
+    FAIL() << "saved a direction naming no landmark";
+  } catch (const ms::InvalidInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'vertex', which is not in the template"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Project, SaveWritesRelativePathsAndRoundTrips) {
   const fs::path folder = scratchFolder();
   const ms::Project loaded = ms::loadProject(writeValidProject(folder));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -83,6 +84,29 @@ TEST(SampleProject, ProjectLoadsWithTwoGroupsAndSevenLandmarks) {
   int markups = 0;
   for (const ms::SpecimenEntry& s : project.specimens) markups += s.landmarks.extension() == ".json" ? 1 : 0;
   EXPECT_EQ(markups, 1);
+}
+
+TEST(SampleProject, TemplateIsDescribedAndItsMidplaneAndDirectionsMatchTheFrame) {
+  const ms::Project project = ms::loadProject(sampleFolder() / "project.json");
+  const ms::LandmarkTemplate& t = project.landmarks;
+  const std::vector<ms::NamedDirection> frame = ms::braincaseLandmarkDirections();
+  ASSERT_EQ(t.size(), static_cast<int>(frame.size()));
+  for (int i = 0; i < t.size(); ++i) {
+    EXPECT_FALSE(t.description(i).empty()) << t.names[static_cast<size_t>(i)];
+    // Midplane = the mid-sagittal plane y = 0 of the braincase frame (+y left).
+    EXPECT_EQ(t.isMidplane(i), std::abs(frame[static_cast<size_t>(i)].direction.y()) < 1e-12) << t.names[static_cast<size_t>(i)];
+  }
+  // Each named direction's landmark is the extreme one along that axis of the frame.
+  const std::map<std::string, ms::Vec3> axes{{"anterior", ms::Vec3::UnitX()}, {"posterior", -ms::Vec3::UnitX()},
+                                             {"superior", ms::Vec3::UnitZ()}, {"left", ms::Vec3::UnitY()},
+                                             {"right", -ms::Vec3::UnitY()}};
+  ASSERT_EQ(t.directions.size(), axes.size());
+  for (const auto& [direction, axis] : axes) {
+    int extreme = 0;
+    for (int i = 1; i < t.size(); ++i)
+      if (frame[static_cast<size_t>(i)].direction.dot(axis) > frame[static_cast<size_t>(extreme)].direction.dot(axis)) extreme = i;
+    EXPECT_EQ(t.directions.at(direction), t.names[static_cast<size_t>(extreme)]) << direction;
+  }
 }
 
 TEST(SampleProject, EveryMeshIsAClosedEmbeddedGenusZeroSurface) {
