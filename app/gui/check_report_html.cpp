@@ -49,7 +49,7 @@ QString checkReportHtml(const Specimen& s) {
   html += row(QObject::tr("Area"), locale.toString(r.area, 'g', 6));
   html += row(QObject::tr("Enclosed volume"), locale.toString(r.signedVolume, 'g', 6));
   html += row(QObject::tr("Bounding-box diagonal"), locale.toString(r.bounds.diagonal(), 'g', 6));
-  html += row(QObject::tr("Landmarks"), locale.toString(static_cast<int>(s.landmarks.size())));
+  html += row(QObject::tr("Landmarks placed"), QStringLiteral("%1 / %2").arg(placedCount(s.landmarks)).arg(s.landmarks.size()));
   if (!s.scalars.empty()) {
     QStringList names;
     for (const ScalarField& field : s.scalars) names << QString::fromStdString(field.name);
@@ -63,6 +63,7 @@ QString checkReportHtml(const Specimen& s) {
   }
   QStringList notes;  // what the reader changed (welding, triangulation), as its own sentences
   for (const std::string& n : s.readInfo.notes) notes << QString::fromStdString(n).toHtmlEscaped();
+  for (const std::string& n : s.landmarkNotes) notes << QString::fromStdString(n).toHtmlEscaped();
   if (!notes.isEmpty()) {
     html += QStringLiteral("<p style='color:#555'>%1</p>").arg(notes.join(QStringLiteral("<br>")));
   }

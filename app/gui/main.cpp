@@ -1,5 +1,5 @@
 // morphosphere: the desktop application. A thin shell over the core and the viz facade.
-//   morphosphere [FILE...]                 open meshes and projects (.json)
+//   morphosphere [FILE...]                 open a project (.json) and/or add meshes
 //   morphosphere --screenshot PATH FILE... open, render, save a grab of the window to PATH, quit
 //   morphosphere --screenshot PATH --prepare FILE   the same after Specimen > Prepare… on the file
 #include <functional>
@@ -74,9 +74,14 @@ int main(int argc, char** argv) {
 
   const bool batch = parser.isSet(screenshot);
   ms::gui::MainWindow window(batch);
-  window.resize(1400, 860);
+  if (batch) {
+    window.resize(1400, 860);  // screenshots: the same size whatever was remembered
+    window.autosave().setEnabled(false);  // a scripted run leaves nothing to recover
+  }
+  else window.restoreWindowGeometry();
   if (parser.isSet(colorBy)) window.setColorBy(parser.value(colorBy).toStdString());
   window.show();
+  if (!batch) window.offerRecovery();
   window.openFiles(parser.positionalArguments());
 
   if (batch) {

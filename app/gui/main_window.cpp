@@ -1,10 +1,19 @@
 #include "app/gui/main_window.h"
 
+#include <algorithm>
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileDialog>
 #include <QFileInfo>
+#include <QMimeData>
+#include <QScreen>
+#include <QSettings>
 #include <QHeaderView>
 #include <QKeySequence>
 #include <QLocale>
@@ -21,6 +30,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/gui/annotation_actions.h"
 #include "app/gui/check_report_html.h"
 #include "app/gui/prepare_reaction.h"
 #include "app/gui/reactions.h"
@@ -44,40 +54,66 @@ QString joinSentences(const std::vector<std::string>& sentences) {
 }  // namespace
 
 MainWindow::MainWindow(bool batch, QWidget* parent) : QMainWindow(parent), batch_(batch) {
-  setWindowTitle(tr("MorphoSphere"));
-  undoStack_ = new QUndoStack(this);
+  setAcceptDrops(true);
   scene_ = new SceneWidget(this);
   scene_->view().setBackground(kBackgroundBottom, kBackgroundTop);
   scene_->view().setOrientationAxesVisible(true);
   setCentralWidget(scene_);
+  context_ = std::make_unique<AppContext>(AppContext{
+      document_, selection_, *scene_, tasks_, this,
+      [this](const QString& title, const QString& message) { reportError(title, message); },
+      [this](const QString& message) { statusBar()->showMessage(message, 10000); },
+      [this](const QStringList& files) { openFiles(files); }, [this] { return lastFolder_; }});
+  annotation_ = std::make_unique<AnnotationController>(*context_);
+  autosave_ = std::make_unique<AutosaveController>(document_);
+  connect(autosave_.get(), &AutosaveController::failed, this,
+          [this](const QString& message) { statusBar()->showMessage(tr("Recovery file not written: %1").arg(message), 10000); });
   connect(scene_, &SceneWidget::renderFailed, this,
           [this](const QString& message) { reportError(tr("3D view unavailable"), message); });
   tasks_.setErrorHandler([this](const QString& title, std::exception_ptr error) { handleTaskError(title, error); });
   buildDocks();
   buildMenus();
   buildStatusBar();
+  SpecimenModel& model = document_.specimens();
   // Rows inserted or removed (open, remove, undo, redo): keep a sensible current specimen.
-  connect(&model_, &QAbstractItemModel::rowsInserted, this, [this](const QModelIndex&, int first, int) {
+  connect(&model, &QAbstractItemModel::rowsInserted, this, [this](const QModelIndex&, int first, int) {
     for (int column = 0; column < SpecimenModel::CheckColumn; ++column) specimenTable_->resizeColumnToContents(column);
     selectRow(first);
   });
-  connect(&model_, &QAbstractItemModel::rowsRemoved, this, [this](const QModelIndex&, int first, int) {
-    selectRow(model_.count() == 0 ? -1 : std::min(first, model_.count() - 1));
+  connect(&model, &QAbstractItemModel::rowsRemoved, this, [this](const QModelIndex&, int first, int) {
+    const int count = document_.specimens().count();
+    selectRow(count == 0 ? -1 : std::min(first, count - 1));
   });
-  // A specimen replaced in place (keep prepared surface, undo, redo): show it anew.
-  connect(&model_, &QAbstractItemModel::dataChanged, this, [this](const QModelIndex& topLeft, const QModelIndex&) {
-    if (topLeft.row() == currentRow_) {
+  // A specimen replaced in place (keep prepared surface, undo, redo): show it anew. Landmark, id
+  // and group edits need no new surface.
+  connect(&model, &QAbstractItemModel::dataChanged, this, [this](const QModelIndex& topLeft, const QModelIndex& bottomRight) {
+    if (topLeft.row() != currentRow()) return;
+    const bool surfaceChanged = topLeft.column() != bottomRight.column() ||
+                                (topLeft.column() != SpecimenModel::LandmarksColumn && topLeft.column() != SpecimenModel::IdColumn &&
+                                 topLeft.column() != SpecimenModel::GroupColumn);
+    if (surfaceChanged) {
       showCurrentSpecimen(/*fitCamera=*/false);
-      emit currentSpecimenChanged(currentRow_);
+      emit currentSpecimenChanged(currentRow());
+    } else {
+      reportView_->setHtml(checkReportHtml(document_.specimens().specimen(currentRow())));
+      updateTitle();
     }
   });
+  connect(&document_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  connect(&document_, &ProjectDocument::fileChanged, this, &MainWindow::updateTitle);
+  rebuildRecentMenu();
+  updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  annotation_.reset();  // before the scene widget it filters goes
+}
 
 void MainWindow::buildDocks() {
   specimenTable_ = new QTableView;
-  specimenTable_->setModel(&model_);
+  specimenTable_->setModel(&document_.specimens());
+  specimenTable_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+  specimenTable_->setToolTip(tr("Double-click an id or group to edit it."));
   specimenTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
   specimenTable_->setSelectionMode(QAbstractItemView::SingleSelection);
   specimenTable_->setAlternatingRowColors(true);
@@ -91,36 +127,56 @@ void MainWindow::buildDocks() {
   specimenTable_->horizontalHeader()->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter);
   connect(specimenTable_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& current, const QModelIndex&) {
-            currentRow_ = current.isValid() ? current.row() : -1;
+            const int row = current.isValid() ? current.row() : -1;
+            selection_.setSpecimen(row);
+            selection_.setLandmark(row >= 0 ? nextMissing(document_.points(row), -1) : -1);
             showCurrentSpecimen();
-            emit currentSpecimenChanged(currentRow_);
+            emit currentSpecimenChanged(row);
           });
-  auto* specimenDock = new QDockWidget(tr("Specimens"), this);
-  specimenDock->setObjectName(QStringLiteral("specimens"));
-  specimenDock->setWidget(specimenTable_);
-  specimenDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  addDockWidget(Qt::LeftDockWidgetArea, specimenDock);
-
+  // A dock that can be moved and floated but not closed (there is no menu to bring it back).
+  const auto addPanel = [this](const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(QString::fromLatin1(name));
+    dock->setWidget(widget);
+    dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    addDockWidget(area, dock);
+    return dock;
+  };
+  QDockWidget* specimenDock = addPanel(tr("Specimens"), "specimens", specimenTable_, Qt::LeftDockWidgetArea);
   reportView_ = new QTextBrowser;
   reportView_->setOpenLinks(false);
   reportView_->setPlaceholderText(tr("Open a mesh or a project to see its topology check."));
-  auto* reportDock = new QDockWidget(tr("Check Report"), this);
-  reportDock->setObjectName(QStringLiteral("report"));
-  reportDock->setWidget(reportView_);
-  reportDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  addDockWidget(Qt::LeftDockWidgetArea, reportDock);
-  resizeDocks({specimenDock}, {460}, Qt::Horizontal);
+  QDockWidget* reportDock = addPanel(tr("Check Report"), "report", reportView_, Qt::LeftDockWidgetArea);
+  annotationPanel_ = new AnnotationPanel(*context_);
+  QDockWidget* landmarkDock = addPanel(tr("Landmarks"), "landmarks", annotationPanel_, Qt::RightDockWidgetArea);
+  templatePanel_ = new TemplatePanel(*context_);
+  QDockWidget* templateDock = addPanel(tr("Landmark Template"), "template", templatePanel_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(landmarkDock, templateDock);
+  landmarkDock->raise();
   resizeDocks({specimenDock, reportDock}, {300, 400}, Qt::Vertical);
+  resizeDocks({specimenDock, landmarkDock}, {340, 330}, Qt::Horizontal);
 }
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* openMesh = file->addAction(tr("Open &Mesh…"));
-  openMesh->setShortcut(QKeySequence::Open);
-  new OpenMeshReaction(openMesh, *this);
-  QAction* openProject = file->addAction(tr("Open &Project…"));
-  openProject->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
-  new OpenProjectReaction(openProject, *this);
+  QAction* newProject = file->addAction(tr("&New Project"));
+  newProject->setShortcut(QKeySequence::New);
+  connect(newProject, &QAction::triggered, this, &MainWindow::newProject);
+  QAction* open = file->addAction(tr("&Open…"));
+  open->setShortcut(QKeySequence::Open);
+  open->setToolTip(tr("Open a project (.json) or add meshes"));
+  new OpenProjectReaction(open, *this);
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  QAction* addMeshes = file->addAction(tr("&Add Meshes…"));
+  addMeshes->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
+  new OpenMeshReaction(addMeshes, *this);
+  file->addSeparator();
+  QAction* saveAction = file->addAction(tr("&Save"));
+  saveAction->setShortcut(QKeySequence::Save);
+  connect(saveAction, &QAction::triggered, this, [this] { save(); });
+  QAction* saveAsAction = file->addAction(tr("Save &As…"));
+  saveAsAction->setShortcut(QKeySequence::SaveAs);
+  connect(saveAsAction, &QAction::triggered, this, [this] { saveAs(); });
   file->addSeparator();
   QAction* exportFigure = file->addAction(tr("&Export Figure…"));
   exportFigure->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
@@ -131,16 +187,42 @@ void MainWindow::buildMenus() {
   connect(quit, &QAction::triggered, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
+  QAction* undo = document_.undoStack().createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
-  redo->setShortcut(QKeySequence::Redo);
+  QAction* redo = document_.undoStack().createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addSeparator();
   QAction* remove = edit->addAction(tr("&Remove Specimen"));
-  remove->setShortcut(QKeySequence::Delete);
+  remove->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_Delete));
   new RemoveSpecimenReaction(remove, *this);
+
+  QMenu* landmarks = menuBar()->addMenu(tr("&Landmarks"));
+  const auto add = [&](const QString& label, const QKeySequence& key, const char* name) {
+    QAction* action = landmarks->addAction(label);
+    action->setShortcut(key);
+    action->setObjectName(QString::fromLatin1(name));
+    return action;
+  };
+  const auto selectRowFunction = [this](int row) { selectRow(row); };
+  new StepSpecimenAction(add(tr("Next &Specimen"), QKeySequence(Qt::Key_PageDown), "actionNextSpecimen"), *context_, 1,
+                         selectRowFunction);
+  new StepSpecimenAction(add(tr("Previous S&pecimen"), QKeySequence(Qt::Key_PageUp), "actionPreviousSpecimen"), *context_, -1,
+                         selectRowFunction);
+  new StepLandmarkAction(add(tr("&Next Landmark"), QKeySequence(Qt::Key_BracketRight), "actionNextLandmark"), *context_, 1);
+  new StepLandmarkAction(add(tr("Pre&vious Landmark"), QKeySequence(Qt::Key_BracketLeft), "actionPreviousLandmark"), *context_, -1);
+  landmarks->addSeparator();
+  new DeleteLandmarkAction(add(tr("&Delete Landmark"), QKeySequence::Delete, "actionDeleteLandmark"), *context_, *annotation_);
+  new AcceptProposalAction(add(tr("&Accept Proposal"), QKeySequence(Qt::Key_Return), "actionAcceptProposal"), *context_,
+                           *annotation_);
+  new ProposeLandmarksAction(add(tr("P&ropose from Annotated Specimen"), QKeySequence(Qt::CTRL | Qt::Key_P), "actionPropose"),
+                             *context_);
+  landmarks->addSeparator();
+  new ImportLandmarksAction(add(tr("&Import Landmarks…"), QKeySequence(Qt::CTRL | Qt::Key_I), "actionImportLandmarks"), *context_);
+  new SaveLandmarksAsAction(add(tr("Save Landmarks &As…"), QKeySequence(), "actionSaveLandmarksAs"), *context_);
+  landmarks->addSeparator();
+  new ShowLabelsAction(add(tr("Show &Labels"), QKeySequence(Qt::Key_L), "actionShowLabels"), *context_, *annotation_);
 
   QMenu* specimen = menuBar()->addMenu(tr("&Specimen"));
   auto* preparation = new PreparationSession(this);
@@ -183,7 +265,8 @@ void MainWindow::buildMenus() {
                        tr("<b>MorphoSphere %1</b><p>Geometric morphometrics of closed genus-0 surfaces by "
                           "landmark-calibrated spherical conformal parameterization (Specht, Lebrun &amp; "
                           "Zollikofer 2007).</p><p>3D view: left drag rotates, middle or shift-drag pans, right "
-                          "drag or wheel zooms.</p>")
+                          "drag or wheel zooms. A click on the surface places the current landmark; drag a "
+                          "landmark to move it along the surface; Delete removes it.</p>")
                            .arg(QApplication::applicationVersion()));
   });
 }
@@ -216,7 +299,7 @@ void MainWindow::buildStatusBar() {
     cancelButton_->hide();
   });
   connect(&tasks_, &TaskRunner::finished, this, [this] { statusBar()->clearMessage(); });
-  statusBar()->showMessage(tr("Ready. Open a mesh (Ctrl+O) or a project (Ctrl+Shift+O)."));
+  statusBar()->showMessage(tr("Ready. Open a project or meshes (Ctrl+O), or add meshes by dropping them here."));
 }
 
 void MainWindow::openFiles(const QStringList& paths) {
@@ -228,13 +311,13 @@ void MainWindow::openFiles(const QStringList& paths) {
       meshes.push_back(file);
       continue;
     }
+    if (!maybeKeepChanges()) return;
     const QString name = QFileInfo(path).fileName();
-    tasks_.submit(tr("Opening project %1").arg(name), [this, file, name](const ms::Progress& progress) {
+    rememberRecent(QFileInfo(path).absoluteFilePath());
+    tasks_.submit(tr("Opening project %1").arg(name), [this, file](const ms::Progress& progress) {
       auto result = std::make_shared<SpecimenLoadResult>(loadProjectSpecimens(file, progress));
-      return TaskRunner::Apply([this, result, name] {
-        if (!result->specimens.empty()) {
-          undoStack_->push(new AddSpecimensCommand(model_, std::move(result->specimens), tr("Open %1").arg(name)));
-        }
+      return TaskRunner::Apply([this, result] {
+        document_.reset(std::move(result->project), std::move(result->specimens));
         if (!result->failures.empty()) reportError(tr("Some specimens could not be read"), joinSentences(result->failures));
       });
     });
@@ -245,10 +328,171 @@ void MainWindow::openFiles(const QStringList& paths) {
   tasks_.submit(title, [this, meshes, title](const ms::Progress& progress) {
     auto result = std::make_shared<SpecimenLoadResult>(loadMeshSpecimens(meshes, progress));
     return TaskRunner::Apply([this, result, title] {
-      if (!result->specimens.empty()) {
-        undoStack_->push(new AddSpecimensCommand(model_, std::move(result->specimens), title));
-      }
+      if (!result->specimens.empty()) document_.addSpecimens(std::move(result->specimens), title);
       if (!result->failures.empty()) reportError(tr("Could not open"), joinSentences(result->failures));
+    });
+  });
+}
+
+void MainWindow::newProject() {
+  if (!maybeKeepChanges()) return;
+  autosave_->discard();
+  document_.reset(Project{}, {});
+}
+
+bool MainWindow::saveTo(const QString& file) {
+  try {
+    document_.save(file.toStdString());
+  } catch (const ms::Error& e) {
+    reportError(tr("Save"), QString::fromStdString(e.what()));
+    return false;
+  }
+  rememberRecent(QFileInfo(file).absoluteFilePath());
+  lastFolder_ = QFileInfo(file).absolutePath();
+  statusBar()->showMessage(tr("Saved %1 and its changed landmark files.").arg(file), 8000);
+  return true;
+}
+
+bool MainWindow::save() {
+  if (document_.file().empty()) return saveAs();
+  return saveTo(QString::fromStdString(document_.file().string()));
+}
+
+bool MainWindow::saveAs() {
+  const QString suggested = document_.file().empty() ? lastFolder_ + QStringLiteral("/project.json")
+                                                     : QString::fromStdString(document_.file().string());
+  QString file = QFileDialog::getSaveFileName(this, tr("Save Project As"), suggested, tr("MorphoSphere projects (*.json)"));
+  if (file.isEmpty()) return false;
+  if (!file.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive)) file += QStringLiteral(".json");
+  return saveTo(file);
+}
+
+bool MainWindow::maybeKeepChanges() {
+  if (!document_.isModified() || batch_) return true;
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"), tr("%1 has unsaved changes. Save them first?").arg(document_.displayName()),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) return save();
+  autosave_->discard();
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeKeepChanges()) {
+    event->ignore();
+    return;
+  }
+  if (!document_.isModified()) autosave_->discard();
+  else autosave_->flush();  // batch runs: the unsaved state stays recoverable
+  QSettings().setValue(QStringLiteral("window/geometry"), saveGeometry());
+  QSettings().setValue(QStringLiteral("window/state"), saveState());
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList files;
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile()) files << url.toLocalFile();
+  if (files.isEmpty()) return;
+  event->acceptProposedAction();
+  openFiles(files);
+}
+
+void MainWindow::rememberRecent(const QString& file) {
+  QSettings settings;
+  QStringList recent = settings.value(QStringLiteral("recentProjects")).toStringList();
+  recent.removeAll(file);
+  recent.prepend(file);
+  while (recent.size() > 8) recent.removeLast();
+  settings.setValue(QStringLiteral("recentProjects"), recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value(QStringLiteral("recentProjects")).toStringList();
+  for (const QString& file : recent) {
+    QAction* action = recentMenu_->addAction(QFileInfo(file).fileName() + QStringLiteral("  —  ") + QFileInfo(file).absolutePath());
+    connect(action, &QAction::triggered, this, [this, file] { openFiles({file}); });
+  }
+  recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::updateTitle() {
+  const int row = currentRow();
+  const QString specimen = row >= 0 && row < document_.specimens().count()
+                               ? QString::fromStdString(document_.specimens().specimen(row).id) + QStringLiteral(" — ")
+                               : QString();
+  setWindowTitle(QStringLiteral("%1%2%3 — MorphoSphere")
+                     .arg(specimen, document_.displayName(), document_.isModified() ? QStringLiteral(" *") : QString()));
+}
+
+void MainWindow::restoreWindowGeometry() {
+  const QByteArray geometry = QSettings().value(QStringLiteral("window/geometry")).toByteArray();
+  if (!geometry.isEmpty() && restoreGeometry(geometry)) {
+    restoreState(QSettings().value(QStringLiteral("window/state")).toByteArray());
+    return;
+  }
+  // First start: most of the screen's free area, never more (a 1366 x 768 laptop gets 1256 x 668).
+  const QRect available = screen() != nullptr ? screen()->availableGeometry() : QRect(0, 0, 1366, 768);
+  const QSize size(std::min(1400, available.width() * 92 / 100), std::min(880, available.height() * 87 / 100));
+  resize(size);
+  move(available.center() - QPoint(size.width() / 2, size.height() / 2));
+}
+
+void MainWindow::offerRecovery() {
+  for (const Recovery& recovery : pendingRecoveries()) {
+    const QString name = recovery.project.file.empty() ? tr("an untitled project")
+                                                       : QString::fromStdString(recovery.project.file.string());
+    const auto answer = QMessageBox::question(
+        this, tr("Recover unsaved work"),
+        tr("MorphoSphere was not closed properly while %1 had unsaved changes (last kept %2: %3 specimens, %4 "
+           "landmarks placed or proposed).\n\nRecover them?")
+            .arg(name, recovery.savedAt)
+            .arg(recovery.specimens.size())
+            .arg(recovery.placedPoints),
+        QMessageBox::Yes | QMessageBox::No | QMessageBox::Discard, QMessageBox::Yes);
+    if (answer == QMessageBox::Discard) QFile::remove(recovery.recoveryFile);
+    if (answer == QMessageBox::Yes) {
+      recover(recovery);
+      return;
+    }
+  }
+}
+
+void MainWindow::recover(const Recovery& recovery) {
+  std::vector<SpecimenEntry> entries;
+  for (const RecoveredSpecimen& s : recovery.specimens) entries.push_back(s.entry);
+  tasks_.submit(tr("Recovering unsaved work"), [this, entries, recovery](const ms::Progress& progress) {
+    auto result = std::make_shared<SpecimenLoadResult>(loadSpecimenMeshes(entries, progress));
+    return TaskRunner::Apply([this, result, recovery] {
+      QStringList problems;
+      for (size_t i = 0; i < result->specimens.size() && i < recovery.specimens.size(); ++i) {
+        Specimen& s = result->specimens[i];
+        s.landmarksModified = recovery.specimens[i].landmarksModified;
+        s.landmarks = recovery.specimens[i].points;
+        for (AnnotatedPoint& p : s.landmarks) {
+          if (!p.present()) continue;
+          if (!s.mesh || !isValidSurfacePoint(*s.mesh, p.surface, 1e-9)) {
+            problems << tr("%1: a landmark no longer fits its mesh (changed on disk?); left missing.").arg(QString::fromStdString(s.id));
+            p = AnnotatedPoint{};
+            continue;
+          }
+          p.position = evaluateSurfacePoint(*s.mesh, p.surface);
+        }
+      }
+      Project project = recovery.project;
+      document_.reset(std::move(project), std::move(result->specimens), /*modified=*/true);
+      QFile::remove(recovery.recoveryFile);
+      autosave_->flush();
+      statusBar()->showMessage(tr("Recovered the unsaved work; save it to keep it."), 10000);
+      if (!result->failures.empty() || !problems.isEmpty())
+        reportError(tr("Recovery"), joinSentences(result->failures) + QStringLiteral("\n\n") + problems.join(QLatin1Char('\n')));
     });
   });
 }
@@ -279,15 +523,21 @@ void MainWindow::reportError(const QString& title, const QString& message) {
 void MainWindow::selectRow(int row) {
   if (row < 0) {
     specimenTable_->selectionModel()->clear();
-    currentRow_ = -1;
+    selection_.setSpecimen(-1);
+    selection_.setLandmark(-1);
     showCurrentSpecimen();
     emit currentSpecimenChanged(-1);
     return;
   }
-  specimenTable_->selectionModel()->setCurrentIndex(model_.index(row, 0),
+  const bool same = currentRow() == row;
+  specimenTable_->selectionModel()->setCurrentIndex(document_.specimens().index(row, 0),
                                                     QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
   // currentRowChanged does not fire when the row number stays the same but its specimen changed.
-  if (currentRow_ == row) showCurrentSpecimen();
+  if (same) {
+    selection_.setLandmark(nextMissing(document_.points(row), -1));
+    showCurrentSpecimen();
+    emit currentSpecimenChanged(row);
+  }
 }
 
 void MainWindow::setShowEdges(bool show) {
@@ -318,8 +568,8 @@ void MainWindow::rebuildColorMenu() {
     new ColorByReaction(action, *this, field);
   };
   addEntry(tr("Solid Colour"), "");
-  if (currentRow_ < 0 || currentRow_ >= model_.count()) return;
-  const Specimen& s = model_.specimen(currentRow_);
+  if (currentRow() < 0 || currentRow() >= document_.specimens().count()) return;
+  const Specimen& s = document_.specimens().specimen(currentRow());
   if (!s.scalars.empty()) colorMenu_->addSeparator();
   for (const ScalarField& field : s.scalars) addEntry(QString::fromStdString(field.name), field.name);
 }
@@ -327,16 +577,15 @@ void MainWindow::rebuildColorMenu() {
 void MainWindow::showCurrentSpecimen(bool fitCamera) {
   viz::SceneView& view = scene_->view();
   view.clear();
-  if (currentRow_ < 0 || currentRow_ >= model_.count()) {
+  updateTitle();
+  if (currentRow() < 0 || currentRow() >= document_.specimens().count()) {
     reportView_->clear();
     meshInfo_->clear();
     rebuildColorMenu();
-    setWindowTitle(tr("MorphoSphere"));
-    scene_->refresh();
+    annotation_->showLandmarks();
     return;
   }
-  const Specimen& s = model_.specimen(currentRow_);
-  setWindowTitle(tr("%1 — MorphoSphere").arg(QString::fromStdString(s.id)));
+  const Specimen& s = document_.specimens().specimen(currentRow());
   reportView_->setHtml(checkReportHtml(s));
   rebuildColorMenu();
   if (s.mesh) {
@@ -346,7 +595,6 @@ void MainWindow::showCurrentSpecimen(bool fitCamera) {
     for (const ScalarField& field : s.scalars) {
       if (field.name == colorBy_) view.setScalars(surface, coloringFor(field));
     }
-    view.setLandmarks(s.landmarks);
     if (fitCamera) view.resetCamera();
     meshInfo_->setText(tr("%1: %2 vertices, %3 triangles")
                            .arg(QString::fromStdString(s.id))
@@ -355,7 +603,7 @@ void MainWindow::showCurrentSpecimen(bool fitCamera) {
   } else {
     meshInfo_->clear();
   }
-  scene_->refresh();
+  annotation_->showLandmarks();  // renders
 }
 
 void MainWindow::showPreview(const QString& reportHtml, const TriangleMesh& mesh, const viz::ScalarColoring& coloring) {
@@ -364,7 +612,6 @@ void MainWindow::showPreview(const QString& reportHtml, const TriangleMesh& mesh
   viz::SurfaceStyle style;
   style.showEdges = showEdges_;
   view.setScalars(view.addSurface(mesh, style), coloring);
-  if (currentRow_ >= 0 && currentRow_ < model_.count()) view.setLandmarks(model_.specimen(currentRow_).landmarks);
   reportView_->setHtml(reportHtml);
   meshInfo_->setText(tr("prepared: %1 vertices, %2 triangles")
                          .arg(QLocale().toString(mesh.vertexCount()))

@@ -130,6 +130,17 @@ void KeepPreparedReaction::onTriggered() {
   const QString text = tr("Prepare %1").arg(QString::fromStdString(pending->prepared.id));
   const int row = pending->row;
   Specimen prepared = pending->prepared;
+  // Landmarks are points of the old triangles: put each onto the prepared surface (closest point).
+  if (placedCount(prepared.landmarks) > 0) {
+    const TriangleBvh tree(*prepared.mesh);
+    for (AnnotatedPoint& p : prepared.landmarks) {
+      if (!p.present()) continue;
+      const TriangleHit hit = tree.closest(p.position);
+      p.surface = {hit.triangle, hit.barycentric};
+      p.position = hit.point;
+    }
+    prepared.landmarksModified = true;
+  }
   session_.clear();
   window().undoStack().push(new ReplaceSpecimenCommand(model, row, std::move(prepared), text));
   window().setColorBy(kDistanceToOriginal);

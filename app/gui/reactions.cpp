@@ -16,15 +16,17 @@ Reaction::Reaction(QAction* action, MainWindow& window) : QObject(action), actio
 
 void OpenMeshReaction::onTriggered() {
   const QStringList files = QFileDialog::getOpenFileNames(
-      &window(), tr("Open Mesh"), window().lastFolder(),
+      &window(), tr("Add Meshes"), window().lastFolder(),
       tr("Surface meshes (*.ply *.obj *.stl *.off *.vtp *.vtk);;All files (*)"));
   if (!files.isEmpty()) window().openFiles(files);
 }
 
 void OpenProjectReaction::onTriggered() {
-  const QString file = QFileDialog::getOpenFileName(&window(), tr("Open Project"), window().lastFolder(),
-                                                    tr("MorphoSphere projects (*.json);;All files (*)"));
-  if (!file.isEmpty()) window().openFiles({file});
+  const QStringList files = QFileDialog::getOpenFileNames(
+      &window(), tr("Open"), window().lastFolder(),
+      tr("Projects and meshes (*.json *.ply *.obj *.stl *.off *.vtp *.vtk);;MorphoSphere projects (*.json);;"
+         "Surface meshes (*.ply *.obj *.stl *.off *.vtp *.vtk);;All files (*)"));
+  if (!files.isEmpty()) window().openFiles(files);
 }
 
 void ExportFigureReaction::onTriggered() {

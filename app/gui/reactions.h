@@ -27,7 +27,7 @@ private:
   MainWindow& window_;
 };
 
-// File > Open Mesh...: any supported surface format, several files at once.
+// File > Add Meshes...: any supported surface format, several files at once, added to the project.
 class OpenMeshReaction : public Reaction {
 public:
   using Reaction::Reaction;
@@ -36,7 +36,7 @@ protected:
   void onTriggered() override;
 };
 
-// File > Open Project...: a MorphoSphere project (.json) and all its specimens.
+// File > Open...: a MorphoSphere project (.json) replaces the document; meshes are added to it.
 class OpenProjectReaction : public Reaction {
 public:
   using Reaction::Reaction;

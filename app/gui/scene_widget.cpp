@@ -55,6 +55,7 @@ bool SceneWidget::ensureAttached() {
 void SceneWidget::refresh() {
   if (!ensureAttached()) return;
   const QSize size = devicePixels();  // the layout may have changed since the last resize event
+  view_.setDevicePixelRatio(devicePixelRatioF());  // picks and projections in Qt's logical pixels
   view_.resizeWindow(size.width(), size.height());
   view_.render();
 }
@@ -64,6 +65,7 @@ void SceneWidget::paintEvent(QPaintEvent* /*event*/) { refresh(); }
 void SceneWidget::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
   const QSize size = devicePixels();
+  view_.setDevicePixelRatio(devicePixelRatioF());
   view_.resizeWindow(size.width(), size.height());
   refresh();
 }

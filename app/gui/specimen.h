@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/gui/annotation/landmark_points.h"
 #include "core/io/mesh_io.h"
 #include "core/mesh/triangle_mesh.h"
 #include "core/topology/topology_check.h"
@@ -21,7 +22,10 @@ struct Specimen {
   MeshReadInfo readInfo;
   std::optional<TopologyReport> report;
   std::vector<ScalarField> scalars;      // per-vertex fields stored in the mesh file (PLY properties)
-  std::vector<viz::Landmark> landmarks;  // present landmarks, labelled with template names
+  SpecimenPoints landmarks;              // one per template landmark, in template order
+  std::filesystem::path landmarkPath;    // the specimen's landmark file (empty: none yet)
+  bool landmarksModified = false;        // changed since loaded or saved: written by the next save
+  std::vector<std::string> landmarkNotes;  // what loading the landmarks changed (e.g. projected far)
   std::string loadError;                 // why the mesh or its landmarks could not be read
 };
 

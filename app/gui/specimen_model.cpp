@@ -66,14 +66,19 @@ QVariant SpecimenModel::data(const QModelIndex& index, int role) const {
     switch (index.column()) {
       case IdColumn: return QString::fromStdString(s.id);
       case GroupColumn: return QString::fromStdString(s.group);
+      case LandmarksColumn:
+        return s.landmarks.empty() ? QString() : QStringLiteral("%1/%2").arg(placedCount(s.landmarks)).arg(s.landmarks.size());
       case VerticesColumn: return s.mesh ? locale.toString(s.mesh->vertexCount()) : QString();
       case TrianglesColumn: return s.mesh ? locale.toString(s.mesh->triangleCount()) : QString();
       case CheckColumn: return QString::fromStdString(checkSummary(s));
       default: return {};
     }
   }
+  if (role == Qt::EditRole && (index.column() == IdColumn || index.column() == GroupColumn))
+    return QString::fromStdString(index.column() == IdColumn ? s.id : s.group);
   if (role == Qt::ToolTipRole) return toolTipFor(s);
-  if (role == Qt::TextAlignmentRole && (index.column() == VerticesColumn || index.column() == TrianglesColumn)) {
+  if (role == Qt::TextAlignmentRole && (index.column() == VerticesColumn || index.column() == TrianglesColumn ||
+                                        index.column() == LandmarksColumn)) {
     return QVariant(Qt::AlignRight | Qt::AlignVCenter);
   }
   if (role == Qt::ForegroundRole && index.column() == CheckColumn) {
@@ -88,11 +93,51 @@ QVariant SpecimenModel::headerData(int section, Qt::Orientation orientation, int
   switch (section) {
     case IdColumn: return tr("Specimen");
     case GroupColumn: return tr("Group");
+    case LandmarksColumn: return tr("Landmarks");
     case VerticesColumn: return tr("Vertices");
     case TrianglesColumn: return tr("Triangles");
     case CheckColumn: return tr("Check");
     default: return {};
   }
+}
+
+Qt::ItemFlags SpecimenModel::flags(const QModelIndex& index) const {
+  Qt::ItemFlags result = QAbstractTableModel::flags(index);
+  if (index.isValid() && (index.column() == IdColumn || index.column() == GroupColumn) && editHandler_)
+    result |= Qt::ItemIsEditable;
+  return result;
+}
+
+bool SpecimenModel::setData(const QModelIndex& index, const QVariant& value, int role) {
+  if (role != Qt::EditRole || !index.isValid() || !editHandler_) return false;
+  if (index.column() != IdColumn && index.column() != GroupColumn) return false;
+  return editHandler_(index.row(), static_cast<Column>(index.column()), value.toString().trimmed().toStdString());
+}
+
+void SpecimenModel::setLandmark(int row, int landmark, const AnnotatedPoint& point) {
+  Specimen& s = specimens_.at(static_cast<std::size_t>(row));
+  s.landmarks.at(static_cast<std::size_t>(landmark)) = point;
+  s.landmarksModified = true;
+  emit dataChanged(index(row, LandmarksColumn), index(row, LandmarksColumn));
+}
+
+void SpecimenModel::setLandmarks(int row, SpecimenPoints points) {
+  Specimen& s = specimens_.at(static_cast<std::size_t>(row));
+  s.landmarks = std::move(points);
+  s.landmarksModified = true;
+  emit dataChanged(index(row, LandmarksColumn), index(row, LandmarksColumn));
+}
+
+void SpecimenModel::setText(int row, Column column, const std::string& text) {
+  Specimen& s = specimens_.at(static_cast<std::size_t>(row));
+  (column == IdColumn ? s.id : s.group) = text;
+  emit dataChanged(index(row, column), index(row, column));
+}
+
+void SpecimenModel::setLandmarkFile(int row, const std::filesystem::path& path, bool modified) {
+  Specimen& s = specimens_.at(static_cast<std::size_t>(row));
+  s.landmarkPath = path;
+  s.landmarksModified = modified;
 }
 
 void SpecimenModel::insert(int row, std::vector<Specimen> specimens) {

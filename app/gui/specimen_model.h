@@ -1,6 +1,8 @@
 #pragma once
-// The specimen list as a Qt table model: id, group, vertices, triangles, check status.
+// The specimen list as a Qt table model: id, group, landmarks placed, vertices, triangles, check
+// status. Id and group are editable; an edit goes to editHandler (the document makes it undoable).
 #include <QAbstractTableModel>
+#include <functional>
 #include <vector>
 
 #include "app/gui/specimen.h"
@@ -10,7 +12,9 @@ namespace ms::gui {
 class SpecimenModel : public QAbstractTableModel {
   Q_OBJECT
 public:
-  enum Column { IdColumn, GroupColumn, VerticesColumn, TrianglesColumn, CheckColumn, ColumnCount };
+  enum Column { IdColumn, GroupColumn, LandmarksColumn, VerticesColumn, TrianglesColumn, CheckColumn, ColumnCount };
+  // Asked for an id or group edit from the table (row, column, new text); true when accepted.
+  using EditHandler = std::function<bool(int, Column, const std::string&)>;
 
   using QAbstractTableModel::QAbstractTableModel;
 
@@ -18,6 +22,9 @@ public:
   int columnCount(const QModelIndex& parent = {}) const override;
   QVariant data(const QModelIndex& index, int role) const override;
   QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
+  Qt::ItemFlags flags(const QModelIndex& index) const override;
+  bool setData(const QModelIndex& index, const QVariant& value, int role) override;
+  void setEditHandler(EditHandler handler) { editHandler_ = std::move(handler); }
 
   const Specimen& specimen(int row) const { return specimens_.at(static_cast<std::size_t>(row)); }
   int count() const { return static_cast<int>(specimens_.size()); }
@@ -26,9 +33,15 @@ public:
   std::vector<Specimen> take(int row, int count);
   // Puts `specimen` at `row` in place of the one there, which is returned.
   Specimen replace(int row, Specimen specimen);
+  // In-place edits (the document's commands call these); each marks the landmarks modified.
+  void setLandmark(int row, int index, const AnnotatedPoint& point);
+  void setLandmarks(int row, SpecimenPoints points);
+  void setText(int row, Column column, const std::string& text);  // IdColumn or GroupColumn
+  void setLandmarkFile(int row, const std::filesystem::path& path, bool modified);
 
 private:
   std::vector<Specimen> specimens_;
+  EditHandler editHandler_;
 };
 
 }  // namespace ms::gui

@@ -1,19 +1,29 @@
 # Runs the `morphosphere` GUI itself (--screenshot) and tests its specimen list; exists only when
 # the GUI is built.
+if(TARGET ms_gui_annotation)
+  # The Qt-free landmark placement model: no display.
+  morphosphere_test(test_landmark_interaction
+    SOURCES test_landmark_interaction.cpp test_landmark_proposal.cpp
+    LIBS ms_gui_annotation ms_core_sample ms_core_project ms_core_io
+    LABELS "app;gui")
+endif()
 if(NOT TARGET morphosphere)
   return()
 endif()
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Concurrent)
 morphosphere_test(test_gui
-  SOURCES test_gui.cpp test_specimen_list.cpp test_task_runner.cpp
-          ${PROJECT_SOURCE_DIR}/app/gui/specimen_model.cpp ${PROJECT_SOURCE_DIR}/app/gui/specimen_model.h
-          ${PROJECT_SOURCE_DIR}/app/gui/specimen_commands.cpp
-          ${PROJECT_SOURCE_DIR}/app/gui/task_runner.cpp ${PROJECT_SOURCE_DIR}/app/gui/task_runner.h
-  LIBS ms_viz_render ms_core_io ms_core_mesh Qt6::Gui Qt6::Concurrent
+  SOURCES test_gui.cpp test_specimen_list.cpp test_task_runner.cpp test_project_document.cpp
+  LIBS ms_gui
   LABELS "app;gui")
 set_target_properties(test_gui PROPERTIES AUTOMOC ON)
 target_compile_definitions(test_gui PRIVATE MORPHOSPHERE_GUI_EXECUTABLE="$<TARGET_FILE:morphosphere>")
 add_dependencies(test_gui morphosphere)
+
+# The real main window driven in-process (and as a child process killed mid-edit).
+morphosphere_test(test_annotation_window
+  SOURCES test_annotation_window.cpp
+  LIBS ms_gui ms_core_sample
+  LABELS "app;gui")
 
 # After the discovered tests are defined at ctest time: the screenshot tests map real windows on
 # the shared X screen, where a second window would cover the first (no window manager), so they
@@ -21,7 +31,7 @@ add_dependencies(test_gui morphosphere)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_gui_properties.cmake [=[
 if(test_gui_TESTS)
   foreach(name IN LISTS test_gui_TESTS)
-    if(name MATCHES "^GuiScreenshot\\.")
+    if(name MATCHES "^GuiScreenshot\\." OR name MATCHES "^AnnotationWindow\\.")
       set_tests_properties(${name} PROPERTIES RESOURCE_LOCK morphosphere_x_screen)
     endif()
   endforeach()

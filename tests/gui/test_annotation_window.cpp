@@ -1,0 +1,290 @@
+// The real main window under a display (xvfb-run), driven by simulated mouse events: open the
+// bundled sample, place a landmark by clicking where a known surface point shows, drag it, undo
+// and redo, save and reopen, and recover an edit after the program was killed (SIGKILL).
+// Screenshots of the annotation state go to <build>/test-artifacts/gui/.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QMouseEvent>
+#include <QProcess>
+#include <QScreen>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTextStream>
+#include <QThread>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "app/gui/main_window.h"
+#include "core/common/atomic_file.h"
+#include "core/project/project.h"
+#include "core/sample/sample_project.h"
+#include "tests/render/require_display.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ms::gui::AnnotatedPoint;
+using ms::gui::MainWindow;
+using ms::gui::PointState;
+
+char* programName = const_cast<char*>("test_annotation_window");
+
+// One QApplication for the process, made only when there is a display; settings and recovery
+// files go to a scratch home, not the user's.
+QApplication* application(const fs::path& home) {
+  static std::unique_ptr<QApplication> app;
+  if (!app) {
+    // A child process (the kill test) inherits its parent's scratch home: the same recovery folder.
+    if (std::getenv("MORPHOSPHERE_TEST_CHILD_DIR") == nullptr) {
+      fs::create_directories(home);
+      qputenv("XDG_CONFIG_HOME", QByteArray::fromStdString((home / "config").string()));
+      qputenv("XDG_DATA_HOME", QByteArray::fromStdString((home / "data").string()));
+    }
+    static int argc = 1;
+    app = std::make_unique<QApplication>(argc, &programName);
+    QApplication::setOrganizationName(QStringLiteral("MorphoSphere"));
+    QApplication::setApplicationName(QStringLiteral("MorphoSphere"));
+  }
+  return app.get();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("morphosphere_annotation_" + name + "_" +
+                                                       std::to_string(QCoreApplication::applicationPid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+// Runs the event loop until `done` or the timeout; false on timeout.
+template <typename Predicate>
+bool waitFor(Predicate done, int timeoutMs = 20000) {
+  QElapsedTimer timer;
+  timer.start();
+  while (!done()) {
+    if (timer.elapsed() > timeoutMs) return false;
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+    QThread::msleep(5);
+  }
+  return true;
+}
+
+void mouse(QWidget& widget, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
+  const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
+  QMouseEvent event(type, at, widget.mapToGlobal(at), button, buttons, Qt::NoModifier);
+  QApplication::sendEvent(&widget, &event);
+}
+
+void click(QWidget& widget, QPointF at) {
+  mouse(widget, QEvent::MouseButtonPress, at, Qt::LeftButton);
+  mouse(widget, QEvent::MouseButtonRelease, at, Qt::NoButton);
+}
+
+void saveScreenshot(MainWindow& window, const std::string& name) {
+  const fs::path folder = fs::path(MORPHOSPHERE_BINARY_DIR) / "test-artifacts" / "gui";
+  fs::create_directories(folder);
+  window.scene().refresh();
+  QApplication::processEvents();
+  const QPixmap pixmap = window.screen()->grabWindow(window.winId());
+  EXPECT_TRUE(pixmap.save(QString::fromStdString((folder / name).string()), "PNG")) << name;
+}
+
+// A window on the sample project (one specimen per group, coarse meshes), opened and shown.
+struct OpenWindow {
+  fs::path folder;
+  std::unique_ptr<MainWindow> window;
+};
+
+OpenWindow openSample(const fs::path& folder) {
+  OpenWindow w;
+  w.folder = folder;
+  ms::SampleOptions options;
+  options.specimensPerGroup = 1;
+  options.meshLevel = 4;
+  ms::writeSampleProject(folder / "sample", options);
+  w.window = std::make_unique<MainWindow>(/*batch=*/true);
+  w.window->resize(1280, 760);
+  w.window->show();
+  w.window->openFiles({QString::fromStdString((folder / "sample" / "project.json").string())});
+  EXPECT_TRUE(waitFor([&] { return !w.window->tasks().busy() && w.window->document().specimens().count() == 2; }));
+  EXPECT_TRUE(waitFor([&] { return w.window->scene().view().isAttached(); }));
+  w.window->scene().refresh();
+  return w;
+}
+
+constexpr int kVertex = 2;  // the sample's third landmark
+
+// The pixel (logical) where a known point of the triangle under the view's centre shows.
+struct Target {
+  int triangle = -1;
+  ms::Vec3 world;
+  QPointF pixel;
+};
+
+Target targetNearCentre(MainWindow& window, double dx) {
+  ms::viz::SceneView& view = window.scene().view();
+  const auto hit = view.pick(window.scene().width() / 2.0 + dx, window.scene().height() / 2.0);
+  Target t;
+  if (!hit) return t;
+  t.triangle = hit->point.triangle;
+  const ms::TriangleMesh& mesh = *window.document().specimens().specimen(0).mesh;
+  t.world = ms::evaluateSurfacePoint(mesh, {t.triangle, Eigen::Vector3d(0.25, 0.35, 0.40)});
+  const auto display = view.worldToDisplay(t.world);
+  if (display) t.pixel = QPointF(std::round(display->x()), std::round(display->y()));
+  return t;
+}
+
+double distanceToTrianglePlane(const ms::TriangleMesh& mesh, int triangle, const ms::Vec3& p) {
+  const ms::Triangle& tri = mesh.triangles[static_cast<size_t>(triangle)];
+  const ms::Vec3 a = mesh.vertices[static_cast<size_t>(tri[0])], b = mesh.vertices[static_cast<size_t>(tri[1])],
+                 c = mesh.vertices[static_cast<size_t>(tri[2])];
+  return std::abs((p - a).dot((b - a).cross(c - a).normalized()));
+}
+
+// Deletes the vertex landmark of specimen 0, then clicks where a known point shows: the vertex is placed there.
+AnnotatedPoint deleteAndPlaceByClick(MainWindow& window, Target& target) {
+  window.selectRow(0);
+  window.selection().setLandmark(kVertex);
+  window.annotation().deleteCurrent();
+  EXPECT_EQ(window.document().points(0)[kVertex].state, PointState::Missing);
+  EXPECT_EQ(window.annotationPanel().model().nextToPlace(), kVertex);
+  target = targetNearCentre(window, 0.0);
+  EXPECT_GE(target.triangle, 0);
+  click(window.scene(), target.pixel);
+  return window.document().points(0)[kVertex];
+}
+
+TEST(AnnotationWindow, PlaceDragUndoRedoSaveAndReopen) {
+  REQUIRE_DISPLAY();
+  const fs::path folder = scratch("edit");
+  application(folder / "home");
+  OpenWindow w = openSample(folder);
+  MainWindow& window = *w.window;
+  const ms::TriangleMesh& mesh = *window.document().specimens().specimen(0).mesh;
+  saveScreenshot(window, "annotation_opened.png");
+
+  Target target;
+  const AnnotatedPoint placed = deleteAndPlaceByClick(window, target);
+  ASSERT_EQ(placed.state, PointState::Placed);
+  // On the clicked triangle, exactly on the surface, and where the click was (half a pixel of rounding).
+  EXPECT_EQ(placed.surface.triangle, target.triangle);
+  EXPECT_TRUE(ms::isValidSurfacePoint(mesh, placed.surface, 1e-12));
+  EXPECT_LT(distanceToTrianglePlane(mesh, placed.surface.triangle, placed.position), 1e-6);
+  EXPECT_LT((ms::evaluateSurfacePoint(mesh, placed.surface) - placed.position).norm(), 1e-9);
+  const auto shown = window.scene().view().worldToDisplay(placed.position);
+  ASSERT_TRUE(shown);
+  EXPECT_LT(std::hypot(shown->x() - target.pixel.x(), shown->y() - target.pixel.y()), 0.75);
+  EXPECT_NE(placed.surface.barycentric, Eigen::Vector3d(1, 0, 0));  // not snapped to a vertex
+  // The next missing landmark is current: none is missing any more.
+  EXPECT_EQ(window.selection().landmark(), -1);
+  saveScreenshot(window, "annotation_placed.png");
+
+  // Drag it 40 px to the right along the surface.
+  const QPointF to = target.pixel + QPointF(40, 0);
+  mouse(window.scene(), QEvent::MouseButtonPress, target.pixel, Qt::LeftButton);
+  EXPECT_EQ(window.selection().landmark(), kVertex);
+  for (int step = 1; step <= 4; ++step)
+    mouse(window.scene(), QEvent::MouseMove, target.pixel + QPointF(10.0 * step, 0), Qt::LeftButton);
+  mouse(window.scene(), QEvent::MouseButtonRelease, to, Qt::NoButton);
+  const AnnotatedPoint moved = window.document().points(0)[kVertex];
+  ASSERT_EQ(moved.state, PointState::Placed);
+  const auto expected = window.scene().view().pick(to.x(), to.y());
+  ASSERT_TRUE(expected);
+  EXPECT_EQ(moved.surface.triangle, expected->point.triangle);
+  EXPECT_LT((moved.position - expected->position).norm(), 1e-9);
+  EXPECT_LT(distanceToTrianglePlane(mesh, moved.surface.triangle, moved.position), 1e-6);
+  EXPECT_GT((moved.position - placed.position).norm(), 1.0);  // mm: it did move
+  saveScreenshot(window, "annotation_dragged.png");
+
+  // One undo step per edit: the drag, the placement, the deletion.
+  QUndoStack& undo = window.undoStack();
+  undo.undo();
+  EXPECT_EQ(window.document().points(0)[kVertex], placed);
+  undo.undo();
+  EXPECT_EQ(window.document().points(0)[kVertex].state, PointState::Missing);
+  undo.redo();
+  undo.redo();
+  EXPECT_EQ(window.document().points(0)[kVertex], moved);
+  EXPECT_TRUE(window.document().isModified());
+
+  // Save, reopen in a new window, and find the moved landmark (the file holds positions: the
+  // reopened point is the closest surface point to them).
+  const fs::path saved = folder / "sample" / "project.json";
+  ASSERT_TRUE(window.saveTo(QString::fromStdString(saved.string())));
+  EXPECT_FALSE(window.document().isModified());
+  OpenWindow again;
+  again.window = std::make_unique<MainWindow>(true);
+  again.window->show();
+  again.window->openFiles({QString::fromStdString(saved.string())});
+  ASSERT_TRUE(waitFor([&] { return !again.window->tasks().busy() && again.window->document().specimens().count() == 2; }));
+  const AnnotatedPoint reopened = again.window->document().points(0)[kVertex];
+  ASSERT_EQ(reopened.state, PointState::Placed);
+  EXPECT_LT((reopened.position - moved.position).norm(), 1e-9);
+  EXPECT_EQ(reopened.surface.triangle, moved.surface.triangle);
+  // Descriptions made it through as well.
+  EXPECT_FALSE(again.window->document().landmarkTemplate().description(kVertex).empty());
+}
+
+// The child half of the kill test: places a landmark, waits for the recovery file, reports, waits to be killed.
+TEST(AnnotationWindowChild, PlaceAndWaitToBeKilled) {
+  const char* dir = std::getenv("MORPHOSPHERE_TEST_CHILD_DIR");
+  if (dir == nullptr) GTEST_SKIP() << "run by AnnotationWindow.KilledMidEditIsRecovered";
+  const fs::path folder = dir;
+  application(folder / "home");
+  OpenWindow w = openSample(folder);
+  Target target;
+  const AnnotatedPoint placed = deleteAndPlaceByClick(*w.window, target);
+  ASSERT_EQ(placed.state, PointState::Placed);
+  const QString recovery = w.window->autosave().currentFile();
+  ASSERT_TRUE(waitFor([&] { return QFile::exists(recovery); }, 15000)) << recovery.toStdString();
+  ms::writeTextFileAtomically(folder / "placed.txt",
+                              std::to_string(placed.surface.triangle) + " " + std::to_string(placed.position.x()) + "\n");
+  waitFor([] { return false; }, 60000);  // until killed
+}
+
+TEST(AnnotationWindow, KilledMidEditIsRecovered) {
+  REQUIRE_DISPLAY();
+  const fs::path folder = scratch("kill");
+  application(folder / "home");  // before the child starts: it inherits this scratch home
+  QProcess child;
+  QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+  environment.insert(QStringLiteral("MORPHOSPHERE_TEST_CHILD_DIR"), QString::fromStdString(folder.string()));
+  child.setProcessEnvironment(environment);
+  child.setProcessChannelMode(QProcess::ForwardedChannels);
+  child.start(QCoreApplication::applicationFilePath(), {QStringLiteral("--gtest_filter=AnnotationWindowChild.*")});
+  ASSERT_TRUE(child.waitForStarted());
+  ASSERT_TRUE(waitFor([&] { return fs::exists(folder / "placed.txt") || child.state() == QProcess::NotRunning; }, 60000));
+  ASSERT_TRUE(fs::exists(folder / "placed.txt")) << "the child ended before placing";
+  child.kill();  // SIGKILL: no chance to clean up
+  ASSERT_TRUE(child.waitForFinished());
+  int triangle = -1;
+  double x = 0;
+  {
+    std::istringstream in(ms::readWholeFile(folder / "placed.txt"));
+    in >> triangle >> x;
+  }
+
+  const std::vector<ms::gui::Recovery> pending = ms::gui::pendingRecoveries();
+  ASSERT_EQ(pending.size(), 1u);
+  EXPECT_NE(pending[0].ownerProcess, QCoreApplication::applicationPid());  // the killed child's
+  EXPECT_GE(pending[0].placedPoints, 7);
+  auto window = std::make_unique<MainWindow>(true);
+  window->show();
+  window->recover(pending[0]);
+  ASSERT_TRUE(waitFor([&] { return !window->tasks().busy() && window->document().specimens().count() == 2; }));
+  const AnnotatedPoint recovered = window->document().points(0)[kVertex];
+  ASSERT_EQ(recovered.state, PointState::Placed);
+  EXPECT_EQ(recovered.surface.triangle, triangle);
+  EXPECT_NEAR(recovered.position.x(), x, 1e-5);
+  EXPECT_TRUE(window->document().isModified());  // recovered work still needs saving
+  EXPECT_EQ(window->document().file(), (folder / "sample" / "project.json").lexically_normal());
+  EXPECT_TRUE(ms::gui::pendingRecoveries().empty());  // taken over by this process
+}
+
+}  // namespace
