@@ -27,7 +27,7 @@ AnnotationPanel::AnnotationPanel(AppContext& context, QWidget* parent)
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
   table_->horizontalHeader()->setSectionResizeMode(LandmarkListModel::NameColumn, QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setSectionResizeMode(LandmarkListModel::StateColumn, QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setSectionResizeMode(LandmarkListModel::DescriptionColumn, QHeaderView::Stretch);
+  table_->horizontalHeader()->setStretchLastSection(true);  // the description: its full text is the tooltip
   table_->horizontalHeader()->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);

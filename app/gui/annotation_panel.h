@@ -20,6 +20,7 @@ public:
   QTableView& table() { return *table_; }
   // The cue's text, e.g. "Next: click the surface to place 3. vertex — Highest point…".
   QString cueText() const;
+  QSize sizeHint() const override { return {330, 420}; }  // a side panel: the 3D view gets the width
 
 private:
   void updateCue();

@@ -5,6 +5,8 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QShowEvent>
+#include <QTimer>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -107,6 +109,9 @@ MainWindow::MainWindow(bool batch, QWidget* parent) : QMainWindow(parent), batch
 
 MainWindow::~MainWindow() {
   annotation_.reset();  // before the scene widget it filters goes
+  // The panels' models read the document, a member that goes before QWidget's destructor would
+  // delete (and first hide) the panels: delete them while the document is still there.
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) delete dock;
 }
 
 void MainWindow::buildDocks() {
@@ -154,7 +159,6 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(landmarkDock, templateDock);
   landmarkDock->raise();
   resizeDocks({specimenDock, reportDock}, {300, 400}, Qt::Vertical);
-  resizeDocks({specimenDock, landmarkDock}, {340, 330}, Qt::Horizontal);
 }
 
 void MainWindow::buildMenus() {
@@ -390,6 +394,18 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   event->accept();
 }
 
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (docksSized_) return;
+  docksSized_ = true;
+  // Dock widths apply only once the window has its size: side panels narrow, the 3D view wide.
+  QTimer::singleShot(0, this, [this] {
+    const auto dock = [this](const char* name) { return findChild<QDockWidget*>(QString::fromLatin1(name)); };
+    const int side = std::clamp(width() / 4, 260, 380);
+    resizeDocks({dock("specimens"), dock("landmarks")}, {side, side}, Qt::Horizontal);
+  });
+}
+
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
   if (event->mimeData()->hasUrls()) event->acceptProposedAction();
 }
@@ -435,7 +451,7 @@ void MainWindow::updateTitle() {
 void MainWindow::restoreWindowGeometry() {
   const QByteArray geometry = QSettings().value(QStringLiteral("window/geometry")).toByteArray();
   if (!geometry.isEmpty() && restoreGeometry(geometry)) {
-    restoreState(QSettings().value(QStringLiteral("window/state")).toByteArray());
+    docksSized_ = restoreState(QSettings().value(QStringLiteral("window/state")).toByteArray());
     return;
   }
   // First start: most of the screen's free area, never more (a 1366 x 768 laptop gets 1256 x 668).

@@ -84,6 +84,7 @@ signals:
 
 protected:
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -99,6 +100,7 @@ private:
   void handleTaskError(const QString& title, std::exception_ptr error);
 
   bool batch_;
+  bool docksSized_ = false;
   int errorCount_ = 0;
   bool showEdges_ = false;
   std::string colorBy_;

@@ -133,11 +133,15 @@ TemplatePanel::TemplatePanel(AppContext& context, QWidget* parent)
   table_->setModel(&model_);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
-  table_->horizontalHeader()->setSectionResizeMode(TemplateModel::DescriptionColumn, QHeaderView::Stretch);
+  table_->horizontalHeader()->setSectionResizeMode(TemplateModel::DescriptionColumn, QHeaderView::Interactive);
+  table_->horizontalHeader()->setStretchLastSection(false);
   table_->horizontalHeader()->setSectionResizeMode(TemplateModel::NameColumn, QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setSectionResizeMode(TemplateModel::MidplaneColumn, QHeaderView::ResizeToContents);
   table_->setWordWrap(false);
-  auto* buttons = new QHBoxLayout;
+  // Two short rows, so that the panel stays narrow beside the 3D view.
+  auto* editButtons = new QHBoxLayout;
+  auto* fileButtons = new QHBoxLayout;
+  QHBoxLayout* buttons = editButtons;
   const auto button = [&](const QString& label, const QString& tip, auto slot) {
     auto* b = new QPushButton(label);
     b->setToolTip(tip);
@@ -149,7 +153,7 @@ TemplatePanel::TemplatePanel(AppContext& context, QWidget* parent)
          [this] { removeLandmark(currentRow()); });
   button(tr("Up"), tr("Move the selected landmark up"), [this] { moveLandmark(currentRow(), currentRow() - 1); });
   button(tr("Down"), tr("Move the selected landmark down"), [this] { moveLandmark(currentRow(), currentRow() + 1); });
-  buttons->addStretch();
+  buttons = fileButtons;
   button(tr("Import…"), tr("Replace the template by one from a file (.json or .csv); landmarks are matched by name"), [this] {
     const QString file = QFileDialog::getOpenFileName(this, tr("Import Landmark Template"), context_.lastFolder(),
                                                       tr("Landmark templates (*.json *.csv)"));
@@ -163,7 +167,8 @@ TemplatePanel::TemplatePanel(AppContext& context, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(table_);
-  layout->addLayout(buttons);
+  layout->addLayout(editButtons);
+  layout->addLayout(fileButtons);
 }
 
 int TemplatePanel::currentRow() const {

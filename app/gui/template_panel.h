@@ -51,6 +51,7 @@ public:
   void moveLandmark(int from, int to);
   void importTemplate(const QString& file);
   void exportTemplate(const QString& file);
+  QSize sizeHint() const override { return {330, 420}; }
 
 private:
   int currentRow() const;

@@ -33,13 +33,15 @@ using ms::gui::AnnotatedPoint;
 using ms::gui::MainWindow;
 using ms::gui::PointState;
 
-char* programName = const_cast<char*>("test_annotation_window");
+char programName[] = "test_annotation_window";
+char* arguments[] = {programName, nullptr};  // argv is null-terminated
 
 // One QApplication for the process, made only when there is a display; settings and recovery
 // files go to a scratch home, not the user's.
 QApplication* application(const fs::path& home) {
-  static std::unique_ptr<QApplication> app;
-  if (!app) {
+  // Never destroyed: tearing Qt down after VTK's statics at exit crashes; the process ends anyway.
+  static QApplication* app = nullptr;
+  if (app == nullptr) {
     // A child process (the kill test) inherits its parent's scratch home: the same recovery folder.
     if (std::getenv("MORPHOSPHERE_TEST_CHILD_DIR") == nullptr) {
       fs::create_directories(home);
@@ -47,11 +49,11 @@ QApplication* application(const fs::path& home) {
       qputenv("XDG_DATA_HOME", QByteArray::fromStdString((home / "data").string()));
     }
     static int argc = 1;
-    app = std::make_unique<QApplication>(argc, &programName);
+    app = new QApplication(argc, arguments);
     QApplication::setOrganizationName(QStringLiteral("MorphoSphere"));
     QApplication::setApplicationName(QStringLiteral("MorphoSphere"));
   }
-  return app.get();
+  return app;
 }
 
 fs::path scratch(const std::string& name) {

@@ -79,8 +79,8 @@ TEST_F(Fixture, WithoutACurrentLandmarkTheNextMissingIsPlacedAndAllPlacedClicksG
   applyEdit(edit, points);
   interaction.press(50, 90, points, -1);
   applyEdit(interaction.release(50, 90, points, -1), points);
-  interaction.press(50, 20, points, -1);
-  EXPECT_EQ(interaction.release(50, 20, points, -1).kind, Kind::Camera);
+  interaction.press(80, 10, points, -1);  // on the surface, away from every landmark
+  EXPECT_EQ(interaction.release(80, 10, points, -1).kind, Kind::Camera);
 }
 
 TEST_F(Fixture, AClickNeverMovesAPlacedLandmarkItPlacesTheNextMissingOne) {
