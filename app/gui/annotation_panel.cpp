@@ -15,6 +15,9 @@ AnnotationPanel::AnnotationPanel(AppContext& context, QWidget* parent)
   cue_->setWordWrap(true);
   cue_->setTextFormat(Qt::RichText);
   cue_->setMargin(4);
+  // Wrapped to whatever width the panel has: a long cue must not widen the dock.
+  cue_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  cue_->setMinimumWidth(120);
   cue_->setStyleSheet(QStringLiteral("QLabel { background: #eef3fc; border: 1px solid #b8c8ea; border-radius: 3px; }"));
   table_ = new QTableView;
   table_->setModel(&model_);

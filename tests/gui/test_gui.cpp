@@ -145,7 +145,8 @@ TEST(GuiScreenshot, ColoursBySequentialVertexFieldWithAScalarBar) {
   // The scalar bar on the right of the view runs from purple (minimum) to yellow (maximum).
   bool purple = false;
   bool yellow = false;
-  for (int column = x + w * 86 / 100; column < x + w * 98 / 100; ++column) {
+  // (The bar sits at ~82-86 % of the view's width now that the landmark panel narrows the view.)
+  for (int column = x + w * 82 / 100; column < x + w * 98 / 100; ++column) {
     for (int row = y + h / 5; row < y + h * 4 / 5; ++row) {
       const QColor c = image.pixelColor(column, row);
       purple = purple || (c.blue() > c.green() + 60 && c.red() > c.green() + 30);
