@@ -53,8 +53,8 @@ QString LandmarkListModel::stateText(int row) const {
   if (p == nullptr || row >= static_cast<int>(p->size())) return {};
   switch ((*p)[static_cast<size_t>(row)].state) {
     case PointState::Placed: return tr("placed");
-    case PointState::Proposed: return tr("proposed — Enter accepts");
-    case PointState::Missing: return row == nextToPlace() ? tr("▶ next: click the surface") : tr("missing");
+    case PointState::Proposed: return tr("proposed");
+    case PointState::Missing: return row == nextToPlace() ? tr("▶ next") : tr("missing");
   }
   return {};
 }

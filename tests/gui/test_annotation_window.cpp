@@ -150,12 +150,14 @@ double distanceToTrianglePlane(const ms::TriangleMesh& mesh, int triangle, const
 }
 
 // Deletes the vertex landmark of specimen 0, then clicks where a known point shows: the vertex is placed there.
-AnnotatedPoint deleteAndPlaceByClick(MainWindow& window, Target& target) {
+AnnotatedPoint deleteAndPlaceByClick(MainWindow& window, Target& target, const std::string& screenshotBeforeClick = {}) {
   window.selectRow(0);
   window.selection().setLandmark(kVertex);
   window.annotation().deleteCurrent();
   EXPECT_EQ(window.document().points(0)[kVertex].state, PointState::Missing);
   EXPECT_EQ(window.annotationPanel().model().nextToPlace(), kVertex);
+  EXPECT_TRUE(window.annotationPanel().cueText().contains(QStringLiteral("Next to place")));
+  if (!screenshotBeforeClick.empty()) saveScreenshot(window, screenshotBeforeClick);
   target = targetNearCentre(window, 0.0);
   EXPECT_GE(target.triangle, 0);
   click(window.scene(), target.pixel);
@@ -172,7 +174,7 @@ TEST(AnnotationWindow, PlaceDragUndoRedoSaveAndReopen) {
   saveScreenshot(window, "annotation_opened.png");
 
   Target target;
-  const AnnotatedPoint placed = deleteAndPlaceByClick(window, target);
+  const AnnotatedPoint placed = deleteAndPlaceByClick(window, target, "annotation_next_to_place.png");
   ASSERT_EQ(placed.state, PointState::Placed);
   // On the clicked triangle, exactly on the surface, and where the click was (half a pixel of rounding).
   EXPECT_EQ(placed.surface.triangle, target.triangle);
