@@ -2,6 +2,7 @@
 // (different shape, pose and size), land near that specimen's own landmarks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <unistd.h>
 
@@ -42,14 +43,18 @@ TEST(LandmarkProposal, SampleLandmarksCarryOverWithinAFewPercentOfTheSize) {
   }
   ASSERT_EQ(result.points.size(), expected.size());
   EXPECT_EQ(result.points[4].state, ms::gui::PointState::Missing);
+  double worst = 0.0;
   for (size_t k = 0; k < expected.size(); ++k) {
     if (k == 4) continue;
+    if (result.points[k].present()) worst = std::max(worst, (result.points[k].position - *expected[k]).norm());
     ASSERT_EQ(result.points[k].state, ms::gui::PointState::Proposed);
     EXPECT_TRUE(ms::isValidSurfacePoint(target, result.points[k].surface, 1e-9));
     // The sample's specimens differ by up to ~12 % in shape: within 6 % of the size is a useful start.
     EXPECT_LT((result.points[k].position - *expected[k]).norm(), 0.06 * diagonal) << project.landmarks.names[k];
   }
   EXPECT_LT(result.rmsDistance, 0.03 * diagonal);
+  RecordProperty("worst_landmark_error_relative", std::to_string(worst / diagonal));
+  RecordProperty("surface_rms_relative", std::to_string(result.rmsDistance / diagonal));
   fs::remove_all(folder);
 }
 
