@@ -8,6 +8,7 @@
 
 #include "app/gui/project_document.h"
 #include "app/gui/recovery.h"
+#include "app/gui/specimen_loading.h"
 #include "app/gui/template_panel.h"
 #include "core/io/mesh_io.h"
 #include "core/landmarks/landmark_io.h"
@@ -124,6 +125,27 @@ TEST(Recovery, GivesBackTheSameSurfacePointsAndStates) {
   EXPECT_EQ(r.specimens[0].points[0].state, PointState::Proposed);
   EXPECT_EQ(r.specimens[0].points[1].state, PointState::Missing);
   EXPECT_EQ(r.placedPoints, 2);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SpecimenLoading, VertexFieldsOfferedUnderColourByAreNotReportedAsIgnored) {
+  const QTemporaryDir dir;
+  const fs::path file = fs::path(dir.path().toStdString()) / "field.ply";
+  const ms::TriangleMesh sphere = ms::makeIcosphere(2);
+  ms::VertexAttributes attributes;
+  ms::ScalarField height{"height", {}};
+  for (const ms::Vec3& v : sphere.vertices) height.values.push_back(v.z());
+  attributes.scalars.push_back(height);
+  ms::writePly(file, sphere, attributes);
+  const ms::gui::SpecimenLoadResult result = ms::gui::loadMeshSpecimens({file}, {});
+  ASSERT_EQ(result.specimens.size(), 1u);
+  const ms::gui::Specimen& s = result.specimens[0];
+  ASSERT_EQ(s.scalars.size(), 1u);
+  EXPECT_EQ(s.scalars[0].name, "height");
+  for (const std::string& note : s.readInfo.notes) EXPECT_EQ(note.find("height"), std::string::npos) << note;
 }
 
 }  // namespace
