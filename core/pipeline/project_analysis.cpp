@@ -497,6 +497,7 @@ void ProjectAnalysis::update(const Progress& progress) {
                             "updated; analyse the project again.");
   results_.projectFile = project_.file;
   results_.landmarkNames = project_.landmarks.names;
+  results_.landmarkTemplate = project_.landmarks;
   results_.workers = std::max(1, options_.workers);
 
   Update step(*this, progress, counts, stageSeconds);

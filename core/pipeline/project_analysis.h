@@ -71,6 +71,7 @@ struct ProjectAnalysisOptions {
 struct ProjectResults {
   std::filesystem::path projectFile;
   std::vector<std::string> landmarkNames;
+  LandmarkTemplate landmarkTemplate;  // names, descriptions, midplane flags, directions (report.json)
   int samplingLevel = 7;
   int samplingVertices = 0;
   int workers = 1;

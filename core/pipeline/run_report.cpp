@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/common/version.h"
+#include "core/landmarks/landmark_template_io.h"
 
 namespace ms::pipeline {
 namespace {
@@ -30,6 +31,10 @@ nlohmann::json buildRunReport(const ProjectResults& results) {
   // invalid or failed (listed under "skipped" and "failed").
   report["status"] = skipped.empty() && failed.empty() ? "complete" : "partial";
   report["landmarks"] = results.landmarkNames;
+  // The template in full (descriptions, midplane flags, directions), so a results folder alone is
+  // enough to label and orient its views.
+  report["landmark_template"] = {{"landmarks", landmarkEntriesToJson(results.landmarkTemplate)},
+                                 {"directions", landmarkDirectionsToJson(results.landmarkTemplate)}};
   report["sampling_level"] = results.samplingLevel;
   report["remesh_vertices"] = results.samplingVertices;
   report["kernel"] = {{"type", "Wendland phi_3,2 of the chordal distance"},
