@@ -3,13 +3,22 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent)
 # Only for autoinit: the executable links VTK rendering through ms_viz_render.
 find_package(VTK 9.1 REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)
 
-file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_executable(morphosphere ${gui_sources})
-set_target_properties(morphosphere PROPERTIES AUTOMOC ON)
-target_include_directories(morphosphere PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(morphosphere PRIVATE
+# Everything but main() in one library, so that in-process GUI tests (tests/gui) drive the same
+# widgets without a second compilation.
+file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/results/*.h)
+list(REMOVE_ITEM gui_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(ms_app_gui STATIC ${gui_sources})
+set_target_properties(ms_app_gui PROPERTIES AUTOMOC ON)
+target_include_directories(ms_app_gui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ms_app_gui PUBLIC
   ms_viz_render ms_viz_io
-  ms_core_project ms_core_prepare ms_core_landmarks ms_core_topology ms_core_io ms_core_mesh ms_core_common
+  ms_core_pipeline ms_core_analysis ms_core_project ms_core_prepare ms_core_landmarks ms_core_topology ms_core_io
+  ms_core_mesh ms_core_common
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Concurrent Threads::Threads)
+morphosphere_warnings(ms_app_gui)
+
+add_executable(morphosphere main.cpp)
+target_link_libraries(morphosphere PRIVATE ms_app_gui)
 morphosphere_warnings(morphosphere)
 vtk_module_autoinit(TARGETS morphosphere MODULES ${VTK_LIBRARIES})

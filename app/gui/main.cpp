@@ -2,6 +2,7 @@
 //   morphosphere [FILE...]                 open meshes and projects (.json)
 //   morphosphere --screenshot PATH FILE... open, render, save a grab of the window to PATH, quit
 //   morphosphere --screenshot PATH --prepare FILE   the same after Specimen > Prepare… on the file
+//   morphosphere [PROJECT.json] --results DIR       also open a results folder of `run`
 #include <functional>
 
 #include <QAction>
@@ -13,6 +14,8 @@
 #include <cstdio>
 
 #include "app/gui/main_window.h"
+#include "app/gui/results/desktop_platform.h"
+#include "app/gui/results/results_controller.h"
 
 namespace {
 
@@ -45,6 +48,8 @@ void takeScreenshotAndQuit(ms::gui::MainWindow& window, const QString& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before QApplication: on a Wayland session the whole program runs on XWayland (desktop_platform.h).
+  ms::gui::applyPlatformChoice();
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("MorphoSphere"));
   QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
@@ -68,6 +73,11 @@ int main(int argc, char** argv) {
                                    QStringLiteral("With --screenshot: run Specimen > Prepare… on the current specimen "
                                                   "once the files are open, and grab the window when it is done."));
   parser.addOption(prepare);
+  const QCommandLineOption results(QStringLiteral("results"),
+                                   QStringLiteral("Open the results folder DIR of a finished run (morphosphere-cli run "
+                                                  "--out DIR, or Analysis > Run)."),
+                                   QStringLiteral("DIR"));
+  parser.addOption(results);
   parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Meshes and projects (.json) to open."),
                                QStringLiteral("[FILE...]"));
   parser.process(app);
@@ -76,8 +86,12 @@ int main(int argc, char** argv) {
   ms::gui::MainWindow window(batch);
   window.resize(1400, 860);
   if (parser.isSet(colorBy)) window.setColorBy(parser.value(colorBy).toStdString());
+  ms::gui::ResultsController resultsUi(window);
+  resultsUi.setBatch(batch);
+  QObject::connect(&window, &ms::gui::MainWindow::projectOpened, &resultsUi, &ms::gui::ResultsController::setProjectFile);
   window.show();
   window.openFiles(parser.positionalArguments());
+  if (parser.isSet(results) && !resultsUi.openResults(parser.value(results)) && batch) return 1;
 
   if (batch) {
     const QString path = parser.value(screenshot);

@@ -229,6 +229,7 @@ void MainWindow::openFiles(const QStringList& paths) {
       continue;
     }
     const QString name = QFileInfo(path).fileName();
+    emit projectOpened(QFileInfo(path).absoluteFilePath());
     tasks_.submit(tr("Opening project %1").arg(name), [this, file, name](const ms::Progress& progress) {
       auto result = std::make_shared<SpecimenLoadResult>(loadProjectSpecimens(file, progress));
       return TaskRunner::Apply([this, result, name] {

@@ -48,6 +48,7 @@ public:
 
 signals:
   void currentSpecimenChanged(int row);  // -1: none
+  void projectOpened(const QString& path);  // a project file was opened (its specimens load in the background)
 
 private:
   void buildMenus();

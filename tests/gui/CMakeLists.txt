@@ -28,3 +28,23 @@ if(test_gui_TESTS)
 endif()
 ]=])
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/test_gui_properties.cmake)
+
+# The analysis and results half, driven in process (QTest) on the real widgets.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+find_package(VTK 9.1 REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)
+morphosphere_test(test_gui_results
+  SOURCES test_results_window.cpp
+  LIBS ms_app_gui ms_core_sample Qt6::Test
+  LABELS "app;gui")
+set_target_properties(test_gui_results PROPERTIES AUTOMOC ON)
+vtk_module_autoinit(TARGETS test_gui_results MODULES ${VTK_LIBRARIES})
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_gui_results_properties.cmake [=[
+if(test_gui_results_TESTS)
+  foreach(name IN LISTS test_gui_results_TESTS)
+    if(name MATCHES "^ResultsGui\\.")
+      set_tests_properties(${name} PROPERTIES RESOURCE_LOCK morphosphere_x_screen)
+    endif()
+  endforeach()
+endif()
+]=])
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/test_gui_results_properties.cmake)

@@ -13,6 +13,9 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <csignal>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "core/io/mesh_io.h"
 #include "core/mesh/icosphere.h"
@@ -29,8 +32,10 @@ struct RunResult {
   std::string output;  // stdout and stderr
 };
 
-RunResult runGui(const std::string& arguments) {
-  const std::string command = std::string("'") + MORPHOSPHERE_GUI_EXECUTABLE + "' " + arguments + " 2>&1";
+// environment: "NAME=value ..." assignments (and `-u NAME` removals) for env(1), or "".
+RunResult runGui(const std::string& arguments, const std::string& environment = "") {
+  const std::string command = (environment.empty() ? std::string() : "env " + environment + " ") + "'" +
+                              MORPHOSPHERE_GUI_EXECUTABLE + "' " + arguments + " 2>&1";
   RunResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -57,9 +62,10 @@ struct Screenshot {
   std::string problem;  // empty when the run exited 0 and both the image and the view were read
 };
 
-Screenshot takeScreenshot(const std::string& options, const fs::path& shot, const fs::path& file) {
+Screenshot takeScreenshot(const std::string& options, const fs::path& shot, const fs::path& file,
+                          const std::string& environment = "") {
   Screenshot s;
-  s.run = runGui(options + " --screenshot '" + shot.string() + "' '" + file.string() + "'");
+  s.run = runGui(options + " --screenshot '" + shot.string() + "' '" + file.string() + "'", environment);
   if (s.run.exitCode != 0) {
     s.problem = "exit code " + std::to_string(s.run.exitCode) + ":\n" + s.run.output;
   } else if (!parseViewRect(s.run.output, s.x, s.y, s.w, s.h)) {
@@ -227,6 +233,119 @@ TEST(GuiScreenshot, PreparesAGenus2SkullAndShowsTheDistanceToTheOriginal) {
   const QColor centre = image.pixelColor(x + w / 2, y + h / 2);
   EXPECT_GT(centre.blue(), centre.green() + 20) << "centre is not the low end of viridis";
   EXPECT_GT(centre.red(), centre.green()) << "centre is not the low end of viridis";
+  fs::remove_all(folder);
+}
+
+// --- Wayland -----------------------------------------------------------------------------------
+// A headless Wayland compositor (weston) with XWayland, as on a GNOME Wayland session: the program
+// must choose Qt's xcb platform itself (app/gui/results/desktop_platform.h) and render its 3D view.
+
+bool onPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::istringstream folders(path != nullptr ? path : "");
+  std::string folder;
+  while (std::getline(folders, folder, ':'))
+    if (!folder.empty() && access((fs::path(folder) / program).c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+bool listedInPackages(const std::string& package) {
+  std::ifstream in(fs::path(MORPHOSPHERE_SOURCE_DIR) / "packaging" / "debian-packages.txt");
+  std::string line;
+  while (std::getline(in, line))
+    if (line == package) return true;
+  return false;
+}
+
+// weston --backend=headless-backend.so --xwayland in a private runtime folder; stopped on destruction.
+class HeadlessWeston {
+public:
+  explicit HeadlessWeston(const fs::path& runtime) : runtime_(runtime), log_(runtime / "weston.log") {
+    fs::create_directories(runtime_);
+    fs::permissions(runtime_, fs::perms::owner_all, fs::perm_options::replace);
+    socket_ = "ms-test-" + std::to_string(::getpid());
+    pid_ = fork();
+    if (pid_ == 0) {
+      setenv("XDG_RUNTIME_DIR", runtime_.c_str(), 1);
+      unsetenv("WAYLAND_DISPLAY");
+      const std::string socketArg = "--socket=" + socket_;
+      const std::string logArg = "--log=" + log_.string();
+      execlp("weston", "weston", "--backend=headless-backend.so", socketArg.c_str(), "--xwayland", "--width=1600",
+             "--height=1000", "--idle-time=0", logArg.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  ~HeadlessWeston() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      int status = 0;
+      waitpid(pid_, &status, 0);
+    }
+  }
+  // The X display of its XWayland (":N"), once weston has started it; "" after `seconds`.
+  std::string waitForXDisplay(double seconds) const {
+    for (int i = 0; i < seconds * 20; ++i) {
+      std::ifstream in(log_);
+      const std::string text((std::istreambuf_iterator<char>(in)), {});
+      const auto at = text.find("xserver listening on display ");
+      if (at != std::string::npos && fs::exists(runtime_ / socket_)) {
+        std::istringstream rest(text.substr(at + 29));
+        std::string display;
+        rest >> display;
+        return display;
+      }
+      usleep(50000);
+    }
+    return "";
+  }
+  std::string socket() const { return socket_; }
+  std::string log() const {
+    std::ifstream in(log_);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  }
+
+private:
+  fs::path runtime_, log_;
+  std::string socket_;
+  pid_t pid_ = -1;
+};
+
+TEST(GuiScreenshot, RendersTheSphereOnAHeadlessWaylandDesktopThroughXWayland) {
+  std::string missing;
+  for (const char* program : {"weston", "Xwayland"})
+    if (!onPath(program)) missing += std::string(missing.empty() ? "" : ", ") + program;
+  if (!missing.empty()) {
+    const char* required = std::getenv("MORPHOSPHERE_REQUIRE_DISPLAY");
+    const bool listed = listedInPackages("weston") && listedInPackages("xwayland");
+    if (required != nullptr && std::string(required) == "1" && listed)
+      FAIL() << missing << " not installed, though packaging/debian-packages.txt lists weston and xwayland";
+    GTEST_SKIP() << "no headless Wayland desktop to test on: " << missing << " not installed (apt install weston xwayland)";
+  }
+  const fs::path folder = scratchFolder("wayland");
+  const fs::path mesh = folder / "icosphere.ply";
+  ms::writePly(mesh, ms::makeIcosphere(3));
+  const HeadlessWeston weston(folder / "runtime");
+  const std::string display = weston.waitForXDisplay(15);
+  ASSERT_FALSE(display.empty()) << "weston did not start XWayland:\n" << weston.log();
+
+  // What a GNOME Wayland session sets; no QT_QPA_PLATFORM, so the program must choose xcb itself.
+  const std::string environment = "-u QT_QPA_PLATFORM XDG_SESSION_TYPE=wayland XDG_RUNTIME_DIR='" +
+                                  (folder / "runtime").string() + "' WAYLAND_DISPLAY=" + weston.socket() +
+                                  " DISPLAY=" + display;
+  const Screenshot screenshot = takeScreenshot("", folder / "window.png", mesh, environment);
+  ASSERT_TRUE(screenshot.problem.empty()) << screenshot.problem << "\nweston log:\n" << weston.log();
+  const QImage& image = screenshot.image;
+  ASSERT_GE(screenshot.w, 320);
+  ASSERT_LE(screenshot.x + screenshot.w, image.width());
+  ASSERT_LE(screenshot.y + screenshot.h, image.height());
+  // The surface (warm bone colour) fills the view centre, the cool background its corner.
+  const QColor centre = image.pixelColor(screenshot.x + screenshot.w / 2, screenshot.y + screenshot.h / 2);
+  const QColor corner = image.pixelColor(screenshot.x + 3, screenshot.y + 3);
+  EXPECT_GT(centre.red(), centre.blue() + 12) << "the 3D view shows no surface under XWayland";
+  EXPECT_LT(corner.red(), corner.blue()) << "the 3D view shows no background under XWayland";
+  fs::create_directories(fs::path(MORPHOSPHERE_BINARY_DIR) / "test-artifacts");
+  fs::copy_file(folder / "window.png", fs::path(MORPHOSPHERE_BINARY_DIR) / "test-artifacts" / "wayland_window.png",
+                fs::copy_options::overwrite_existing);
   fs::remove_all(folder);
 }
 

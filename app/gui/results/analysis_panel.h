@@ -1,0 +1,64 @@
+#pragma once
+// Analysis > Run: the run's settings (project, output folder, sampling level), Run and Cancel,
+// a progress bar with the pipeline's current stage and specimen, and the run report as a table
+// (per specimen: landmark error, folds, distortion, time). The work runs in AnalysisRun's worker;
+// a heartbeat timer records the largest gap of the GUI event loop while it runs.
+#include <QElapsedTimer>
+#include <QTimer>
+#include <QWidget>
+
+#include "app/gui/results/analysis_run.h"
+
+class QCheckBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
+namespace ms::gui {
+
+class AnalysisPanel : public QWidget {
+  Q_OBJECT
+public:
+  explicit AnalysisPanel(QWidget* parent = nullptr);
+
+  void setProjectFile(const QString& path);  // also proposes "<project folder>/results" as the output
+  QString projectFile() const { return projectFile_; }
+  void setOutputFolder(const QString& path);
+  void setSamplingLevel(int level);
+  AnalysisRun& run() { return run_; }
+  // The largest interval between two heartbeats of the event loop during the last run (ms).
+  double largestEventLoopGapMs() const { return largestGapMs_; }
+  // Shows report.json's rows (also for a results folder opened from disk).
+  void showReport(const QString& resultsFolder);
+
+public slots:
+  void startRun();
+
+signals:
+  void resultsReady(const QString& outputDir);  // a finished run (complete or partial)
+  void runFailed(const QString& message);
+
+private:
+  void setRunning(bool running);
+  void onHeartbeat();
+
+  QString projectFile_;
+  AnalysisRun run_;
+  QLabel* projectLabel_ = nullptr;
+  QLineEdit* outputEdit_ = nullptr;
+  QSpinBox* levelSpin_ = nullptr;
+  QCheckBox* overwriteBox_ = nullptr;
+  QPushButton* runButton_ = nullptr;
+  QPushButton* cancelButton_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QLabel* stageLabel_ = nullptr;
+  QTableWidget* table_ = nullptr;
+  QTimer heartbeat_;
+  QElapsedTimer sinceBeat_;
+  double largestGapMs_ = 0.0;
+};
+
+}  // namespace ms::gui

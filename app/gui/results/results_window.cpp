@@ -1,0 +1,344 @@
+#include "app/gui/results/results_window.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QVBoxLayout>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/gui/scene_widget.h"
+#include "core/common/atomic_file.h"
+#include "core/common/errors.h"
+#include "core/io/mesh_io.h"
+
+namespace ms::gui {
+namespace {
+
+constexpr int kSliderSteps = 1000;
+constexpr double kSweepSeconds = 2.0;  // one pass of the morph from t = 0 to 1 while playing
+
+const viz::Rgb kBackgroundBottom{0.13, 0.15, 0.19};
+const viz::Rgb kBackgroundTop{0.36, 0.39, 0.46};
+
+void prepareView(viz::SceneView& view) {
+  view.setBackground(kBackgroundBottom, kBackgroundTop);
+  view.setOrientationAxesVisible(true);
+}
+
+// The surface `surface` of `view` with new vertex positions (same count), replaced in place.
+int showPositions(viz::SceneView& view, std::optional<int> surface, const TriangleMesh& connectivity,
+                  const std::vector<Vec3>& positions, const viz::SurfaceStyle& style) {
+  TriangleMesh mesh;
+  mesh.vertices = positions;
+  mesh.triangles = connectivity.triangles;
+  if (surface) view.removeSurface(*surface);
+  return view.addSurface(mesh, style);
+}
+
+}  // namespace
+
+ResultsWindow::ResultsWindow(QWidget* parent) : QMainWindow(parent) {
+  setObjectName(QStringLiteral("resultsWindow"));
+  setWindowTitle(tr("Results — MorphoSphere"));
+  mainView_ = new SceneWidget;
+  tpsView_ = new SceneWidget;
+  prepareView(mainView_->view());
+  prepareView(tpsView_->view());
+  auto* splitter = new QSplitter;
+  splitter->addWidget(mainView_);
+  splitter->addWidget(tpsView_);
+  tpsView_->hide();
+  setCentralWidget(splitter);
+  buildControls();
+  playTimer_.setInterval(0);  // as fast as frames can be shown; t follows the clock
+  connect(&playTimer_, &QTimer::timeout, this, &ResultsWindow::advancePlayback);
+}
+
+ResultsWindow::~ResultsWindow() = default;
+
+void ResultsWindow::buildControls() {
+  auto* panel = new QWidget;
+  shapeCombo_ = new QComboBox;
+  shapeCombo_->setObjectName(QStringLiteral("resultsShape"));
+  shapeCombo_->addItem(tr("Group morph"), static_cast<int>(ResultsShape::GroupMorph));
+  shapeCombo_->addItem(tr("PC shape"), static_cast<int>(ResultsShape::PcShape));
+  shapeCombo_->addItem(tr("Specimen (remesh)"), static_cast<int>(ResultsShape::Specimen));
+  shapeCombo_->addItem(tr("Specimen on the sphere"), static_cast<int>(ResultsShape::SpecimenSphere));
+  specimenCombo_ = new QComboBox;
+  componentSpin_ = new QSpinBox;
+  componentSpin_->setPrefix(tr("PC"));
+  sdSpin_ = new QDoubleSpinBox;
+  sdSpin_->setRange(-3.0, 3.0);
+  sdSpin_->setSingleStep(0.1);
+  sdSpin_->setSuffix(tr(" SD"));
+  morphSlider_ = new QSlider(Qt::Horizontal);
+  morphSlider_->setObjectName(QStringLiteral("morphSlider"));
+  morphSlider_->setRange(0, kSliderSteps);
+  morphLabel_ = new QLabel;
+  morphLabel_->setMinimumWidth(morphLabel_->fontMetrics().horizontalAdvance(QStringLiteral("t = 0.000")));
+  playButton_ = new QPushButton(tr("Play"));
+  playButton_->setObjectName(QStringLiteral("morphPlay"));
+  playButton_->setCheckable(true);
+  auto* morphRow = new QHBoxLayout;
+  morphRow->addWidget(playButton_);
+  morphRow->addWidget(morphSlider_, 1);
+  morphRow->addWidget(morphLabel_);
+  tpsBox_ = new QCheckBox(tr("TPS morph beside (same t)"));
+  fieldCombo_ = new QComboBox;
+  fieldCombo_->setObjectName(QStringLiteral("resultsField"));
+  for (ResultsField f : {ResultsField::None, ResultsField::NormalDisplacement, ResultsField::TangentialDisplacement,
+                         ResultsField::LogAreaRatio})
+    fieldCombo_->addItem(tr(resultsFieldName(f)), static_cast<int>(f));
+  mapCombo_ = new QComboBox;
+  mapCombo_->addItem(tr("Automatic"), -1);
+  mapCombo_->addItem(tr("Cool-warm (diverging)"), static_cast<int>(viz::ColorMap::CoolWarm));
+  mapCombo_->addItem(tr("Viridis (sequential)"), static_cast<int>(viz::ColorMap::Viridis));
+  autoRangeBox_ = new QCheckBox(tr("Automatic range"));
+  autoRangeBox_->setChecked(true);
+  lowSpin_ = new QDoubleSpinBox;
+  highSpin_ = new QDoubleSpinBox;
+  for (QDoubleSpinBox* s : {lowSpin_, highSpin_}) {
+    s->setRange(-1e6, 1e6);
+    s->setDecimals(4);
+    s->setSingleStep(0.01);
+    s->setEnabled(false);
+  }
+  auto* rangeRow = new QHBoxLayout;
+  rangeRow->addWidget(autoRangeBox_);
+  rangeRow->addWidget(lowSpin_);
+  rangeRow->addWidget(highSpin_);
+  edgesBox_ = new QCheckBox(tr("Triangle edges"));
+  caption_ = new QLabel;
+  caption_->setObjectName(QStringLiteral("resultsCaption"));
+  caption_->setWordWrap(true);
+
+  auto* form = new QFormLayout(panel);
+  form->addRow(tr("Show:"), shapeCombo_);
+  form->addRow(tr("Specimen:"), specimenCombo_);
+  form->addRow(tr("Component:"), componentSpin_);
+  form->addRow(tr("Shape at:"), sdSpin_);
+  form->addRow(tr("Morph:"), morphRow);
+  form->addRow(QString(), tpsBox_);
+  form->addRow(tr("Colour by:"), fieldCombo_);
+  form->addRow(tr("Colour map:"), mapCombo_);
+  form->addRow(tr("Range:"), rangeRow);
+  form->addRow(QString(), edgesBox_);
+  form->addRow(caption_);
+
+  auto* dock = new QDockWidget(tr("Results"), this);
+  dock->setObjectName(QStringLiteral("resultsControls"));
+  dock->setWidget(panel);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+
+  auto changed = [this] { optionsChanged(); };
+  connect(shapeCombo_, &QComboBox::currentIndexChanged, this, changed);
+  connect(specimenCombo_, &QComboBox::currentIndexChanged, this, changed);
+  connect(componentSpin_, &QSpinBox::valueChanged, this, changed);
+  connect(sdSpin_, &QDoubleSpinBox::valueChanged, this, changed);
+  connect(morphSlider_, &QSlider::valueChanged, this, changed);
+  connect(tpsBox_, &QCheckBox::toggled, this, changed);
+  connect(fieldCombo_, &QComboBox::currentIndexChanged, this, changed);
+  connect(mapCombo_, &QComboBox::currentIndexChanged, this, changed);
+  connect(autoRangeBox_, &QCheckBox::toggled, this, [this](bool automatic) {
+    lowSpin_->setEnabled(!automatic);
+    highSpin_->setEnabled(!automatic);
+    optionsChanged();
+  });
+  connect(lowSpin_, &QDoubleSpinBox::valueChanged, this, changed);
+  connect(highSpin_, &QDoubleSpinBox::valueChanged, this, changed);
+  connect(edgesBox_, &QCheckBox::toggled, this, [this] { showShape(/*rebuild=*/true); });
+  connect(playButton_, &QPushButton::toggled, this, &ResultsWindow::setPlaying);
+}
+
+void ResultsWindow::openFolder(const QString& folder) {
+  auto model = std::make_unique<ResultsViewModel>(openResultsFolder(folder.toStdString()));
+  setPlaying(false);
+  model_ = std::move(model);
+  mainView_->view().clear();
+  tpsView_->view().clear();
+  mainSurface_.reset();
+  tpsSurface_.reset();
+  syncControlsFromModel();
+  setWindowTitle(tr("%1 — Results — MorphoSphere").arg(QDir(folder).dirName()));
+  showShape(/*rebuild=*/true);
+  mainView_->view().resetCamera();
+  tpsView_->view().resetCamera();
+  mainView_->refresh();
+}
+
+void ResultsWindow::syncControlsFromModel() {
+  syncing_ = true;
+  const ResultsFolder& f = model_->folder();
+  const ResultsViewOptions& o = model_->options();
+  specimenCombo_->clear();
+  for (const std::string& id : f.specimenIds) specimenCombo_->addItem(QString::fromStdString(id));
+  specimenCombo_->setCurrentText(QString::fromStdString(o.specimen));
+  componentSpin_->setRange(1, std::max(1, f.pca.componentCount()));
+  componentSpin_->setValue(o.component + 1);
+  sdSpin_->setValue(o.standardDeviations);
+  morphSlider_->setValue(static_cast<int>(o.t * kSliderSteps + 0.5));
+  shapeCombo_->setCurrentIndex(shapeCombo_->findData(static_cast<int>(o.shape)));
+  fieldCombo_->setCurrentIndex(fieldCombo_->findData(static_cast<int>(o.field)));
+  // Without a comparison there is no group morph, TPS or comparison field.
+  const bool comparison = model_->hasComparison();
+  tpsBox_->setEnabled(comparison);
+  fieldCombo_->setEnabled(comparison);
+  syncing_ = false;
+}
+
+void ResultsWindow::optionsChanged() {
+  if (syncing_ || !model_) return;
+  ResultsViewOptions o = model_->options();
+  o.shape = static_cast<ResultsShape>(shapeCombo_->currentData().toInt());
+  o.specimen = specimenCombo_->currentText().toStdString();
+  o.component = componentSpin_->value() - 1;
+  o.standardDeviations = sdSpin_->value();
+  o.t = static_cast<double>(morphSlider_->value()) / kSliderSteps;
+  o.field = static_cast<ResultsField>(fieldCombo_->currentData().toInt());
+  const int map = mapCombo_->currentData().toInt();
+  o.colorMap = map < 0 ? std::nullopt : std::optional<viz::ColorMap>(static_cast<viz::ColorMap>(map));
+  o.rangeLow = autoRangeBox_->isChecked() ? std::nullopt : std::optional<double>(lowSpin_->value());
+  o.rangeHigh = autoRangeBox_->isChecked() ? std::nullopt : std::optional<double>(highSpin_->value());
+  const bool rebuild = !model_->sameMeshAs(o) || o.shape != model_->options().shape;
+  try {
+    model_->setOptions(o);
+  } catch (const ms::Error& e) {
+    caption_->setText(QString::fromStdString(e.what()));
+    syncControlsFromModel();
+    return;
+  }
+  showShape(rebuild);
+}
+
+void ResultsWindow::showShape(bool rebuild) {
+  if (!model_) return;
+  const ResultsViewOptions& o = model_->options();
+  const bool morph = o.shape == ResultsShape::GroupMorph;
+  specimenCombo_->setEnabled(o.shape == ResultsShape::Specimen || o.shape == ResultsShape::SpecimenSphere);
+  componentSpin_->setEnabled(o.shape == ResultsShape::PcShape);
+  sdSpin_->setEnabled(o.shape == ResultsShape::PcShape);
+  morphSlider_->setEnabled(morph);
+  playButton_->setEnabled(morph);
+  morphLabel_->setText(QStringLiteral("t = %1").arg(o.t, 0, 'f', 3));
+  try {
+    viz::SurfaceStyle style;
+    style.showEdges = edgesBox_->isChecked();
+    viz::SceneView& view = mainView_->view();
+    if (rebuild && mainSurface_) {
+      view.removeSurface(*mainSurface_);
+      mainSurface_.reset();
+    }
+    const TriangleMesh& mesh = model_->mesh();
+    shownPositions_ = model_->positions();
+    mainSurface_ = showPositions(view, mainSurface_, mesh, shownPositions_, style);
+    if (const auto field = model_->field()) {
+      viz::ScalarColoring coloring;
+      coloring.name = field->title;
+      coloring.values = field->values;
+      coloring.map = o.colorMap.value_or(field->signedField ? viz::ColorMap::CoolWarm : viz::ColorMap::Viridis);
+      coloring.symmetricAroundZero = field->signedField && !o.rangeLow;
+      coloring.minimum = o.rangeLow;
+      coloring.maximum = o.rangeHigh;
+      view.setScalars(*mainSurface_, coloring);
+    }
+    const bool tps = morph && tpsBox_->isChecked() && model_->hasComparison();
+    tpsView_->setVisible(tps);
+    if (tps) {
+      tpsSurface_ = showPositions(tpsView_->view(), tpsSurface_, mesh, model_->tpsPositions(), style);
+      tpsView_->refresh();
+    }
+    caption_->setText(QString::fromStdString(model_->caption()));
+  } catch (const ms::Error& e) {
+    caption_->setText(QString::fromStdString(e.what()));
+  }
+  mainView_->refresh();
+  emit shown();
+}
+
+void ResultsWindow::setMorphT(double t) { morphSlider_->setValue(static_cast<int>(std::clamp(t, 0.0, 1.0) * kSliderSteps + 0.5)); }
+
+void ResultsWindow::setPlaying(bool playing) {
+  if (playing == playTimer_.isActive()) return;
+  playButton_->setChecked(playing);
+  playButton_->setText(playing ? tr("Pause") : tr("Play"));
+  if (playing) {
+    playClock_.start();
+    fpsClock_.start();
+    framesThisSecond_ = 0;
+    playTimer_.start();
+  } else {
+    playTimer_.stop();
+  }
+}
+
+void ResultsWindow::advancePlayback() {
+  // t follows the clock (ping-pong), so slow frames skip ahead instead of slowing the morph down.
+  const double dt = playClock_.restart() / 1000.0 / kSweepSeconds;
+  double t = static_cast<double>(morphSlider_->value()) / kSliderSteps + playDirection_ * dt;
+  if (t >= 1.0 || t <= 0.0) {
+    t = std::clamp(t, 0.0, 1.0);
+    playDirection_ = -playDirection_;
+  }
+  setMorphT(t);
+  ++framesThisSecond_;
+  if (fpsClock_.elapsed() >= 1000) {
+    playbackFps_ = framesThisSecond_ * 1000.0 / static_cast<double>(fpsClock_.restart());
+    framesThisSecond_ = 0;
+  }
+}
+
+void ResultsWindow::exportFigure(const FigureRequest& request) {
+  SceneWidget& widget = request.view == FigureRequest::View::Tps ? *tpsView_ : *mainView_;
+  if (request.format != QStringLiteral("png"))
+    throw InvalidInputError("Only PNG figures can be written by this build's viz export.");
+  widget.view().exportPng(request.path.toStdString(), request.width, request.height);
+}
+
+void ResultsWindow::exportMorphFrames(const QString& folder, int frames, int width, int height) {
+  if (!model_ || !model_->hasComparison()) throw InvalidInputError("These results have no group morph to export.");
+  if (frames < 2) throw InvalidInputError("A morph animation needs at least two frames.");
+  std::filesystem::create_directories(folder.toStdString());
+  const double keep = model_->options().t;
+  for (int i = 0; i < frames; ++i) {
+    setMorphT(static_cast<double>(i) / (frames - 1));
+    FigureRequest frame;
+    frame.path = QStringLiteral("%1/morph_%2.png").arg(folder).arg(i, 4, 10, QLatin1Char('0'));
+    frame.width = width;
+    frame.height = height;
+    exportFigure(frame);
+  }
+  setMorphT(keep);
+}
+
+void ResultsWindow::exportScoresCsv(const QString& path) const {
+  if (!model_) throw InvalidInputError("No results are open.");
+  // The run's own table, byte for byte (id, group, PC1..PCn; docs/analysis.md).
+  const std::filesystem::path source = model_->folder().folder / "pca" / "scores.csv";
+  std::ifstream in(source, std::ios::binary);
+  if (!in) throw FileError(source, "cannot be read.");
+  std::ostringstream text;
+  text << in.rdbuf();
+  writeTextFileAtomically(path.toStdString(), text.str());
+}
+
+void ResultsWindow::exportShownSurfacePly(const QString& path) const {
+  if (!model_ || !mainSurface_) throw InvalidInputError("No results surface is shown.");
+  TriangleMesh mesh;
+  mesh.vertices = shownPositions_;
+  mesh.triangles = model_->mesh().triangles;
+  writePly(path.toStdString(), mesh);
+}
+
+}  // namespace ms::gui
