@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QCheckBox>
+#include <QFile>
+#include <QXmlStreamReader>
 #include <QElapsedTimer>
 #include <QImage>
 #include <QProgressBar>
@@ -15,6 +18,7 @@
 #include <QSlider>
 #include <QTableWidget>
 #include <QTest>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -22,12 +26,16 @@
 #include "app/gui/main_window.h"
 #include "app/gui/results/analysis_panel.h"
 #include "app/gui/results/desktop_platform.h"
+#include "app/gui/results/pca_scatter_widget.h"
 #include "app/gui/results/results_controller.h"
 #include "app/gui/results/results_folder.h"
 #include "app/gui/results/results_window.h"
 #include "app/gui/results/run_report_rows.h"
 #include "app/gui/scene_widget.h"
 #include "core/io/mesh_io.h"
+#include "core/mesh/icosphere.h"
+#include "core/topology/topology_check.h"
+#include "viz/io/mesh_loader.h"
 #include "core/sample/sample_project.h"
 #include "tests/common/process_scratch.h"
 #include "tests/render/require_display.h"
@@ -90,6 +98,28 @@ TEST(DesktopPlatform, ForcesXcbOnlyOnAWaylandSessionWithoutTheUsersChoice) {
   EXPECT_FALSE(choosePlatform("", "offscreen").forceXcb);
 }
 
+TEST(PcaScatterModel, FindsTheNearestPointWithinTheRadiusAndNoneOutside) {
+  PcaScores scores;
+  scores.ids = {"a", "b", "c"};
+  scores.groups = {"A", "A", "B"};
+  scores.scores = {{-1.0, 0.5}, {0.0, -1.0}, {2.0, 1.0}};
+  scores.percent = {60.0, 30.0};
+  PcaScatterModel model(scores);
+  const PlotFrame frame{10, 10, 200, 100};
+  EXPECT_EQ(model.groups().size(), 2u);
+  EXPECT_EQ(model.axisTitle(true), "PC1 (60.0 %)");
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 p = model.toPixel(i, frame);
+    EXPECT_GT(p.x(), frame.left);  // inside the frame, padded
+    EXPECT_LT(p.x(), frame.left + frame.width);
+    EXPECT_EQ(model.pointAt(p.x() + 3, p.y() - 2, frame, 8.0), std::optional<int>(i));
+  }
+  // y grows upwards on screen: c (PC2 = 1) is above b (PC2 = -1).
+  EXPECT_LT(model.toPixel(2, frame).y(), model.toPixel(1, frame).y());
+  EXPECT_FALSE(model.pointAt(frame.left + frame.width - 1, frame.top + frame.height - 1, frame, 3.0).has_value());
+  EXPECT_THROW(model.setComponents(0, 2), InvalidInputError);
+}
+
 TEST(RunReportRows, ListsAnalysedFailedAndSkippedSpecimensWithTheirNumbers) {
   const nlohmann::json report = {
       {"format", "morphosphere-run-report"},
@@ -148,6 +178,7 @@ protected:
       if (!grabbed && panel.findChild<QProgressBar*>() != nullptr && panel.findChild<QProgressBar*>()->value() > 300) {
         saveGrab(*window_, "run_progress.png");
         grabbed = true;
+        panel.restartEventLoopGapMeasurement();  // the grab blocked the loop, not the run
       }
       return finished.count() + failed.count() > 0;
     }, 120);
@@ -219,6 +250,51 @@ TEST_F(ResultsGui, RunsTheSampleMorphsAndExports) {
     for (int x = 0; x < image.width(); ++x) different += image.pixel(x, y) != corner ? 1 : 0;
   EXPECT_GT(different, 640 * 480 / 20) << "the figure shows almost nothing but background";
 
+  // An SVG figure: well-formed XML whose text elements hold the scalar bar's title as text.
+  FigureRequest svg = png;
+  svg.path = QString::fromStdString((out.parent_path() / "figure.svg").string());
+  svg.format = QStringLiteral("svg");
+  results.exportFigure(svg);
+  QFile file(svg.path);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  QXmlStreamReader xml(&file);
+  QString texts;
+  while (!xml.atEnd()) {
+    if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QStringLiteral("text"))
+      texts += xml.readElementText(QXmlStreamReader::IncludeChildElements) + QLatin1Char('|');
+  }
+  EXPECT_FALSE(xml.hasError()) << xml.errorString().toStdString();
+  EXPECT_TRUE(texts.contains(QStringLiteral("Normal displacement"))) << texts.toStdString();
+
+  // The TPS morph beside: the same t, and the cameras follow each other.
+  auto* tps = results.findChild<QCheckBox*>(QStringLiteral("tpsBeside"));
+  ASSERT_NE(tps, nullptr);
+  tps->setChecked(true);
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&results.tpsView()));
+  QTest::mousePress(&results.mainView(), Qt::LeftButton, {}, QPoint(100, 100));
+  QTest::mouseMove(&results.mainView(), QPoint(180, 130));
+  QTest::mouseRelease(&results.mainView(), Qt::LeftButton, {}, QPoint(180, 130));
+  QTest::qWait(50);
+  const viz::CameraPose mainCamera = results.mainView().view().camera(), tpsCamera = results.tpsView().view().camera();
+  EXPECT_LT((mainCamera.position - tpsCamera.position).norm(), 1e-12);
+  EXPECT_LT((mainCamera.viewUp - tpsCamera.viewUp).norm(), 1e-12);
+  saveGrab(results, "morph_and_tps.png");
+
+  // The PCA panel: a click on a specimen's point shows that specimen's remesh.
+  PcaScatterPanel& pca = results.pcaPanel();
+  ASSERT_NE(pca.model(), nullptr);
+  ASSERT_EQ(pca.model()->scores().ids.size(), 6u);
+  const int clicked = 4;
+  const Vec2 at = pca.model()->toPixel(clicked, pca.plot().frame());
+  QTest::mouseClick(&pca.plot(), Qt::LeftButton, {}, QPoint(static_cast<int>(std::lround(at.x())), static_cast<int>(std::lround(at.y()))));
+  const std::string id = pca.model()->scores().ids[clicked];
+  const TriangleMesh remesh = readMesh(f.remesh(id));
+  ASSERT_EQ(results.shownPositions().size(), remesh.vertices.size());
+  double off = 0.0;
+  for (std::size_t i = 0; i < remesh.vertices.size(); ++i) off = std::max(off, (results.shownPositions()[i] - remesh.vertices[i]).norm());
+  EXPECT_EQ(off, 0.0) << "the clicked point's specimen " << id << " is not the one shown";
+  saveGrab(results, "pca_specimen.png");
+
   // Data exports: the scores table as the run wrote it, the shown surface as PLY.
   const fs::path csv = out.parent_path() / "scores.csv";
   results.exportScoresCsv(QString::fromStdString(csv.string()));
@@ -253,6 +329,67 @@ TEST_F(ResultsGui, CancelStopsWithinASecondAndLeavesNoOutputFolder) {
   EXPECT_FALSE(fs::exists(out));
   for (const auto& entry : fs::directory_iterator(out.parent_path()))
     EXPECT_EQ(entry.path().filename().string().find(".results.incomplete"), std::string::npos) << entry.path();
+}
+
+// Not a timing assertion: the frame rate of the morph slider on a level-7 surface (163,842
+// vertices), as a user drags it: positions from core, points and normals rewritten in place, render.
+TEST_F(ResultsGui, ReportsTheMorphFrameRateOnALevel7Surface) {
+  const fs::path out = scratch.fresh("level7") / "results";
+  fs::remove_all(out);
+  ASSERT_FALSE(runToEnd(sampleProject("level7_sample"), out, 7).isEmpty());
+  ResultsWindow& results = controller_->results();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&results));
+  ASSERT_EQ(results.shownPositions().size(), 163842u);
+  auto* slider = results.findChild<QSlider*>(QStringLiteral("morphSlider"));
+  std::vector<double> frames, updates, renders;
+  for (int i = 1; i <= 7; ++i) {
+    QElapsedTimer clock;
+    clock.start();
+    slider->setValue((i * 37) % 1001);  // the slider's change shows the frame synchronously
+    frames.push_back(clock.nsecsElapsed() * 1e-6);
+    updates.push_back(results.lastUpdateMs());
+    renders.push_back(results.lastRenderMs());
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  std::printf("[ timing ] morph frame on a level-7 surface (327,680 triangles), median of %zu: %.1f ms (%.1f fps); "
+              "positions + in-place update %.1f ms, render %.1f ms\n",
+              frames.size(), median(frames), 1000.0 / median(frames), median(updates), median(renders));
+  saveGrab(results, "morph_level7.png");
+}
+
+// Not a timing assertion: how long a 1,310,720-triangle mesh (icosphere level 8) takes from
+// File > Open to the surface on screen, and its phases measured separately (read, topology check,
+// upload + first render).
+TEST_F(ResultsGui, ReportsTheOpenTimeOfAMillionTriangleMesh) {
+  const fs::path mesh = scratch.fresh("big") / "level8.ply";
+  writePly(mesh, makeIcosphere(8));
+  QElapsedTimer clock;
+  clock.start();
+  window_->openFiles({QString::fromStdString(mesh.string())});
+  ASSERT_TRUE(waitFor([&] { return window_->scene().view().surfaceCount() > 0; }, 60));
+  const double shown = clock.nsecsElapsed() * 1e-9;
+  EXPECT_EQ(window_->specimens().specimen(0).mesh->triangleCount(), 1310720);
+
+  clock.restart();
+  const TriangleMesh read = viz::loadMesh(mesh);
+  const double reading = clock.nsecsElapsed() * 1e-9;
+  clock.restart();
+  const TopologyReport report = checkTopology(read);
+  const double checking = clock.nsecsElapsed() * 1e-9;
+  viz::SceneView& view = window_->scene().view();
+  view.clear();
+  clock.restart();
+  view.addSurface(read);
+  window_->scene().refresh();
+  const double upload = clock.nsecsElapsed() * 1e-9;
+  std::printf("[ timing ] 1,310,720 triangles: open to shown %.2f s; read %.2f s, topology check %.2f s, upload + "
+              "first render %.2f s\n",
+              shown, reading, checking, upload);
+  EXPECT_EQ(report.genus, std::optional<int>(0));
+  saveGrab(*window_, "open_level8.png");
 }
 
 }  // namespace

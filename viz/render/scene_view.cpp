@@ -656,6 +656,9 @@ void SceneView::attachToNativeWindow(std::uintptr_t windowId, int width, int hei
   detachFromWindow();
   impl_->attached.create(impl_->requireDisplay());
   impl_->attached.window->SetWindowId(reinterpret_cast<void*>(windowId));
+  // No multisampling on screen: VTK's default 8x MSAA made a level-7 frame 5x slower on Mesa's llvmpipe
+  // (1070 -> 229 ms, test_gui_results ReportsTheMorphFrameRate...), like the offscreen figures.
+  impl_->attached.window->SetMultiSamples(0);
   impl_->attached.axes = detail::addOrientationAxes(*impl_->attached.window);
   resizeWindow(width, height);
 }

@@ -31,6 +31,11 @@ public:
   AnalysisRun& run() { return run_; }
   // The largest interval between two heartbeats of the event loop during the last run (ms).
   double largestEventLoopGapMs() const { return largestGapMs_; }
+  // Starts the gap measurement anew (e.g. after a caller blocked the loop on purpose).
+  void restartEventLoopGapMeasurement() {
+    largestGapMs_ = 0.0;
+    sinceBeat_.restart();
+  }
   // Shows report.json's rows (also for a results folder opened from disk).
   void showReport(const QString& resultsFolder);
 

@@ -102,14 +102,19 @@ std::optional<ResultsFieldValues> ResultsViewModel::field() {
   out.values = it->second;
   // The meshes are unit-volume Procrustes shapes (docs/analysis.md): lengths are in units of the
   // cube root of the volume, not millimetres.
+  const char* units = "unit-volume length";
   switch (options_.field) {
     case ResultsField::NormalDisplacement:
-      out.title = "Normal displacement (unit-volume lengths, + outward)";
+      out.title = "Normal displacement, + outward";
+      out.units = units;
       out.signedField = true;
       break;
-    case ResultsField::TangentialDisplacement: out.title = "Tangential displacement (unit-volume lengths)"; break;
+    case ResultsField::TangentialDisplacement:
+      out.title = "Tangential displacement";
+      out.units = units;
+      break;
     default:
-      out.title = "Growth: log area ratio (+ expands)";
+      out.title = "Growth: log area ratio, + expands";
       out.signedField = true;
       break;
   }

@@ -33,7 +33,8 @@ struct ResultsViewOptions {
 
 // A field as the view colours it.
 struct ResultsFieldValues {
-  std::string title;   // with units
+  std::string title;
+  std::string units;
   std::vector<double> values;
   bool signedField = false;  // diverging map centred on zero
 };

@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QEvent>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -13,14 +14,18 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "app/gui/results/pca_scatter_widget.h"
 #include "app/gui/scene_widget.h"
 #include "core/common/atomic_file.h"
 #include "core/common/errors.h"
 #include "core/io/mesh_io.h"
+#include "viz/render/figure_output.h"
 
 namespace ms::gui {
 namespace {
@@ -36,14 +41,36 @@ void prepareView(viz::SceneView& view) {
   view.setOrientationAxesVisible(true);
 }
 
-// The surface `surface` of `view` with new vertex positions (same count), replaced in place.
+// Shows `positions` on `connectivity`: in place when the surface exists (morph frames: no prop
+// rebuilt), else as a new surface.
 int showPositions(viz::SceneView& view, std::optional<int> surface, const TriangleMesh& connectivity,
                   const std::vector<Vec3>& positions, const viz::SurfaceStyle& style) {
+  if (surface) {
+    view.setSurfacePositions(*surface, positions);
+    return *surface;
+  }
   TriangleMesh mesh;
   mesh.vertices = positions;
   mesh.triangles = connectivity.triangles;
-  if (surface) view.removeSurface(*surface);
   return view.addSurface(mesh, style);
+}
+
+viz::FigureOutput::Format figureFormat(const QString& format) {
+  if (format == QStringLiteral("svg")) return viz::FigureOutput::Format::Svg;
+  if (format == QStringLiteral("pdf")) return viz::FigureOutput::Format::Pdf;
+  if (format == QStringLiteral("png")) return viz::FigureOutput::Format::Png;
+  throw InvalidInputError("Unknown figure format '" + format.toStdString() + "' (png, svg or pdf).");
+}
+
+// The colour range of `values`: [min, max], or [-m, m] with m = max |value| for signed fields.
+std::pair<double, double> automaticRange(const std::vector<double>& values, bool symmetric) {
+  if (values.empty()) return {0.0, 1.0};
+  const auto [low, high] = std::minmax_element(values.begin(), values.end());
+  if (symmetric) {
+    const double m = std::max(std::abs(*low), std::abs(*high));
+    return m > 0.0 ? std::pair(-m, m) : std::pair(-1.0, 1.0);
+  }
+  return *low < *high ? std::pair(*low, *high) : std::pair(*low, *low + 1.0);
 }
 
 }  // namespace
@@ -61,6 +88,8 @@ ResultsWindow::ResultsWindow(QWidget* parent) : QMainWindow(parent) {
   tpsView_->hide();
   setCentralWidget(splitter);
   buildControls();
+  mainView_->installEventFilter(this);
+  tpsView_->installEventFilter(this);
   playTimer_.setInterval(0);  // as fast as frames can be shown; t follows the clock
   connect(&playTimer_, &QTimer::timeout, this, &ResultsWindow::advancePlayback);
 }
@@ -95,6 +124,7 @@ void ResultsWindow::buildControls() {
   morphRow->addWidget(morphSlider_, 1);
   morphRow->addWidget(morphLabel_);
   tpsBox_ = new QCheckBox(tr("TPS morph beside (same t)"));
+  tpsBox_->setObjectName(QStringLiteral("tpsBeside"));
   fieldCombo_ = new QComboBox;
   fieldCombo_->setObjectName(QStringLiteral("resultsField"));
   for (ResultsField f : {ResultsField::None, ResultsField::NormalDisplacement, ResultsField::TangentialDisplacement,
@@ -160,6 +190,27 @@ void ResultsWindow::buildControls() {
   connect(highSpin_, &QDoubleSpinBox::valueChanged, this, changed);
   connect(edgesBox_, &QCheckBox::toggled, this, [this] { showShape(/*rebuild=*/true); });
   connect(playButton_, &QPushButton::toggled, this, &ResultsWindow::setPlaying);
+
+  pcaPanel_ = new PcaScatterPanel;
+  auto* pcaDock = new QDockWidget(tr("PCA Scores"), this);
+  pcaDock->setObjectName(QStringLiteral("pcaScores"));
+  pcaDock->setWidget(pcaPanel_);
+  pcaDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::LeftDockWidgetArea, pcaDock);
+  connect(pcaPanel_, &PcaScatterPanel::specimenClicked, this, &ResultsWindow::showSpecimen);
+}
+
+void ResultsWindow::showSpecimen(const QString& id) {
+  if (!model_) return;
+  const QSignalBlocker block(specimenCombo_);
+  specimenCombo_->setCurrentText(id);
+  const int specimen = shapeCombo_->findData(static_cast<int>(ResultsShape::Specimen));
+  if (shapeCombo_->currentIndex() != specimen && shapeCombo_->currentIndex() !=
+                                                     shapeCombo_->findData(static_cast<int>(ResultsShape::SpecimenSphere))) {
+    const QSignalBlocker blockShape(shapeCombo_);
+    shapeCombo_->setCurrentIndex(specimen);
+  }
+  optionsChanged();
 }
 
 void ResultsWindow::openFolder(const QString& folder) {
@@ -170,7 +221,9 @@ void ResultsWindow::openFolder(const QString& folder) {
   tpsView_->view().clear();
   mainSurface_.reset();
   tpsSurface_.reset();
+  fieldShown_.reset();
   syncControlsFromModel();
+  pcaPanel_->setScores(model_->folder().pca);
   setWindowTitle(tr("%1 — Results — MorphoSphere").arg(QDir(folder).dirName()));
   showShape(/*rebuild=*/true);
   mainView_->view().resetCamera();
@@ -232,39 +285,95 @@ void ResultsWindow::showShape(bool rebuild) {
   morphSlider_->setEnabled(morph);
   playButton_->setEnabled(morph);
   morphLabel_->setText(QStringLiteral("t = %1").arg(o.t, 0, 'f', 3));
+  std::optional<int> selected;
+  if (o.shape == ResultsShape::Specimen || o.shape == ResultsShape::SpecimenSphere) {
+    const auto& ids = model_->folder().pca.ids;
+    const auto it = std::find(ids.begin(), ids.end(), o.specimen);
+    if (it != ids.end()) selected = static_cast<int>(it - ids.begin());
+  }
+  pcaPanel_->plot().setSelected(selected);
   try {
     viz::SurfaceStyle style;
     style.showEdges = edgesBox_->isChecked();
     viz::SceneView& view = mainView_->view();
-    if (rebuild && mainSurface_) {
-      view.removeSurface(*mainSurface_);
+    if (rebuild) {
+      if (mainSurface_) view.removeSurface(*mainSurface_);
+      if (tpsSurface_) tpsView_->view().removeSurface(*tpsSurface_);
       mainSurface_.reset();
+      tpsSurface_.reset();
     }
     const TriangleMesh& mesh = model_->mesh();
-    shownPositions_ = model_->positions();
-    mainSurface_ = showPositions(view, mainSurface_, mesh, shownPositions_, style);
-    if (const auto field = model_->field()) {
+    QElapsedTimer update;
+    update.start();
+    mainSurface_ = showPositions(view, mainSurface_, mesh, model_->positions(), style);
+    lastUpdateMs_ = static_cast<double>(update.nsecsElapsed()) * 1e-6;
+    const auto field = model_->field();
+    if (field && (rebuild || !fieldShown_ || *fieldShown_ != o.field || o.colorMap != mapShown_)) {
       viz::ScalarColoring coloring;
       coloring.name = field->title;
+      coloring.units = field->units;
       coloring.values = field->values;
       coloring.map = o.colorMap.value_or(field->signedField ? viz::ColorMap::CoolWarm : viz::ColorMap::Viridis);
-      coloring.symmetricAroundZero = field->signedField && !o.rangeLow;
-      coloring.minimum = o.rangeLow;
-      coloring.maximum = o.rangeHigh;
+      coloring.symmetricAroundZero = field->signedField;
       view.setScalars(*mainSurface_, coloring);
+      fieldRange_ = automaticRange(field->values, field->signedField);
+    } else if (!field && fieldShown_) {
+      view.clearScalars(*mainSurface_);
+    }
+    fieldShown_ = field ? std::optional<ResultsField>(o.field) : std::nullopt;
+    mapShown_ = o.colorMap;
+    if (field) {
+      const double low = o.rangeLow.value_or(fieldRange_.first);
+      const double high = o.rangeHigh.value_or(fieldRange_.second);
+      if (low < high) view.setScalarRange(*mainSurface_, low, high);
+      if (!o.rangeLow) {
+        // Automatic: show the range in use, as the start of a typed one.
+        const bool wasSyncing = syncing_;
+        syncing_ = true;
+        lowSpin_->setValue(fieldRange_.first);
+        highSpin_->setValue(fieldRange_.second);
+        syncing_ = wasSyncing;
+      }
     }
     const bool tps = morph && tpsBox_->isChecked() && model_->hasComparison();
     tpsView_->setVisible(tps);
     if (tps) {
+      const bool first = !tpsSurface_;
       tpsSurface_ = showPositions(tpsView_->view(), tpsSurface_, mesh, model_->tpsPositions(), style);
+      if (first) tpsView_->view().setCamera(view.camera());
       tpsView_->refresh();
     }
     caption_->setText(QString::fromStdString(model_->caption()));
   } catch (const ms::Error& e) {
     caption_->setText(QString::fromStdString(e.what()));
   }
+  QElapsedTimer render;
+  render.start();
   mainView_->refresh();
+  lastRenderMs_ = static_cast<double>(render.nsecsElapsed()) * 1e-6;
   emit shown();
+}
+
+bool ResultsWindow::eventFilter(QObject* watched, QEvent* event) {
+  const QEvent::Type type = event->type();
+  if (type == QEvent::MouseMove || type == QEvent::Wheel || type == QEvent::MouseButtonRelease) {
+    SceneWidget* from = watched == tpsView_ ? tpsView_ : mainView_;
+    SceneWidget* to = from == mainView_ ? tpsView_ : mainView_;
+    // After the widget has handled the event (and so moved its camera).
+    QMetaObject::invokeMethod(this, [this, from, to] { linkCamera(*from, *to); }, Qt::QueuedConnection);
+  }
+  return QMainWindow::eventFilter(watched, event);
+}
+
+void ResultsWindow::linkCamera(SceneWidget& from, SceneWidget& to) {
+  if (!to.isVisible()) return;
+  to.view().setCamera(from.view().camera());
+  to.refresh();
+}
+
+const std::vector<Vec3>& ResultsWindow::shownPositions() const {
+  static const std::vector<Vec3> none;
+  return mainSurface_ ? mainView_->view().surfaceMesh(*mainSurface_).vertices : none;
 }
 
 void ResultsWindow::setMorphT(double t) { morphSlider_->setValue(static_cast<int>(std::clamp(t, 0.0, 1.0) * kSliderSteps + 0.5)); }
@@ -300,10 +409,14 @@ void ResultsWindow::advancePlayback() {
 }
 
 void ResultsWindow::exportFigure(const FigureRequest& request) {
-  SceneWidget& widget = request.view == FigureRequest::View::Tps ? *tpsView_ : *mainView_;
-  if (request.format != QStringLiteral("png"))
-    throw InvalidInputError("Only PNG figures can be written by this build's viz export.");
-  widget.view().exportPng(request.path.toStdString(), request.width, request.height);
+  const SceneWidget& widget = request.view == FigureRequest::View::Tps ? *tpsView_ : *mainView_;
+  viz::FigureOutput out;
+  out.path = request.path.toStdString();
+  out.width = request.width;
+  out.height = request.height;
+  out.format = figureFormat(request.format);
+  out.transparentBackground = request.transparentBackground;
+  const_cast<SceneWidget&>(widget).view().exportFigure(out);
 }
 
 void ResultsWindow::exportMorphFrames(const QString& folder, int frames, int width, int height) {
@@ -336,7 +449,7 @@ void ResultsWindow::exportScoresCsv(const QString& path) const {
 void ResultsWindow::exportShownSurfacePly(const QString& path) const {
   if (!model_ || !mainSurface_) throw InvalidInputError("No results surface is shown.");
   TriangleMesh mesh;
-  mesh.vertices = shownPositions_;
+  mesh.vertices = shownPositions();
   mesh.triangles = model_->mesh().triangles;
   writePly(path.toStdString(), mesh);
 }

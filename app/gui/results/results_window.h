@@ -24,6 +24,7 @@ class QSpinBox;
 namespace ms::gui {
 
 class SceneWidget;
+class PcaScatterPanel;
 
 class ResultsWindow : public QMainWindow {
   Q_OBJECT
@@ -37,13 +38,19 @@ public:
   ResultsViewModel* model() { return model_.get(); }
   SceneWidget& mainView() { return *mainView_; }
   SceneWidget& tpsView() { return *tpsView_; }
-  // The positions currently shown by the main view (what the user sees).
-  const std::vector<Vec3>& shownPositions() const { return shownPositions_; }
+  PcaScatterPanel& pcaPanel() { return *pcaPanel_; }
+  // Shows one specimen's remesh (as a click on its PCA point does).
+  void showSpecimen(const QString& id);
+  // The vertex positions the main view's surface holds (the rendered points), empty before results.
+  const std::vector<Vec3>& shownPositions() const;
   void setMorphT(double t);     // moves the slider (and so the view)
   void setPlaying(bool playing);
   bool playing() const { return playTimer_.isActive(); }
   // Frames shown per second while playing (the last second measured), 0 before.
   double playbackFps() const { return playbackFps_; }
+  // The last frame's cost: new positions computed and written into the surface in place, and the render.
+  double lastUpdateMs() const { return lastUpdateMs_; }
+  double lastRenderMs() const { return lastRenderMs_; }
 
   // Exports (also used by the menus and tests).
   void exportFigure(const FigureRequest& request);
@@ -54,6 +61,10 @@ public:
 signals:
   void shown();  // after every change of the view
 
+protected:
+  // Camera moves in either 3D view are copied to the other (the TPS and consistent morphs side by side).
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
   void buildControls();
   void buildMenus();
@@ -61,12 +72,15 @@ private:
   void showShape(bool rebuild);
   void syncControlsFromModel();
   void advancePlayback();
+  void linkCamera(SceneWidget& from, SceneWidget& to);
 
   std::unique_ptr<ResultsViewModel> model_;
   SceneWidget* mainView_ = nullptr;
   SceneWidget* tpsView_ = nullptr;
   std::optional<int> mainSurface_, tpsSurface_;  // SceneView::SurfaceId
-  std::vector<Vec3> shownPositions_;
+  std::optional<ResultsField> fieldShown_;
+  std::optional<viz::ColorMap> mapShown_;
+  std::pair<double, double> fieldRange_{0.0, 1.0};
   QComboBox* shapeCombo_ = nullptr;
   QComboBox* specimenCombo_ = nullptr;
   QSpinBox* componentSpin_ = nullptr;
@@ -82,6 +96,7 @@ private:
   QDoubleSpinBox* highSpin_ = nullptr;
   QCheckBox* edgesBox_ = nullptr;
   QLabel* caption_ = nullptr;
+  PcaScatterPanel* pcaPanel_ = nullptr;
   bool syncing_ = false;
   QTimer playTimer_;
   QElapsedTimer playClock_;
@@ -89,6 +104,8 @@ private:
   int framesThisSecond_ = 0;
   QElapsedTimer fpsClock_;
   double playbackFps_ = 0.0;
+  double lastUpdateMs_ = 0.0;
+  double lastRenderMs_ = 0.0;
 };
 
 }  // namespace ms::gui
