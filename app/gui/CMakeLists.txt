@@ -16,6 +16,9 @@ target_link_libraries(ms_app_gui PUBLIC
   ms_core_pipeline ms_core_analysis ms_core_project ms_core_prepare ms_core_landmarks ms_core_topology ms_core_io
   ms_core_mesh ms_core_common
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Concurrent Threads::Threads)
+# libxcb: the screenshot reads a window's own pixels (results/window_grab.h).
+find_library(XCB_LIBRARY xcb REQUIRED)
+target_link_libraries(ms_app_gui PRIVATE ${XCB_LIBRARY})
 morphosphere_warnings(ms_app_gui)
 
 add_executable(morphosphere main.cpp)

@@ -8,6 +8,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QWindow>
 #include <QPixmap>
 #include <QScreen>
 #include <QTimer>
@@ -16,20 +18,33 @@
 #include "app/gui/main_window.h"
 #include "app/gui/results/desktop_platform.h"
 #include "app/gui/results/results_controller.h"
+#include "app/gui/results/window_grab.h"
 
 namespace {
 
 // Saves a grab of the window, including the natively rendered 3D view, and quits. Prints the
 // 3D view's rectangle inside the image so that tests can look at exactly that region.
 void takeScreenshotAndQuit(ms::gui::MainWindow& window, const QString& path) {
+  // Under a window manager (e.g. weston's for XWayland) the window is reparented and exposed some
+  // time after show(); grabbing before that gives black. Wait for the exposure (at most 10 s).
+  QElapsedTimer exposure;
+  exposure.start();
+  while (window.windowHandle() != nullptr && !window.windowHandle()->isExposed() && exposure.elapsed() < 10000) {
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
+  }
   window.scene().refresh();
   // Let the window manager and layout settle before the final render and grab.
   QTimer::singleShot(250, &window, [&window, path] {
     // Settle pending layout and expose events, then render synchronously right before the grab.
     QApplication::processEvents();
     window.scene().refresh();
+    // The window's own pixels (also under XWayland, where a grab of the screen is black), else
+    // the screen's grab (platforms other than xcb).
+    QImage image = window.windowHandle() != nullptr ? ms::gui::grabNativeWindow(*window.windowHandle()) : QImage();
     QScreen* screen = window.screen();
-    const QPixmap pixmap = screen != nullptr ? screen->grabWindow(window.winId()) : QPixmap();
+    const QPixmap pixmap = !image.isNull() ? QPixmap::fromImage(image)
+                           : screen != nullptr ? screen->grabWindow(window.winId())
+                                               : QPixmap();
     if (pixmap.isNull() || !pixmap.save(path, "PNG")) {
       std::fprintf(stderr, "morphosphere: could not save the screenshot to %s\n", path.toLocal8Bit().constData());
       QApplication::exit(1);
