@@ -43,6 +43,17 @@ Rgb coolWarmAt(double t) {
   return {rgb[0], rgb[1], rgb[2]};
 }
 
+// Three-anchor diverging map, linear in sRGB between low - middle - high (bytes).
+Rgb divergingAt(double t, const std::array<int, 3>& low, const std::array<int, 3>& high) {
+  constexpr std::array<int, 3> kMiddle{0xf2, 0xf2, 0xf2};
+  const bool upper = t >= 0.5;
+  const double w = upper ? 2.0 * t - 1.0 : 2.0 * t;
+  const auto& a = upper ? kMiddle : low;
+  const auto& b = upper ? high : kMiddle;
+  return {((1.0 - w) * a[0] + w * b[0]) * kByte, ((1.0 - w) * a[1] + w * b[1]) * kByte,
+          ((1.0 - w) * a[2] + w * b[2]) * kByte};
+}
+
 }  // namespace
 
 Rgb colorMapAt(ColorMap map, double t) {
@@ -52,6 +63,12 @@ Rgb colorMapAt(ColorMap map, double t) {
       return coolWarmAt(t);
     case ColorMap::Viridis:
       return viridisAt(t);
+    case ColorMap::GreenRed:
+      return divergingAt(t, {0x1a, 0x98, 0x50}, {0xd7, 0x30, 0x27});
+    case ColorMap::PurpleYellow:
+      return divergingAt(t, {0x54, 0x27, 0x88}, {0xe6, 0xab, 0x02});
+    case ColorMap::BlueOrange:
+      return divergingAt(t, {0x21, 0x66, 0xac}, {0xe0, 0x82, 0x14});
   }
   return {};
 }
@@ -62,6 +79,12 @@ std::string colorMapName(ColorMap map) {
       return "cool-warm";
     case ColorMap::Viridis:
       return "viridis";
+    case ColorMap::GreenRed:
+      return "green-red";
+    case ColorMap::PurpleYellow:
+      return "purple-yellow";
+    case ColorMap::BlueOrange:
+      return "blue-orange";
   }
   return "unknown";
 }

@@ -1,0 +1,1 @@
+morphosphere_core_module(results DEPENDS ms_core_io ms_core_mesh ms_core_analysis ms_core_common nlohmann_json::nlohmann_json)
