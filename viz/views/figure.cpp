@@ -1,0 +1,513 @@
+#include "viz/views/figure.h"
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkOggTheoraWriter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+
+#include "core/analysis/morph.h"
+#include "core/analysis/surface_distance.h"
+#include "core/common/errors.h"
+#include "core/io/mesh_io.h"
+#include "viz/views/pca_chart.h"
+#include "viz/views/surface_views.h"
+
+namespace ms::viz {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::pair<ViewKind, const char*> kViewNames[] = {
+    {ViewKind::Grid, "grid"},       {ViewKind::Texture, "texture"},       {ViewKind::Lod, "lod"},
+    {ViewKind::Normal, "normal"},   {ViewKind::Tangential, "tangential"}, {ViewKind::Growth, "growth"},
+    {ViewKind::Morph, "morph"},     {ViewKind::Tps, "tps"},               {ViewKind::Sphere, "sphere"},
+    {ViewKind::Pca, "pca"}};
+
+bool needsComparison(ViewKind kind) {
+  return kind == ViewKind::Normal || kind == ViewKind::Tangential || kind == ViewKind::Growth ||
+         kind == ViewKind::Morph || kind == ViewKind::Tps;
+}
+
+const Rgb kPaperBackground{1.0, 1.0, 1.0};
+
+// What every surface view of one folder shares: the canonical pose (from the grand mean and its
+// landmarks) and the remesh's sphere image (the icosphere of the sampling level).
+struct FolderGeometry {
+  Pose pose;
+  TriangleMesh sphere;                   // icosphere: sphere position of remesh vertex k
+  Eigen::Matrix3d sphereToWorld;         // sphere image -> posed world (pose · Kabsch fit)
+  Eigen::Matrix3d gridFrame;             // sphere -> grid coordinates
+};
+
+FolderGeometry folderGeometry(const ResultsFolder& results, const FigureSpec& spec) {
+  FolderGeometry g;
+  const TriangleMesh grand = readMean(results, "all");
+  g.pose = canonicalPose(grand.vertices, meanLandmarks(results, "all"), poseOptions(results));
+  g.sphere = samplingSphere(results);
+  if (g.sphere.vertexCount() != grand.vertexCount()) {
+    throw InvalidInputError("The means of '" + results.dir.string() + "' have " + std::to_string(grand.vertexCount()) +
+                            " vertices, the level-" + std::to_string(results.samplingLevel) + " icosphere " +
+                            std::to_string(g.sphere.vertexCount()) + "; the folder is inconsistent.");
+  }
+  const Eigen::Matrix3d fit = sphereToSurfaceRotation(g.sphere.vertices, grand.vertices);
+  g.sphereToWorld = g.pose.rotation * fit;
+  std::optional<std::pair<Vec3, Vec3>> poles;
+  if (spec.poleLandmarks) {
+    const auto consensus = consensusLandmarks(results);
+    auto find = [&](const std::string& name) {
+      for (const LabelledPoint& p : consensus) {
+        if (p.label == name) return p.position;
+      }
+      throw InvalidInputError("The pole landmark '" + name + "' is not in the consensus (consensus.csv).");
+    };
+    poles = std::make_pair(find(spec.poleLandmarks->first), find(spec.poleLandmarks->second));
+  }
+  g.gridFrame = gridFrame(g.pose, fit, poles);
+  return g;
+}
+
+std::string defaultGroup(const ResultsFolder& results) {
+  return results.comparison ? results.comparison->first : std::string("all");
+}
+
+// The posed surface and landmarks of the spec's specimen or mean.
+struct ChosenSurface {
+  TriangleMesh mesh;
+  std::vector<LabelledPoint> landmarks;
+};
+
+std::vector<LabelledPoint> posed(const Pose& pose, std::vector<LabelledPoint> points) {
+  for (LabelledPoint& p : points) p.position = pose.apply(p.position);
+  return points;
+}
+
+TriangleMesh posed(const Pose& pose, TriangleMesh mesh) {
+  mesh.vertices = pose.apply(mesh.vertices);
+  return mesh;
+}
+
+ChosenSurface chosenSurface(const ResultsFolder& results, const FigureSpec& spec, const Pose& pose) {
+  if (spec.specimen) {
+    return {posed(pose, readRemesh(results, *spec.specimen)), posed(pose, alignedLandmarks(results, *spec.specimen))};
+  }
+  const std::string group = spec.group ? *spec.group : defaultGroup(results);
+  return {posed(pose, readMean(results, group)), posed(pose, meanLandmarks(results, group))};
+}
+
+void finishScene(SceneView& view, const FigureSpec& spec, const std::vector<LabelledPoint>& landmarks) {
+  if (spec.showLandmarks) showLandmarks(view, landmarks);
+  view.setBackground(kPaperBackground);
+  const CameraDirection camera = cameraDirection(spec.camera.value_or(CameraPreset::Left));
+  view.setCameraFitting(camera.direction, camera.up);
+}
+
+// Keeps the view objects alive as long as the scene (their layers are updated through them).
+struct MorphScene {
+  TriangleMesh from, target;
+  std::unique_ptr<SphericalGridView> grid;
+  SceneView::SurfaceId surface = 0;
+};
+
+std::vector<Vec3> tpsPositions(const TriangleMesh& from, const TriangleMesh& tps, double t) {
+  return morphPositions(from.vertices, tps.vertices, t);  // (1 − t)·from + t·tps
+}
+
+void buildMorph(SceneView& view, const ResultsFolder& results, const FigureSpec& spec, const FolderGeometry& g,
+                MorphScene& scene, bool tps) {
+  scene.from = posed(g.pose, readMean(results, results.comparison->first));
+  scene.target = tps ? posed(g.pose, readTpsWarp(results)) : posed(g.pose, readMean(results, results.comparison->second));
+  TriangleMesh now = scene.from;
+  now.vertices = morphPositions(scene.from.vertices, scene.target.vertices, spec.t);
+  scene.surface = view.addSurface(now);
+  if (tps && spec.tpsDistanceColoring) {
+    const TriangleMesh to = posed(g.pose, readMean(results, results.comparison->second));
+    ScalarColoring coloring;
+    coloring.name = "Distance of the TPS morph to the target mean";
+    coloring.units = "unit-volume length";
+    coloring.values = distancesToSurface(now.vertices, to.vertices, to.triangles);
+    coloring.map = ColorMap::Viridis;
+    coloring.minimum = 0.0;
+    view.setScalars(scene.surface, coloring);
+  }
+  GridViewOptions options;
+  options.spacingDegrees = spec.gridSpacingDegrees;
+  scene.grid = std::make_unique<SphericalGridView>(now, g.sphere.vertices, g.gridFrame, options);
+  scene.grid->apply(view);
+  // Landmarks move with the morph: the means' landmarks interpolated (TPS: exact at the landmarks).
+  auto from = posed(g.pose, meanLandmarks(results, results.comparison->first));
+  const auto to = posed(g.pose, meanLandmarks(results, results.comparison->second));
+  for (LabelledPoint& l : from) {
+    for (const LabelledPoint& m : to) {
+      if (m.label == l.label) l.position = (1.0 - spec.t) * l.position + spec.t * m.position;
+    }
+  }
+  finishScene(view, spec, from);
+}
+
+void requireDisplay() {
+  const std::string reason = renderingUnavailableReason();
+  if (!reason.empty()) {
+    throw Error("Rendering needs an X display: " + reason +
+                " Run the command under xvfb-run (xvfb-run -a -s \"-screen 0 1920x1080x24\" morphosphere-cli render ...)"
+                " or start a private Xvfb and set DISPLAY.");
+  }
+}
+
+// A fresh, empty staging folder beside `dir`, renamed onto `dir` by commit(); removed otherwise.
+class StagedFolder {
+public:
+  explicit StagedFolder(const fs::path& dir) : dir_(dir) {
+    if (fs::exists(dir) && !(fs::is_directory(dir) && fs::is_empty(dir))) {
+      throw InvalidInputError("The output folder '" + dir.string() + "' exists and is not empty; choose a new folder.");
+    }
+    staging_ = dir.parent_path() / ("." + dir.filename().string() + ".partial");
+    std::error_code ignored;
+    fs::remove_all(staging_, ignored);
+    fs::create_directories(staging_);
+  }
+  ~StagedFolder() {
+    if (!committed_) {
+      std::error_code ignored;
+      fs::remove_all(staging_, ignored);
+    }
+  }
+  StagedFolder(const StagedFolder&) = delete;
+  StagedFolder& operator=(const StagedFolder&) = delete;
+  const fs::path& path() const { return staging_; }
+  std::vector<fs::path> commit(const std::vector<std::string>& names) {
+    std::error_code ignored;
+    fs::remove(dir_, ignored);  // an empty folder given as the target
+    fs::rename(staging_, dir_);
+    committed_ = true;
+    std::vector<fs::path> out;
+    for (const std::string& n : names) out.push_back(dir_ / n);
+    return out;
+  }
+
+private:
+  fs::path dir_, staging_;
+  bool committed_ = false;
+};
+
+FigureOutput pngOutput(const fs::path& path, int width, int height) {
+  FigureOutput out;
+  out.path = path;
+  out.width = width;
+  out.height = height;
+  out.format = FigureOutput::Format::Png;
+  return out;
+}
+
+// RGBA tiles pasted into one image (white ground), rows top first.
+struct Canvas {
+  TextureImage image;
+  Canvas(int width, int height) : image{width, height, std::vector<std::uint8_t>(4 * static_cast<std::size_t>(width) * height, 255)} {}
+  void paste(const std::vector<std::uint8_t>& rgba, int w, int h, int x0, int y0) {
+    for (int y = 0; y < h && y0 + y < image.height; ++y) {
+      const int copy = std::min(w, image.width - x0);
+      std::memcpy(&image.rgba[4 * (static_cast<std::size_t>(y0 + y) * image.width + x0)],
+                  &rgba[4 * static_cast<std::size_t>(y) * w], 4 * static_cast<std::size_t>(copy));
+    }
+  }
+  void pasteImage(const TextureImage& tile, int x0, int y0) { paste(tile.rgba, tile.width, tile.height, x0, y0); }
+};
+
+// A PNG scaled down by an integer-free box filter to fit (w, h) keeping its aspect ratio.
+TextureImage fitted(const TextureImage& source, int w, int h) {
+  const double s = std::min(static_cast<double>(w) / source.width, static_cast<double>(h) / source.height);
+  const int tw = std::max(1, static_cast<int>(source.width * s)), th = std::max(1, static_cast<int>(source.height * s));
+  TextureImage out{tw, th, std::vector<std::uint8_t>(4 * static_cast<std::size_t>(tw) * th)};
+  for (int y = 0; y < th; ++y) {
+    const int y0 = static_cast<int>(y / s), y1 = std::max(y0 + 1, static_cast<int>((y + 1) / s));
+    for (int x = 0; x < tw; ++x) {
+      const int x0 = static_cast<int>(x / s), x1 = std::max(x0 + 1, static_cast<int>((x + 1) / s));
+      double sum[4] = {0, 0, 0, 0};
+      int n = 0;
+      for (int yy = y0; yy < std::min(y1, source.height); ++yy) {
+        for (int xx = x0; xx < std::min(x1, source.width); ++xx, ++n) {
+          for (int c = 0; c < 4; ++c) sum[c] += source.rgba[4 * (static_cast<std::size_t>(yy) * source.width + xx) + c];
+        }
+      }
+      for (int c = 0; c < 4; ++c) {
+        out.rgba[4 * (static_cast<std::size_t>(y) * tw + x) + c] = static_cast<std::uint8_t>(n > 0 ? sum[c] / n + 0.5 : 255);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<ViewKind> viewKindFromName(const std::string& name) {
+  for (const auto& [kind, text] : kViewNames) {
+    if (name == text) return kind;
+  }
+  return std::nullopt;
+}
+
+std::string viewKindName(ViewKind kind) {
+  for (const auto& [k, text] : kViewNames) {
+    if (k == kind) return text;
+  }
+  return "grid";
+}
+
+std::string viewKindNames() {
+  std::string out;
+  for (const auto& entry : kViewNames) out += (out.empty() ? "" : "|") + std::string(entry.second);
+  return out;
+}
+
+void validateFigureSpec(const ResultsFolder& results, const FigureSpec& spec) {
+  if (!(spec.t >= 0.0 && spec.t <= 1.0)) {
+    throw InvalidInputError("t must be in [0, 1] (0 = from-mean, 1 = to-mean), got " + std::to_string(spec.t) + ".");
+  }
+  if (spec.specimen && spec.group) throw InvalidInputError("Give either a specimen or a mean group, not both.");
+  if (spec.specimen) remeshPath(results, *spec.specimen);
+  if (spec.group) meanPath(results, *spec.group);
+  if (needsComparison(spec.view) && !results.comparison) {
+    throw InvalidInputError("The view '" + viewKindName(spec.view) +
+                            "' needs a comparison of two group means, and this results folder has none.");
+  }
+  if (spec.view == ViewKind::Pca) {
+    const PcaTable pca = readPcaTable(results);
+    for (int pc : {spec.principalComponents.first, spec.principalComponents.second}) {
+      if (pc < 1 || pc > pca.componentCount()) {
+        throw InvalidInputError("PC" + std::to_string(pc) + " does not exist: the PCA has " +
+                                std::to_string(pca.componentCount()) + " components.");
+      }
+    }
+  }
+  if (!(spec.gridSpacingDegrees > 0.0 && spec.gridSpacingDegrees <= 90.0)) {
+    throw InvalidInputError("The grid spacing must be in (0, 90] degrees.");
+  }
+  if (spec.view == ViewKind::Texture && !spec.texture.empty() && !fs::is_regular_file(spec.texture)) {
+    throw InvalidInputError("The texture '" + spec.texture.string() + "' does not exist.");
+  }
+}
+
+// The view objects of a built scene live as long as the SceneView (see MorphScene); for one-shot
+// figures they go out of scope after the export, for the GUI the scene's layers stay valid.
+void buildFigureScene(SceneView& view, const ResultsFolder& results, const FigureSpec& spec) {
+  validateFigureSpec(results, spec);
+  if (spec.view == ViewKind::Pca) throw InvalidInputError("The PCA scatter is a chart, not a surface scene (use renderFigure).");
+  const FolderGeometry g = folderGeometry(results, spec);
+  switch (spec.view) {
+    case ViewKind::Grid:
+    case ViewKind::Lod:
+    case ViewKind::Texture: {
+      const ChosenSurface s = chosenSurface(results, spec, g.pose);
+      if (spec.view == ViewKind::Texture) {
+        TextureView texture(s.mesh, g.sphere.vertices, g.gridFrame,
+                            spec.texture.empty() ? graticuleTexture() : readTexturePng(spec.texture));
+        texture.apply(view);
+      } else {
+        view.addSurface(s.mesh);
+        if (spec.view == ViewKind::Grid) {
+          GridViewOptions options;
+          options.spacingDegrees = spec.gridSpacingDegrees;
+          SphericalGridView(s.mesh, g.sphere.vertices, g.gridFrame, options).apply(view);
+        } else {
+          LodWireframeView(s.mesh).apply(view);
+        }
+      }
+      finishScene(view, spec, s.landmarks);
+      return;
+    }
+    case ViewKind::Normal:
+    case ViewKind::Tangential:
+    case ViewKind::Growth: {
+      const ComparisonSurface c = readComparison(results);
+      // The fields are measured at the from-mean (the reference R), so they are shown on it.
+      const TriangleMesh reference = posed(g.pose, readMean(results, c.from));
+      const std::vector<Vec3> tangential = g.pose.applyToVectors(c.tangentialDisplacement);
+      if (spec.view == ViewKind::Growth) {
+        addDivergingField(view, reference, c.logAreaRatio, growthColoring(spec.growthMap));
+      } else if (spec.view == ViewKind::Normal) {
+        addDivergingField(view, reference, c.normalDisplacement, normalDisplacementColoring(spec.normalMap));
+        if (spec.arrowsOnNormalMap) TangentialArrowsView(reference, tangential).apply(view);
+      } else {
+        view.addSurface(reference);
+        TangentialArrowsView(reference, tangential).apply(view);
+      }
+      finishScene(view, spec, posed(g.pose, meanLandmarks(results, c.from)));
+      return;
+    }
+    case ViewKind::Morph:
+    case ViewKind::Tps: {
+      MorphScene scene;
+      buildMorph(view, results, spec, g, scene, spec.view == ViewKind::Tps);
+      return;
+    }
+    case ViewKind::Sphere: {
+      const std::string id = spec.specimen ? *spec.specimen : results.specimens.at(0).id;
+      TriangleMesh sphere = readSpecimenSphere(results, id);
+      const std::vector<Vec3> spherePositions = sphere.vertices;
+      // Shown turned into the posed frame, so its grid sits as on every surface view.
+      for (Vec3& v : sphere.vertices) v = g.sphereToWorld * v;
+      view.addSurface(sphere);
+      GridViewOptions options;
+      options.spacingDegrees = spec.gridSpacingDegrees;
+      SphericalGridView(sphere, spherePositions, g.gridFrame, options).apply(view);
+      std::vector<LabelledPoint> consensus = consensusLandmarks(results);
+      for (LabelledPoint& p : consensus) p.position = g.sphereToWorld * p.position.normalized();
+      finishScene(view, spec, consensus);
+      return;
+    }
+    case ViewKind::Pca:
+      return;
+  }
+}
+
+void renderFigure(const ResultsFolder& results, const FigureSpec& spec, const FigureOutput& out) {
+  validateFigureSpec(results, spec);
+  if (out.width < 1 || out.height < 1 || out.width > kMaxFigureSide || out.height > kMaxFigureSide) {
+    throw InvalidInputError("The figure size must be 1 to " + std::to_string(kMaxFigureSide) + " pixels on each side, got " +
+                            std::to_string(out.width) + " x " + std::to_string(out.height) + ".");
+  }
+  requireDisplay();
+  if (spec.view == ViewKind::Pca) {
+    exportPcaChart(pcaChartFor(results, spec.principalComponents), out);
+    return;
+  }
+  SceneView view;
+  view.setViewportSize(out.width, out.height);
+  buildFigureScene(view, results, spec);
+  view.exportFigure(out);
+}
+
+std::vector<fs::path> renderPaperFigures(const ResultsFolder& results, const fs::path& dir, int width, int height) {
+  if (!results.comparison) throw InvalidInputError("The paper figure set needs a comparison of two group means; this results folder has none.");
+  requireDisplay();
+  StagedFolder staged(dir);
+  std::vector<std::string> names;
+  auto single = [&](const std::string& name, FigureSpec spec) {
+    renderFigure(results, spec, pngOutput(staged.path() / name, width, height));
+    names.push_back(name);
+  };
+  exportPcaChart(pcaChartFor(results, {1, 2}), pngOutput(staged.path() / "pca.png", width, height));
+  names.push_back("pca.png");
+  FigureSpec grid;
+  grid.view = ViewKind::Grid;
+  grid.group = results.comparison->first;
+  single("source_grid.png", grid);
+  grid.group = results.comparison->second;
+  single("target_grid.png", grid);
+  FigureSpec normal;
+  normal.view = ViewKind::Normal;
+  single("normal_arrows.png", normal);
+  FigureSpec growth;
+  growth.view = ViewKind::Growth;
+  single("growth.png", growth);
+
+  // Morph row (Fig. 5): t = 0, .25, .5, .75, 1, consistent parameterization above, TPS below; each
+  // row is one scene whose surface and grid are updated in place, under one camera.
+  const int columns = 5, tileW = std::max(1, width / columns), tileH = std::max(1, height / 2);
+  Canvas row(tileW * columns, tileH * 2);
+  const FolderGeometry g = folderGeometry(results, FigureSpec{});
+  for (int r = 0; r < 2; ++r) {
+    SceneView view;
+    view.setViewportSize(tileW, tileH);
+    FigureSpec spec;
+    spec.view = r == 0 ? ViewKind::Morph : ViewKind::Tps;
+    spec.t = 0.0;
+    spec.showLandmarks = false;
+    MorphScene scene;
+    buildMorph(view, results, spec, g, scene, r == 1);
+    for (int c = 0; c < columns; ++c) {
+      const double t = c / static_cast<double>(columns - 1);
+      const std::vector<Vec3> positions = morphPositions(scene.from.vertices, scene.target.vertices, t);
+      view.setSurfacePositions(scene.surface, positions);
+      scene.grid->update(view, positions);
+      row.paste(view.renderRgba(tileW, tileH, false), tileW, tileH, c * tileW, r * tileH);
+    }
+  }
+  writeTexturePng(row.image, staged.path() / "morph_row.png");
+  names.push_back("morph_row.png");
+
+  // Contact sheet: every figure on a 3 x 2 grid.
+  const int sheetW = width, sheetH = height, cellW = sheetW / 3, cellH = sheetH / 2;
+  Canvas sheet(sheetW, sheetH);
+  const std::vector<std::string> order{"pca.png", "source_grid.png", "target_grid.png", "morph_row.png", "normal_arrows.png", "growth.png"};
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const TextureImage tile = fitted(readTexturePng(staged.path() / order[i]), cellW, cellH);
+    sheet.pasteImage(tile, static_cast<int>(i % 3) * cellW + (cellW - tile.width) / 2,
+                     static_cast<int>(i / 3) * cellH + (cellH - tile.height) / 2);
+  }
+  writeTexturePng(sheet.image, staged.path() / "contact_sheet.png");
+  names.push_back("contact_sheet.png");
+  return staged.commit(names);
+}
+
+std::vector<fs::path> renderMorphFrames(const ResultsFolder& results, const FigureSpec& spec, const fs::path& dir, int frames,
+                                        int width, int height) {
+  if (frames < 2 || frames > 10000) throw InvalidInputError("The frame count must be 2 to 10000, got " + std::to_string(frames) + ".");
+  FigureSpec morph = spec;
+  morph.view = spec.view == ViewKind::Tps ? ViewKind::Tps : ViewKind::Morph;
+  morph.t = 0.0;
+  validateFigureSpec(results, morph);
+  if (width < 2 || height < 2 || width > kMaxFigureSide || height > kMaxFigureSide) {
+    throw InvalidInputError("The frame size must be 2 to " + std::to_string(kMaxFigureSide) + " pixels on each side.");
+  }
+  requireDisplay();
+  StagedFolder staged(dir);
+  const FolderGeometry g = folderGeometry(results, morph);
+  SceneView view;
+  view.setViewportSize(width, height);
+  MorphScene scene;
+  buildMorph(view, results, morph, g, scene, morph.view == ViewKind::Tps);
+  // Theora needs even sizes; the video is cropped by at most one pixel per side.
+  const int videoW = width & ~1, videoH = height & ~1;
+  vtkNew<vtkImageData> frameImage;
+  frameImage->SetDimensions(videoW, videoH, 1);
+  frameImage->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  vtkNew<vtkOggTheoraWriter> video;
+  const fs::path videoPath = staged.path() / "morph.ogv";
+  video->SetFileName(videoPath.string().c_str());
+  video->SetInputData(frameImage);
+  video->SetRate(std::clamp(frames / 4, 5, 30));
+  video->SetQuality(2);
+  video->Start();
+  std::vector<std::string> names;
+  char name[32];
+  for (int k = 0; k < frames; ++k) {
+    const double t = k / static_cast<double>(frames - 1);
+    const std::vector<Vec3> positions = morphPositions(scene.from.vertices, scene.target.vertices, t);
+    view.setSurfacePositions(scene.surface, positions);
+    scene.grid->update(view, positions);
+    std::snprintf(name, sizeof name, "frame_%04d.png", k);
+    const std::vector<std::uint8_t> rgba = view.renderRgba(width, height, false);
+    writeTexturePng(TextureImage{width, height, rgba}, staged.path() / name);
+    names.push_back(name);
+    auto* dst = static_cast<std::uint8_t*>(frameImage->GetScalarPointer());
+    for (int y = 0; y < videoH; ++y) {
+      for (int x = 0; x < videoW; ++x) {
+        const std::uint8_t* s = &rgba[4 * (static_cast<std::size_t>(videoH - 1 - y) * width + x)];  // VTK: bottom row first
+        std::uint8_t* d = dst + 3 * (static_cast<std::size_t>(y) * videoW + x);
+        d[0] = s[0];
+        d[1] = s[1];
+        d[2] = s[2];
+      }
+    }
+    frameImage->Modified();
+    video->Write();
+  }
+  video->End();
+  if (video->GetError() != 0 || !fs::is_regular_file(videoPath)) throw FileError(videoPath, "the Ogg Theora video could not be written.");
+  names.push_back("morph.ogv");
+  // MP4 only where Debian's ffmpeg is installed (not a dependency of the program).
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+    const std::string command = "ffmpeg -loglevel error -y -framerate " + std::to_string(std::clamp(frames / 4, 5, 30)) + " -i '" +
+                                (staged.path() / "frame_%04d.png").string() + "' -pix_fmt yuv420p -vf 'crop=trunc(iw/2)*2:trunc(ih/2)*2' '" +
+                                (staged.path() / "morph.mp4").string() + "'";
+    if (std::system(command.c_str()) == 0) names.push_back("morph.mp4");
+  }
+  return staged.commit(names);
+}
+
+}  // namespace ms::viz

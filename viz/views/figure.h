@@ -1,0 +1,68 @@
+#pragma once
+// One figure function for every view of a results folder: `morphosphere-cli render` and the GUI's
+// export dialog both call renderFigure, so every figure a user publishes comes from one code path.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/results/results_folder.h"
+#include "viz/render/figure_output.h"
+#include "viz/render/scene_view.h"
+#include "viz/views/view_pose.h"
+
+namespace ms::viz {
+
+enum class ViewKind { Grid, Texture, Lod, Normal, Tangential, Growth, Morph, Tps, Sphere, Pca };
+
+// "grid", "texture", ...; nullopt for an unknown name.
+std::optional<ViewKind> viewKindFromName(const std::string& name);
+std::string viewKindName(ViewKind kind);
+std::string viewKindNames();  // "grid|texture|...|pca"
+
+struct FigureSpec {
+  ViewKind view = ViewKind::Grid;
+  // The surface of grid / texture / lod views: a specimen's remesh, or a group's mean ("all" = grand
+  // mean). Neither: the comparison's from-mean when there is one, else the grand mean.
+  std::optional<std::string> specimen;
+  std::optional<std::string> group;
+  double t = 0.5;                                 // morph / tps: 0 = from-mean, 1 = to-mean
+  std::optional<CameraPreset> camera;             // default: left (lateral)
+  std::pair<int, int> principalComponents{1, 2};  // pca: PC i on x, PC j on y (1-based)
+  std::filesystem::path texture;                  // texture: a PNG; empty = the graticule
+  double gridSpacingDegrees = 10.0;
+  ColorMap normalMap = ColorMap::GreenRed;
+  ColorMap growthMap = ColorMap::PurpleYellow;
+  bool tpsDistanceColoring = false;  // tps: colour by the distance to the target mean
+  bool showLandmarks = true;
+  bool arrowsOnNormalMap = true;     // normal: tangential arrows on top (the paper's Fig. 6c)
+  std::optional<std::pair<std::string, std::string>> poleLandmarks;  // grid pole axis: north, south
+};
+
+// Throws InvalidInputError naming what is wrong (unknown specimen or group, t outside [0, 1],
+// a PC beyond the components, no comparison for a comparison view) before anything is drawn.
+void validateFigureSpec(const ResultsFolder& results, const FigureSpec& spec);
+
+// Fills `view` with the figure's scene (surfaces, lines, arrows, landmarks, camera) for a surface
+// view (every kind but Pca). The GUI shows it interactively; renderFigure exports it.
+void buildFigureScene(SceneView& view, const ResultsFolder& results, const FigureSpec& spec);
+
+// The figure as `out` describes (PNG at exactly the size asked, or SVG/PDF/EPS). Atomic: no partial
+// file on failure. Throws as validateFigureSpec, FileError when it cannot be written, ms::Error when
+// no display is reachable.
+void renderFigure(const ResultsFolder& results, const FigureSpec& spec, const FigureOutput& out);
+
+// The paper's figure set (Specht et al. 2007, Figs. 4-6) into `dir` (created; must not exist or be
+// empty): pca.png, morph_row.png (t = 0, .25, .5, .75, 1, consistent above TPS), source_grid.png,
+// target_grid.png, normal_arrows.png, growth.png and contact_sheet.png. Returns the files written.
+// All or nothing: written into a staging folder beside `dir`, renamed when complete.
+std::vector<std::filesystem::path> renderPaperFigures(const ResultsFolder& results, const std::filesystem::path& dir,
+                                                      int width, int height);
+
+// A morph animation: frame_0000.png ... frame_<N-1>.png (t = k / (N-1)) and morph.ogv (Ogg Theora;
+// plus morph.mp4 when ffmpeg is on the PATH) into `dir`, all or nothing as renderPaperFigures.
+std::vector<std::filesystem::path> renderMorphFrames(const ResultsFolder& results, const FigureSpec& spec,
+                                                     const std::filesystem::path& dir, int frames, int width, int height);
+
+}  // namespace ms::viz
