@@ -7,7 +7,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   ImagingCore ImagingGeneral
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
   # figures: vector export (GL2PS) and 2D charts
-  IOExportGL2PS RenderingGL2PSOpenGL2 ChartsCore ViewsContext2D RenderingContextOpenGL2)
+  IOExportGL2PS RenderingGL2PSOpenGL2 ChartsCore ViewsContext2D RenderingContextOpenGL2
+  # morph animations (vtkOggTheoraWriter)
+  IOMovie IOOggTheora)
 
 function(morphosphere_viz_module NAME)
   cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})

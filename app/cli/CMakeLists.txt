@@ -14,13 +14,24 @@ set_target_properties(morphosphere-vtk-formats PROPERTIES
 target_link_options(morphosphere-vtk-formats PRIVATE -Wl,--exclude-libs,ALL)
 morphosphere_warnings(morphosphere-vtk-formats)
 
+# The rendering module of `render` (VTK + OpenGL), loaded the same way (render_abi.h).
+add_library(morphosphere-render MODULE render_module/render_module.cpp)
+target_include_directories(morphosphere-render PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(morphosphere-render PRIVATE ms_viz_views)
+set_target_properties(morphosphere-render PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
+target_link_options(morphosphere-render PRIVATE -Wl,--exclude-libs,ALL)
+morphosphere_warnings(morphosphere-render)
+
 add_executable(morphosphere-cli ${cli_sources})
 target_include_directories(morphosphere-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(morphosphere-cli PRIVATE
-  MORPHOSPHERE_VTK_FORMATS_MODULE_NAME="$<TARGET_FILE_NAME:morphosphere-vtk-formats>")
+  MORPHOSPHERE_VTK_FORMATS_MODULE_NAME="$<TARGET_FILE_NAME:morphosphere-vtk-formats>"
+  MORPHOSPHERE_RENDER_MODULE_NAME="$<TARGET_FILE_NAME:morphosphere-render>")
 morphosphere_layer_modules(core core_modules)
 target_link_libraries(morphosphere-cli PRIVATE ${core_modules} ms_viz_volume_types nlohmann_json::nlohmann_json
   Threads::Threads ${CMAKE_DL_LIBS})
 # Building the CLI builds the module it loads.
-add_dependencies(morphosphere-cli morphosphere-vtk-formats)
+add_dependencies(morphosphere-cli morphosphere-vtk-formats morphosphere-render)
 morphosphere_warnings(morphosphere-cli)

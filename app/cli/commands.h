@@ -13,5 +13,6 @@ int runSample(const Args& args);
 int runMap(const Args& args);
 int runPrepare(const Args& args);
 int runRun(const Args& args);
+int runRender(const Args& args);
 
 }  // namespace ms::cli

@@ -25,6 +25,7 @@ const Command kCommands[] = {
     {"prepare", "prepare INPUT --out OUTPUT.ply [--target-vertices N] [--edge-length L] [--threshold T | --label K]", ms::cli::runPrepare},
     {"map", "map MESH --out SPHERE.ply [--report REPORT.json]   spherical conformal map", ms::cli::runMap},
     {"run", "run PROJECT.json --out DIR [--skip-invalid]   consistent parameterization + remeshes of a sample", ms::cli::runRun},
+    {"render", "render RESULTS_DIR --view VIEW --out FILE [--size WxH] [--t T] [--specimen ID|--mean GROUP] [--camera PRESET] [--transparent] [--pcs I,J] | --figure paper --out DIR | --view morph --frames N --out DIR   figures (needs X: xvfb-run)", ms::cli::runRender},
 };
 
 void printUsage(std::FILE* out) {

@@ -1,11 +1,9 @@
 #include "app/cli/vtk_formats.h"
 
-#include <dlfcn.h>
-
 #include <cstring>
 #include <string>
-#include <system_error>
 
+#include "app/cli/cli_module.h"
 #include "app/cli/vtk_formats_abi.h"
 #include "core/common/errors.h"
 
@@ -25,40 +23,23 @@ struct LoadedModule {
   std::string failure;
 };
 
-std::string dlFailure(const char* what) {
-  const char* reason = dlerror();
-  return std::string(what) + (reason != nullptr ? std::string(": ") + reason : std::string());
-}
-
 LoadedModule openModule() {
   LoadedModule module;
-  try {
-    module.path = vtkFormatsModulePath();
-  } catch (const FileError& e) {
-    module.failure = e.what();
-    return module;
-  }
-  dlerror();  // clear a stale message
-  void* handle = dlopen(module.path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    module.failure = dlFailure("dlopen failed");
-    return module;
-  }
-  void* symbol = dlsym(handle, kVtkFormatsEntrySymbol);
-  if (symbol == nullptr) {
-    module.failure = dlFailure((std::string("it has no entry point ") + kVtkFormatsEntrySymbol).c_str());
-    dlclose(handle);
+  OpenedModule opened = openCliModule(MORPHOSPHERE_VTK_FORMATS_MODULE_NAME, kVtkFormatsEntrySymbol);
+  module.path = opened.path;
+  if (opened.entry == nullptr) {
+    module.failure = opened.failure;
     return module;
   }
   VtkFormatsEntry entry = nullptr;
-  static_assert(sizeof entry == sizeof symbol, "a function pointer must fit the address dlsym returns");
-  std::memcpy(&entry, &symbol, sizeof entry);
+  static_assert(sizeof entry == sizeof opened.entry, "a function pointer must fit the address dlsym returns");
+  std::memcpy(&entry, &opened.entry, sizeof entry);
   const VtkFormatsTable* table = entry();
   if (table == nullptr || !sameLayout(*table) || table->loadMesh == nullptr || table->prepareVolume == nullptr) {
-    module.failure = "it was built for another version of morphosphere-cli (module ABI version " +
-                     (table != nullptr ? std::to_string(table->abiVersion) : std::string("none")) + ", this CLI needs " +
-                     std::to_string(kVtkFormatsAbiVersion) + " with the same type layout); rebuild both.";
-    dlclose(handle);
+    closeCliModule(opened, "it was built for another version of morphosphere-cli (module ABI version " +
+                               (table != nullptr ? std::to_string(table->abiVersion) : std::string("none")) + ", this CLI needs " +
+                               std::to_string(kVtkFormatsAbiVersion) + " with the same type layout); rebuild both.");
+    module.failure = opened.failure;
     return module;
   }
   module.table = table;  // the handle stays open for the rest of the process: the table points into it
@@ -77,15 +58,7 @@ const VtkFormatsTable& moduleFor(const fs::path& file) {
 
 }  // namespace
 
-fs::path vtkFormatsModulePath() {
-  std::error_code error;
-  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
-  if (error || !executable.is_absolute()) {
-    throw FileError("/proc/self/exe", "cannot find the running executable, so not its VTK formats module either: " +
-                                          (error ? error.message() : std::string("not an absolute path")) + ".");
-  }
-  return (executable.parent_path() / ".." / "lib" / MORPHOSPHERE_VTK_FORMATS_MODULE_NAME).lexically_normal();
-}
+fs::path vtkFormatsModulePath() { return cliModulePath(MORPHOSPHERE_VTK_FORMATS_MODULE_NAME); }
 
 TriangleMesh loadMesh(const fs::path& path, MeshReadInfo* info) {
   const MeshFormat format = meshFormatFromPath(path);

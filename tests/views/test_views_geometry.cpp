@@ -142,7 +142,7 @@ TEST(SeamSplit, NoTriangleSpansTheImageAndPositionsFollow) {
 TEST(CameraFixed, CoordinatesMatchTheExactOnesWithoutSeamBand) {
   const ms::TriangleMesh sphere = ms::makeIcosphere(4);
   const CameraFixedTextureCoordinates mapping(sphere.triangles, sphere.vertices);
-  std::vector<ms::viz::Vec2> uv;
+  std::vector<ms::Vec2> uv;
   const Eigen::Matrix3d frame = someRotation();
   mapping.update(frame, uv);
   ASSERT_EQ(uv.size(), 3 * sphere.triangles.size());

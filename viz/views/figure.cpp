@@ -22,12 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::pair<ViewKind, const char*> kViewNames[] = {
-    {ViewKind::Grid, "grid"},       {ViewKind::Texture, "texture"},       {ViewKind::Lod, "lod"},
-    {ViewKind::Normal, "normal"},   {ViewKind::Tangential, "tangential"}, {ViewKind::Growth, "growth"},
-    {ViewKind::Morph, "morph"},     {ViewKind::Tps, "tps"},               {ViewKind::Sphere, "sphere"},
-    {ViewKind::Pca, "pca"}};
-
 bool needsComparison(ViewKind kind) {
   return kind == ViewKind::Normal || kind == ViewKind::Tangential || kind == ViewKind::Growth ||
          kind == ViewKind::Morph || kind == ViewKind::Tps;
@@ -113,15 +107,12 @@ struct MorphScene {
   SceneView::SurfaceId surface = 0;
 };
 
-std::vector<Vec3> tpsPositions(const TriangleMesh& from, const TriangleMesh& tps, double t) {
-  return morphPositions(from.vertices, tps.vertices, t);  // (1 − t)·from + t·tps
-}
-
 void buildMorph(SceneView& view, const ResultsFolder& results, const FigureSpec& spec, const FolderGeometry& g,
                 MorphScene& scene, bool tps) {
   scene.from = posed(g.pose, readMean(results, results.comparison->first));
   scene.target = tps ? posed(g.pose, readTpsWarp(results)) : posed(g.pose, readMean(results, results.comparison->second));
   TriangleMesh now = scene.from;
+  // Consistent: (1 − t)·from + t·to; TPS: (1 − t)·from + t·tps (the TPS-warped from-mean).
   now.vertices = morphPositions(scene.from.vertices, scene.target.vertices, spec.t);
   scene.surface = view.addSurface(now);
   if (tps && spec.tpsDistanceColoring) {
@@ -243,26 +234,6 @@ TextureImage fitted(const TextureImage& source, int w, int h) {
 
 }  // namespace
 
-std::optional<ViewKind> viewKindFromName(const std::string& name) {
-  for (const auto& [kind, text] : kViewNames) {
-    if (name == text) return kind;
-  }
-  return std::nullopt;
-}
-
-std::string viewKindName(ViewKind kind) {
-  for (const auto& [k, text] : kViewNames) {
-    if (k == kind) return text;
-  }
-  return "grid";
-}
-
-std::string viewKindNames() {
-  std::string out;
-  for (const auto& entry : kViewNames) out += (out.empty() ? "" : "|") + std::string(entry.second);
-  return out;
-}
-
 void validateFigureSpec(const ResultsFolder& results, const FigureSpec& spec) {
   if (!(spec.t >= 0.0 && spec.t <= 1.0)) {
     throw InvalidInputError("t must be in [0, 1] (0 = from-mean, 1 = to-mean), got " + std::to_string(spec.t) + ".");
@@ -362,6 +333,19 @@ void buildFigureScene(SceneView& view, const ResultsFolder& results, const Figur
     case ViewKind::Pca:
       return;
   }
+}
+
+Pose figurePose(const ResultsFolder& results) { return folderGeometry(results, FigureSpec{}).pose; }
+
+std::vector<Vec3> morphSurfacePositions(const ResultsFolder& results, ViewKind kind, double t) {
+  FigureSpec spec;
+  spec.view = kind;
+  spec.t = t;
+  validateFigureSpec(results, spec);
+  const Pose pose = figurePose(results);
+  const TriangleMesh from = posed(pose, readMean(results, results.comparison->first));
+  const TriangleMesh target = kind == ViewKind::Tps ? posed(pose, readTpsWarp(results)) : posed(pose, readMean(results, results.comparison->second));
+  return morphPositions(from.vertices, target.vertices, t);
 }
 
 void renderFigure(const ResultsFolder& results, const FigureSpec& spec, const FigureOutput& out) {

@@ -16,10 +16,31 @@ namespace ms::viz {
 
 enum class ViewKind { Grid, Texture, Lod, Normal, Tangential, Growth, Morph, Tps, Sphere, Pca };
 
+// Names as `render --view` spells them (inline: the CLI parses them without loading VTK).
+inline constexpr std::pair<ViewKind, const char*> kViewKindNames[] = {
+    {ViewKind::Grid, "grid"},     {ViewKind::Texture, "texture"},       {ViewKind::Lod, "lod"},
+    {ViewKind::Normal, "normal"}, {ViewKind::Tangential, "tangential"}, {ViewKind::Growth, "growth"},
+    {ViewKind::Morph, "morph"},   {ViewKind::Tps, "tps"},               {ViewKind::Sphere, "sphere"},
+    {ViewKind::Pca, "pca"}};
+
 // "grid", "texture", ...; nullopt for an unknown name.
-std::optional<ViewKind> viewKindFromName(const std::string& name);
-std::string viewKindName(ViewKind kind);
-std::string viewKindNames();  // "grid|texture|...|pca"
+inline std::optional<ViewKind> viewKindFromName(const std::string& name) {
+  for (const auto& [kind, text] : kViewKindNames) {
+    if (name == text) return kind;
+  }
+  return std::nullopt;
+}
+inline std::string viewKindName(ViewKind kind) {
+  for (const auto& [k, text] : kViewKindNames) {
+    if (k == kind) return text;
+  }
+  return "grid";
+}
+inline std::string viewKindNames() {  // "grid|texture|...|pca"
+  std::string out;
+  for (const auto& entry : kViewKindNames) out += (out.empty() ? "" : "|") + std::string(entry.second);
+  return out;
+}
 
 struct FigureSpec {
   ViewKind view = ViewKind::Grid;
@@ -47,6 +68,12 @@ void validateFigureSpec(const ResultsFolder& results, const FigureSpec& spec);
 // Fills `view` with the figure's scene (surfaces, lines, arrows, landmarks, camera) for a surface
 // view (every kind but Pca). The GUI shows it interactively; renderFigure exports it.
 void buildFigureScene(SceneView& view, const ResultsFolder& results, const FigureSpec& spec);
+
+// The pose every figure of the folder uses (canonical pose of the grand mean, view_pose.h).
+Pose figurePose(const ResultsFolder& results);
+
+// The posed morph surface at t: Morph (1 − t)·from + t·to, Tps (1 − t)·from + t·tps.
+std::vector<Vec3> morphSurfacePositions(const ResultsFolder& results, ViewKind kind, double t);
 
 // The figure as `out` describes (PNG at exactly the size asked, or SVG/PDF/EPS). Atomic: no partial
 // file on failure. Throws as validateFigureSpec, FileError when it cannot be written, ms::Error when

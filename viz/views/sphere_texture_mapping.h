@@ -13,8 +13,6 @@
 
 namespace ms::viz {
 
-using Vec2 = Eigen::Vector2d;
-
 // The surface with seam vertices split: sourceVertex[k] is the original vertex of vertex k (the first
 // vertices are the originals, in order), uv[k] its texture coordinate (u may exceed 1 on the seam).
 struct SeamSplitSurface {

@@ -166,22 +166,4 @@ CameraDirection cameraDirection(CameraPreset preset) {
   return {Vec3::UnitY(), Vec3::UnitZ()};
 }
 
-static constexpr std::pair<CameraPreset, const char*> kPresetNames[] = {
-    {CameraPreset::Anterior, "anterior"}, {CameraPreset::Posterior, "posterior"}, {CameraPreset::Left, "left"},
-    {CameraPreset::Right, "right"},       {CameraPreset::Superior, "superior"},   {CameraPreset::Inferior, "inferior"}};
-
-std::optional<CameraPreset> cameraPresetFromName(const std::string& name) {
-  for (const auto& [preset, text] : kPresetNames) {
-    if (name == text) return preset;
-  }
-  return std::nullopt;
-}
-
-std::string cameraPresetName(CameraPreset preset) {
-  for (const auto& [p, text] : kPresetNames) {
-    if (p == preset) return text;
-  }
-  return "left";
-}
-
 }  // namespace ms::viz

@@ -11,6 +11,7 @@
 // sphere image of a remesh is rotated into the surface's frame by the best rotation between the unit
 // sphere positions and the centred surface directions (Kabsch), so grid frame = pose · that rotation.
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -60,8 +61,15 @@ struct CameraDirection {
   Vec3 up;
 };
 CameraDirection cameraDirection(CameraPreset preset);
-// "anterior", ... ; nullopt for an unknown name.
-std::optional<CameraPreset> cameraPresetFromName(const std::string& name);
-std::string cameraPresetName(CameraPreset preset);
+// Names as `render --camera` spells them (inline: the CLI parses them without loading VTK).
+inline constexpr std::pair<CameraPreset, const char*> kCameraPresetNames[] = {
+    {CameraPreset::Anterior, "anterior"}, {CameraPreset::Posterior, "posterior"}, {CameraPreset::Left, "left"},
+    {CameraPreset::Right, "right"},       {CameraPreset::Superior, "superior"},   {CameraPreset::Inferior, "inferior"}};
+inline std::optional<CameraPreset> cameraPresetFromName(const std::string& name) {
+  for (const auto& [preset, text] : kCameraPresetNames) {
+    if (name == text) return preset;
+  }
+  return std::nullopt;
+}
 
 }  // namespace ms::viz
