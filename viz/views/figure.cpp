@@ -98,6 +98,11 @@ void finishScene(SceneView& view, const FigureSpec& spec, const std::vector<Labe
   view.setBackground(kPaperBackground);
   const CameraDirection camera = cameraDirection(spec.camera.value_or(CameraPreset::Left));
   view.setCameraFitting(camera.direction, camera.up);
+  // The fit keeps the whole bounding sphere in view; a braincase is flatter than its sphere, so
+  // come 25 % closer (the labels still fit) for a figure that the surface fills.
+  CameraPose pose = view.camera();
+  pose.position = pose.focalPoint + (pose.position - pose.focalPoint) / 1.25;
+  view.setCamera(pose);
 }
 
 // Keeps the view objects alive as long as the scene (their layers are updated through them).

@@ -20,9 +20,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "core/common/errors.h"
 #include "viz/render/figure_writer.h"
+#include "viz/render/x_display.h"
 
 namespace ms::viz {
 namespace {
@@ -73,12 +75,22 @@ vtkSmartPointer<vtkTable> pointTable(const std::vector<Vec2>& points, const std:
 }
 
 struct ChartScene {
+  // An X connection owned for the chart's lifetime (as SceneView does, x_display.h): Xvfb resets
+  // when its last client leaves, and a window opening its own connection then may find none.
+  std::shared_ptr<void> display;
   vtkNew<vtkContextView> view;
   vtkNew<vtkChartXY> chart;
   std::vector<vtkSmartPointer<vtkTable>> tables;
 };
 
 void build(ChartScene& s, const ScatterChart& c, int width, int height) {
+  std::string whyNot;
+  s.display = detail::openXDisplay(&whyNot);
+  if (!s.display) throw Error("The PCA chart needs an X display: " + whyNot);
+  s.view->GetRenderWindow()->SetDisplayId(s.display.get());
+  // No interactor: offscreen charts take no input.
+  s.view->SetInteractor(nullptr);
+  s.view->GetRenderWindow()->SetInteractor(nullptr);
   s.view->GetRenderWindow()->SetOffScreenRendering(1);
   s.view->GetRenderWindow()->SetSize(width, height);
   s.view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
@@ -144,6 +156,14 @@ void build(ChartScene& s, const ScatterChart& c, int width, int height) {
     line->SetColor(30, 30, 30, 255);
     line->SetWidth(static_cast<float>(std::max(2.0, height / 350.0)));
     line->SetLegendVisibility(false);
+  }
+  // Axis ranges with a margin, so no marker sits on the frame.
+  for (int k = 0; k < 2; ++k) {
+    if (lo[k] > hi[k]) lo[k] = -1, hi[k] = 1;
+    const double pad = 0.08 * std::max(hi[k] - lo[k], 1e-9);
+    vtkAxis* axis = s.chart->GetAxis(k == 0 ? vtkAxis::BOTTOM : vtkAxis::LEFT);
+    axis->SetBehavior(vtkAxis::FIXED);
+    axis->SetRange(lo[k] - pad, hi[k] + pad);
   }
   s.chart->SetShowLegend(true);
   s.chart->GetLegend()->GetLabelProperties()->SetFontSize(base * 4 / 5);
