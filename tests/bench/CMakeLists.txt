@@ -13,3 +13,5 @@ foreach(source IN LISTS bench_sources)
   target_compile_definitions(${name} PRIVATE MORPHOSPHERE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   morphosphere_warnings(${name})
 endforeach()
+# The views' benchmarks render (camera-fixed upload): they need the viz module.
+target_link_libraries(bench_views PRIVATE ms_viz_views)

@@ -396,7 +396,7 @@ std::vector<fs::path> renderPaperFigures(const ResultsFolder& results, const fs:
 
   // Morph row (Fig. 5): t = 0, .25, .5, .75, 1, consistent parameterization above, TPS below; each
   // row is one scene whose surface and grid are updated in place, under one camera.
-  const int columns = 5, tileW = std::max(1, width / columns), tileH = std::max(1, height / 2);
+  const int columns = 5, tileW = std::max(4, width / columns), tileH = tileW * 3 / 4;  // 4:3 tiles, as every figure
   Canvas row(tileW * columns, tileH * 2);
   const FolderGeometry g = folderGeometry(results, FigureSpec{});
   for (int r = 0; r < 2; ++r) {

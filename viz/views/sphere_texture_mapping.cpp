@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/common/errors.h"
+#include "core/common/parallel_for.h"
 #include "viz/views/spherical_grid.h"
 
 namespace ms::viz {
@@ -171,23 +172,38 @@ std::vector<Vec3> CameraFixedTextureCoordinates::unsharedPositions(const std::ve
 void CameraFixedTextureCoordinates::update(const Eigen::Matrix3d& frame, std::vector<Vec2>& uv) const {
   const Eigen::Matrix3f m = frame.cast<float>();
   vertexUv_.resize(unitSphere_.size());
-  constexpr float kInvTwoPi = 0.159154943f, kInvPi = 0.318309886f;
-  // A float u of a pole corner is flagged by a negative value (u itself is always >= 0).
-  for (std::size_t v = 0; v < unitSphere_.size(); ++v) {
-    const Eigen::Vector3f q = m * unitSphere_[v];
-    const float r = std::sqrt(q.x() * q.x() + q.z() * q.z());
-    float phi = fastAtan2(q.x(), q.z());
-    if (phi < 0.0f) phi += 6.28318530718f;
-    vertexUv_[v] = Eigen::Vector2f(r < 1e-6f ? -1.0f : phi * kInvTwoPi, fastAtan2(r, q.y()) * kInvPi);
-  }
   uv.resize(3 * triangles_.size());
-  for (std::size_t f = 0; f < triangles_.size(); ++f) {
-    const Triangle& t = triangles_[f];
-    std::array<float, 3> u{vertexUv_[t[0]].x(), vertexUv_[t[1]].x(), vertexUv_[t[2]].x()};
-    const std::array<bool, 3> pole{u[0] < 0.0f, u[1] < 0.0f, u[2] < 0.0f};
-    unwrapTriangle(u, pole);
-    for (int i = 0; i < 3; ++i) uv[3 * f + i] = Vec2(u[i], vertexUv_[t[i]].y());
-  }
+  constexpr float kInvTwoPi = 0.159154943f, kInvPi = 0.318309886f;
+  const int threads = hardwareThreadCount();
+  // Every element is written by one chunk only: the result does not depend on the thread count.
+  // A pole corner (φ undefined) is flagged by u = -1 (u itself is always >= 0).
+  parallelForChunks(static_cast<std::int64_t>(unitSphere_.size()), threads, [&](std::int64_t begin, std::int64_t end, std::int64_t) {
+    for (std::int64_t v = begin; v < end; ++v) {
+      const Eigen::Vector3f q = m * unitSphere_[static_cast<std::size_t>(v)];
+      const float r = std::sqrt(q.x() * q.x() + q.z() * q.z());
+      float phi = fastAtan2(q.x(), q.z());
+      if (phi < 0.0f) phi += 6.28318530718f;
+      vertexUv_[static_cast<std::size_t>(v)] = Eigen::Vector2f(r < 1e-6f ? -1.0f : phi * kInvTwoPi, fastAtan2(r, q.y()) * kInvPi);
+    }
+  }, 16384);
+  parallelForChunks(static_cast<std::int64_t>(triangles_.size()), threads, [&](std::int64_t begin, std::int64_t end, std::int64_t) {
+    for (std::int64_t f = begin; f < end; ++f) {
+      const Triangle& t = triangles_[static_cast<std::size_t>(f)];
+      const Eigen::Vector2f& a = vertexUv_[t[0]];
+      const Eigen::Vector2f& b = vertexUv_[t[1]];
+      const Eigen::Vector2f& c = vertexUv_[t[2]];
+      std::array<float, 3> u{a.x(), b.x(), c.x()};
+      const float lo = std::min({u[0], u[1], u[2]}), hi = std::max({u[0], u[1], u[2]});
+      if (lo < 0.0f || hi - lo > 0.5f) {  // at a pole or across the seam: unwrap (rare)
+        const std::array<bool, 3> pole{u[0] < 0.0f, u[1] < 0.0f, u[2] < 0.0f};
+        unwrapTriangle(u, pole);
+      }
+      Vec2* out = &uv[3 * static_cast<std::size_t>(f)];
+      out[0] = Vec2(u[0], a.y());
+      out[1] = Vec2(u[1], b.y());
+      out[2] = Vec2(u[2], c.y());
+    }
+  }, 32768);
 }
 
 }  // namespace ms::viz
