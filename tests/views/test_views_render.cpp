@@ -228,6 +228,18 @@ TEST(ViewsRender, TextureSeamShowsNoSmearedBand) {
     const RgbImage image = view.renderImage(400, 400);
     const auto at = view.worldToDisplay(seamPoint);
     EXPECT_TRUE(at);
+    if (split) {
+      // Either side of the seam the checkerboard's own squares: θ = 78.5° is row 7, φ = +4° column 0
+      // (light), φ = −4° column 35 (dark) — not one colour stretched over the seam triangles.
+      const double theta = kPi / 2 - 0.2;
+      for (const double phiDeg : {4.0, -4.0}) {
+        const double phi = phiDeg * kPi / 180;
+        const auto p = view.worldToDisplay(Vec3(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi)));
+        EXPECT_TRUE(p);
+        const auto c = image.at(static_cast<int>(p->x()), static_cast<int>(p->y()));
+        EXPECT_EQ(c[0] > 150, phiDeg > 0) << "φ = " << phiDeg << ": red " << int(c[0]);
+      }
+    }
     return transitions(image, *at, 12);
   };
   EXPECT_LE(render(true), 2) << "one square border at the seam at most";

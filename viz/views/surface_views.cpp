@@ -40,6 +40,24 @@ void requireSameCount(std::size_t a, std::size_t b, const char* what) {
   }
 }
 
+// SceneView's textures clamp at the edge (no repeat), and the seam-split coordinates run to u < 2:
+// the image side by side twice, u halved, gives the same picture with every u inside [0, 1].
+TextureImage periodicInU(const TextureImage& image) {
+  TextureImage twice{2 * image.width, image.height, std::vector<std::uint8_t>(2 * image.rgba.size())};
+  const std::size_t row = 4 * static_cast<std::size_t>(image.width);
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* src = &image.rgba[row * y];
+    std::memcpy(&twice.rgba[2 * row * y], src, row);
+    std::memcpy(&twice.rgba[2 * row * y + row], src, row);
+  }
+  return twice;
+}
+
+std::vector<Vec2> halvedU(std::vector<Vec2> uv) {
+  for (Vec2& c : uv) c.x() *= 0.5;
+  return uv;
+}
+
 }  // namespace
 
 // ---- spherical grid -----------------------------------------------------------------------------
@@ -230,7 +248,7 @@ SceneView::SurfaceId TextureView::apply(SceneView& view) {
   mesh.vertices = splitPositions(split_, vertices_);
   mesh.triangles = split_.triangles;
   surface_ = view.addSurface(mesh, style_);
-  view.setTexture(*surface_, image_, split_.uv);
+  view.setTexture(*surface_, periodicInU(image_), halvedU(split_.uv));
   return *surface_;
 }
 
@@ -253,13 +271,15 @@ SceneView::SurfaceId CameraFixedGridView::apply(SceneView& view) {
   mesh.triangles = coordinates_.unsharedTriangles();
   surface_ = view.addSurface(mesh, style_);
   coordinates_.update(frameFor(view.cameraRotation()), uv_);
-  view.setTexture(*surface_, image_, uv_);
+  for (Vec2& c : uv_) c.x() *= 0.5;
+  view.setTexture(*surface_, periodicInU(image_), uv_);
   return *surface_;
 }
 
 void CameraFixedGridView::update(SceneView& view) {
   if (!surface_) return;
   coordinates_.update(frameFor(view.cameraRotation()), uv_);
+  for (Vec2& c : uv_) c.x() *= 0.5;  // the periodic image (periodicInU)
   view.setTextureCoordinates(*surface_, uv_);
 }
 
