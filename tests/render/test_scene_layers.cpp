@@ -12,6 +12,7 @@
 #include "core/common/errors.h"
 #include "core/landmarks/surface_point.h"
 #include "core/mesh/icosphere.h"
+#include "tests/render/pixel_checks.h"
 #include "tests/render/require_display.h"
 #include "tests/render/test_meshes.h"
 #include "viz/render/color_map.h"
@@ -28,18 +29,16 @@ using ms::viz::SceneView;
 
 const Rgb kBackground{0.2, 0.4, 0.6};
 
-std::array<int, 3> bytes(const Rgb& c) {
-  return {static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
-          static_cast<int>(std::lround(c.b * 255))};
-}
-std::array<int, 3> pixel(const RgbImage& image, int x, int y) {
-  const auto p = image.at(x, y);
-  return {p[0], p[1], p[2]};
-}
-int difference(const std::array<int, 3>& a, const std::array<int, 3>& b) {
-  int d = 0;
-  for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(a[k] - b[k]));
-  return d;
+using ms::test::bytes;
+using ms::test::pixel;
+constexpr auto difference = ms::test::maxChannelDifference;
+
+// Two unlit panels (test_meshes.h) on the test background.
+SceneView::SurfaceId addUnlitPanels(SceneView& view) {
+  view.setBackground(kBackground);
+  ms::viz::SurfaceStyle style;
+  style.lit = false;
+  return view.addSurface(ms::test::twoPanels(), style);
 }
 
 // Every triangle with its own three vertices, so a per-vertex scalar can be constant per triangle.
@@ -230,10 +229,7 @@ TEST(SceneLayers, NewPositionsMoveTheSilhouetteByTheProjectedShift) {
 TEST(SceneLayers, ScalarRangeChangeRecoloursInPlace) {
   REQUIRE_DISPLAY();
   SceneView view;
-  view.setBackground(kBackground);
-  ms::viz::SurfaceStyle style;
-  style.lit = false;
-  const auto id = view.addSurface(ms::test::twoPanels(), style);
+  const auto id = addUnlitPanels(view);
   ms::viz::ScalarColoring coloring;
   coloring.values = {-5, -5, -5, -5, 3, 3, 3, 3};
   coloring.showScalarBar = false;
@@ -327,10 +323,7 @@ TEST(SceneLayers, ArrowsStandOutInFrontOfTheSurfaceAndFollowNewVectors) {
 TEST(SceneLayers, TextureShowsItsTexelsAndNewCoordinatesMoveThem) {
   REQUIRE_DISPLAY();
   SceneView view;
-  view.setBackground(kBackground);
-  ms::viz::SurfaceStyle style;
-  style.lit = false;
-  const auto id = view.addSurface(ms::test::twoPanels(), style);
+  const auto id = addUnlitPanels(view);
   ms::viz::TextureImage texture;
   texture.width = 2;
   texture.height = 1;
@@ -349,6 +342,31 @@ TEST(SceneLayers, TextureShowsItsTexelsAndNewCoordinatesMoveThem) {
   const RgbImage plain = view.renderImage(400, 300);
   EXPECT_GT(difference(pixel(plain, 140, 150), {20, 20, 230}), 40);
   EXPECT_THROW(view.setTextureCoordinates(id, std::vector<Vec2>(2)), ms::InvalidInputError);
+}
+
+TEST(SceneLayers, LabelsOfLandmarksBehindTheSurfaceAreHidden) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setBackground(kBackground);
+  view.addSurface(ms::makeIcosphere(3));
+  view.setCameraFitting(Vec3(0, 0, 1), Vec3(0, 1, 0));
+  view.setViewportSize(400, 300);
+  const RgbImage bare = view.renderImage(400, 300);
+  const Vec3 front(-0.5, 0, 0.866);
+  const Vec3 back(0.5, 0, -0.866);
+  view.setLandmarks({{"Front", front}, {"Back", back}});
+  const RgbImage labelled = view.renderImage(400, 300);
+  // Changed pixels in the box up and right of each landmark's projection, where its label goes.
+  auto changedBeside = [&](const Vec3& p) {
+    const Vec2 d = *view.worldToDisplay(p);
+    int changed = 0;
+    for (int y = static_cast<int>(d.y()) - 30; y < static_cast<int>(d.y()) - 8; ++y)
+      for (int x = static_cast<int>(d.x()) + 10; x < static_cast<int>(d.x()) + 50; ++x)
+        changed += difference(pixel(bare, x, y), pixel(labelled, x, y)) > 10;
+    return changed;
+  };
+  EXPECT_GT(changedBeside(front), 100);
+  EXPECT_EQ(changedBeside(back), 0);
 }
 
 }  // namespace
