@@ -102,15 +102,17 @@ std::string join(const std::vector<std::string>& items) {
   return out;
 }
 
-// The report's template, in the forms the run writes it: "template": {"landmarks": [{name,
-// description, midplane}]} or parallel lists {"names", "descriptions", "midplane"}; absent = names only.
+// The report's template as the run writes it (core/pipeline/run_report.cpp): "landmark_template":
+// {"landmarks": [name | {name, description, midplane}], "directions": {"anterior": name, ...}};
+// a midplane flag is written only when true. Absent (older runs) = names only, no midplane.
 void readTemplate(const json& report, ResultsFolder& results) {
   for (const auto& name : report.value("landmarks", json::array())) {
     ResultsLandmark landmark;
     landmark.name = name.get<std::string>();
     results.landmarks.push_back(landmark);
   }
-  const auto it = report.find("template");
+  auto it = report.find("landmark_template");
+  if (it == report.end()) it = report.find("template");
   if (it == report.end() || !it->is_object()) return;
   const json& t = *it;
   auto byName = [&](const std::string& name) -> ResultsLandmark* {
@@ -122,12 +124,16 @@ void readTemplate(const json& report, ResultsFolder& results) {
   };
   if (t.contains("landmarks") && t["landmarks"].is_array()) {
     for (const json& entry : t["landmarks"]) {
+      if (entry.is_string()) {
+        byName(entry.get<std::string>());
+        continue;
+      }
       if (!entry.is_object() || !entry.contains("name")) continue;
       ResultsLandmark* l = byName(entry["name"].get<std::string>());
       if (entry.contains("description") && entry["description"].is_string()) l->description = entry["description"];
       if (entry.contains("midplane") && entry["midplane"].is_boolean()) {
         l->midplane = entry["midplane"];
-        results.templateHasMidplane = true;
+        results.templateHasMidplane = results.templateHasMidplane || l->midplane;
       }
     }
   }

@@ -266,6 +266,29 @@ TEST(ViewsRender, TpsMorphAtOneIsTheTpsWarpAndMeetsTheTargetLandmarks) {
   for (std::size_t i = 0; i < toMorph.size(); ++i) EXPECT_NEAR(toMorph[i], toSource[i], 0.01) << target[i].label;
 }
 
+TEST(ViewsRender, DefaultPoseFromTheTemplatesMidplaneAndDirections) {
+  const ms::ResultsFolder results = ms::openResultsFolder(sampleResults());
+  ASSERT_TRUE(results.templateHasMidplane);
+  EXPECT_EQ(results.anteriorLandmark, "frontal_pole");
+  const Pose pose = figurePose(results);
+  EXPECT_NE(pose.basis.find("midplane"), std::string::npos) << pose.basis;
+  for (const auto& l : ms::meanLandmarks(results, "all")) {
+    const Vec3 p = pose.apply(l.position);
+    if (l.label == "frontal_pole" || l.label == "occipital_pole" || l.label == "vertex") {
+      EXPECT_LT(std::fabs(p.y()), 0.05) << l.label << " lies in the xz-plane";
+    }
+    if (l.label == "frontal_pole") {
+      EXPECT_GT(p.x(), 0.5);
+    }
+    if (l.label == "vertex") {
+      EXPECT_GT(p.z(), 0.3);
+    }
+    if (l.label == "left_euryon") {
+      EXPECT_GT(p.y(), 0.5);
+    }
+  }
+}
+
 TEST(ViewsRender, RenderCommandRejectsBadInputWithExitTwoAndNoFile) {
   const fs::path results = sampleResults();
   const fs::path out = scratch.fresh("bad") / "figure.png";
