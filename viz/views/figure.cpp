@@ -93,7 +93,14 @@ ChosenSurface chosenSurface(const ResultsFolder& results, const FigureSpec& spec
   return {posed(pose, readMean(results, group)), posed(pose, meanLandmarks(results, group))};
 }
 
-void finishScene(SceneView& view, const FigureSpec& spec, const std::vector<LabelledPoint>& landmarks) {
+void finishScene(SceneView& view, const FigureSpec& spec, std::vector<LabelledPoint> landmarks, double sceneDiagonal) {
+  // Landmarks of a mean are averages that may lie just inside the surface, and on the silhouette the
+  // engine hides a label whose landmark a ray finds behind the surface: shown half a sphere radius
+  // out from the centre (the posed origin), they sit on the surface and keep their labels.
+  for (LabelledPoint& l : landmarks) {
+    const double r = l.position.norm();
+    if (r > 0.0) l.position *= 1.0 + 0.006 * sceneDiagonal / r;
+  }
   if (spec.showLandmarks) showLandmarks(view, landmarks);
   view.setBackground(kPaperBackground);
   const CameraDirection camera = cameraDirection(spec.camera.value_or(CameraPreset::Left));
@@ -142,7 +149,7 @@ void buildMorph(SceneView& view, const ResultsFolder& results, const FigureSpec&
       if (m.label == l.label) l.position = (1.0 - spec.t) * l.position + spec.t * m.position;
     }
   }
-  finishScene(view, spec, from);
+  finishScene(view, spec, from, boundingBox(now).diagonal());
 }
 
 void requireDisplay() {
@@ -292,7 +299,7 @@ void buildFigureScene(SceneView& view, const ResultsFolder& results, const Figur
           LodWireframeView(s.mesh).apply(view);
         }
       }
-      finishScene(view, spec, s.landmarks);
+      finishScene(view, spec, s.landmarks, boundingBox(s.mesh).diagonal());
       return;
     }
     case ViewKind::Normal:
@@ -311,7 +318,7 @@ void buildFigureScene(SceneView& view, const ResultsFolder& results, const Figur
         view.addSurface(reference);
         TangentialArrowsView(reference, tangential).apply(view);
       }
-      finishScene(view, spec, posed(g.pose, meanLandmarks(results, c.from)));
+      finishScene(view, spec, posed(g.pose, meanLandmarks(results, c.from)), boundingBox(reference).diagonal());
       return;
     }
     case ViewKind::Morph:
@@ -332,7 +339,7 @@ void buildFigureScene(SceneView& view, const ResultsFolder& results, const Figur
       SphericalGridView(sphere, spherePositions, g.gridFrame, options).apply(view);
       std::vector<LabelledPoint> consensus = consensusLandmarks(results);
       for (LabelledPoint& p : consensus) p.position = g.sphereToWorld * p.position.normalized();
-      finishScene(view, spec, consensus);
+      finishScene(view, spec, consensus, boundingBox(sphere).diagonal());
       return;
     }
     case ViewKind::Pca:
