@@ -18,6 +18,7 @@
 #include <vtk_glew.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -32,14 +33,6 @@
 
 namespace ms::viz {
 namespace {
-
-void requireSize(int width, int height) {
-  if (width < 1 || height < 1 || width > kMaxFigureSide || height > kMaxFigureSide) {
-    throw InvalidInputError("An image of " + std::to_string(width) + " x " + std::to_string(height) +
-                            " pixels was requested; each side must be between 1 and " +
-                            std::to_string(kMaxFigureSide) + ".");
-  }
-}
 
 Vec3 toVec(const double* v) { return {v[0], v[1], v[2]}; }
 
@@ -79,6 +72,7 @@ struct SceneView::Impl {
   Target attached;
   Target offscreen;  // kept between renders: its props and uploads persist
   int maxTileSide = 0;  // queried from OpenGL on the first offscreen render
+  RenderTimings timings;
   bool showAxes = false;
   int width = 1;   // viewport in device pixels
   int height = 1;
@@ -103,6 +97,22 @@ struct SceneView::Impl {
     return it->second;
   }
 
+  // Adds a layer in place (its arrays wrap its own vectors, so it must not move afterwards);
+  // nothing is added when `initialize` throws.
+  template <typename Layer, typename Initialize>
+  int addLayer(std::map<int, Layer>& layers, Initialize initialize) {
+    const int id = nextId++;
+    Layer& layer = layers[id];
+    try {
+      initialize(layer);
+    } catch (...) {
+      layers.erase(id);
+      throw;
+    }
+    changed();
+    return id;
+  }
+
   void changed() {
     if (!cameraPlaced) {
       if (const auto bounds = detail::sceneBounds(content)) {
@@ -112,15 +122,7 @@ struct SceneView::Impl {
     }
   }
 
-  // Opens the X connection on first use; throws ms::Error when there is none.
-  void* requireDisplay() {
-    if (!display) {
-      std::string why;
-      display = detail::openXDisplay(&why);
-      if (!display) throw Error(why);
-    }
-    return display.get();
-  }
+  void* requireDisplay() { return detail::requireXDisplay(display); }
 
   // Camera axes: rows right, up, back.
   Eigen::Matrix3d rotation() const {
@@ -152,6 +154,53 @@ struct SceneView::Impl {
     }
     const double t = tanHalfAngle();
     return {position, (forward + ndc.x() * t * aspect * right + ndc.y() * t * up).normalized()};
+  }
+
+  // Normalized device coordinates of a world point for an image of the given aspect; nullopt
+  // behind a perspective camera.
+  std::optional<Vec2> ndcOfWorld(const Vec3& point, double aspect) const {
+    const Vec3 local = rotation() * (point - toVec(camera->GetPosition()));  // x right, y up, z back
+    if (camera->GetParallelProjection()) {
+      const double scale = camera->GetParallelScale();
+      return Vec2(local.x() / (scale * aspect), local.y() / scale);
+    }
+    const double depth = -local.z();
+    if (!(depth > 0.0)) return std::nullopt;
+    const double t = tanHalfAngle();
+    return Vec2(local.x() / (depth * t * aspect), local.y() / (depth * t));
+  }
+
+  // Whether no visible surface lies between the camera and `point` (beyond `tolerance` of it).
+  bool unoccluded(const Vec3& point, double tolerance) const {
+    const Vec3 forward = -rotation().row(2).transpose();
+    const Vec3 origin = camera->GetParallelProjection() ? Vec3(point - 1e3 * (point - toVec(camera->GetPosition())).norm() * forward)
+                                                        : toVec(camera->GetPosition());
+    const Vec3 toPoint = point - origin;
+    const double distance = toPoint.norm();
+    if (!(distance > tolerance)) return true;
+    for (const auto& [id, layer] : content.surfaces) {
+      if (!layer.visible || layer.style.opacity <= 0.0 || layer.mesh.triangles.empty()) continue;
+      if (!layer.bvh) layer.bvh = std::make_unique<TriangleBvh>(layer.mesh);
+      const auto hit = layer.bvh->firstHit(origin, toPoint / distance);
+      if (hit && hit->distance() < distance - tolerance) return false;
+    }
+    return true;
+  }
+
+  // Label anchors (image pixels, origin bottom-left) of the landmarks seen from the camera.
+  std::vector<std::optional<Vec2>> labelAnchors(int imageWidth, int imageHeight) const {
+    std::vector<std::optional<Vec2>> anchors(content.landmarks.size());
+    if (!content.landmarkStyle.showLabels) return anchors;
+    const auto bounds = detail::sceneBounds(content);
+    const double tolerance = 2.0 * content.landmarkStyle.radiusRelative * (bounds ? bounds->diagonal() : 1.0);
+    for (std::size_t i = 0; i < content.landmarks.size(); ++i) {
+      const Landmark& landmark = content.landmarks[i];
+      if (landmark.label.empty() || !unoccluded(landmark.position, tolerance)) continue;
+      if (const auto ndc = ndcOfWorld(landmark.position, static_cast<double>(imageWidth) / imageHeight)) {
+        anchors[i] = Vec2(0.5 * (ndc->x() + 1.0) * imageWidth, 0.5 * (ndc->y() + 1.0) * imageHeight);
+      }
+    }
+    return anchors;
   }
 
   void syncTarget(Target& target, int imageWidth, int imageHeight) {
@@ -186,14 +235,18 @@ struct SceneView::Impl {
 
 std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int imageHeight, bool rgba, bool transparent,
                                                            int tileLimit) {
-  requireSize(imageWidth, imageHeight);
+  using Clock = std::chrono::steady_clock;
+  detail::requireFigureSize(imageWidth, imageHeight);
+  timings = RenderTimings{};
   ensureOffscreen();
   const int limit = tileLimit > 0 ? std::min(tileLimit, maxTileSide) : maxTileSide;
   const int columns = (imageWidth + limit - 1) / limit;
   const int rows = (imageHeight + limit - 1) / limit;
   const int channels = rgba ? 4 : 3;
   Target& target = offscreen;
+  const auto syncStart = Clock::now();
   syncTarget(target, imageWidth, imageHeight);
+  timings.renderSeconds += std::chrono::duration<double>(Clock::now() - syncStart).count();
   target.renderer->SetBackgroundAlpha(transparent ? 0.0 : 1.0);
   if (transparent) target.renderer->GradientBackgroundOff();
   if (showAxes && !target.axes) target.axes = detail::addOrientationAxes(*target.window);
@@ -202,6 +255,7 @@ std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int i
   // A tile is the full image's view frustum cut down: the view angle (or parallel scale) shrinks
   // to the tile's height and the window centre moves to the tile's centre (vtkCamera's frustum is
   // [(c - 1) w, (c + 1) w] for window centre c and half-width w).
+  const std::vector<std::optional<Vec2>> anchors = labelAnchors(imageWidth, imageHeight);
   vtkNew<vtkCamera> tileCamera;
   const double fullTan = tanHalfAngle();
   std::vector<std::uint8_t> image(static_cast<std::size_t>(channels) * imageWidth * imageHeight);
@@ -228,12 +282,16 @@ std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int i
         target.renderer->ResetCameraClippingRange();
       }
       target.props->placeOverlays(imageWidth, imageHeight, x0, y0, tileWidth, tileHeight);
+      target.props->placeLabels(content, anchors, x0, y0);
       if (target.axes && showAxes) {
         // The corner triad belongs to the lower-left tile only.
         target.axes->SetDraw(x0 == 0 && y0 == 0);
         detail::updateOrientationAxes(*target.axes, *camera, tileWidth, tileHeight);
       }
+      const auto renderStart = Clock::now();
       target.window->Render();
+      const auto readStart = Clock::now();
+      timings.renderSeconds += std::chrono::duration<double>(readStart - renderStart).count();
       if (rgba) {
         target.window->GetRGBACharPixelData(0, 0, tileWidth - 1, tileHeight - 1, 0, tilePixels);
       } else {
@@ -245,8 +303,10 @@ std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int i
         std::memcpy(image.data() + static_cast<std::size_t>(channels) * (static_cast<std::size_t>(y0 + y) * imageWidth + x0),
                     source + rowBytes * y, rowBytes);
       }
+      timings.readBackSeconds += std::chrono::duration<double>(Clock::now() - readStart).count();
     }
   }
+  timings.tiles = rows * columns;
   target.renderer->SetActiveCamera(camera);
   target.renderer->SetBackgroundAlpha(1.0);
   return image;
@@ -264,17 +324,10 @@ SceneView::~SceneView() {
 }
 
 SceneView::SurfaceId SceneView::addSurface(const TriangleMesh& mesh, const SurfaceStyle& style) {
-  const SurfaceId id = impl_->nextId++;
-  detail::SurfaceLayer& layer = impl_->content.surfaces[id];  // in place: its arrays wrap its vectors
-  try {
+  return impl_->addLayer(impl_->content.surfaces, [&](detail::SurfaceLayer& layer) {
     detail::initializeSurface(layer, mesh);
-  } catch (...) {
-    impl_->content.surfaces.erase(id);
-    throw;
-  }
-  layer.style = style;
-  impl_->changed();
-  return id;
+    layer.style = style;
+  });
 }
 
 void SceneView::setSurfacePositions(SurfaceId id, const std::vector<Vec3>& positions) {
@@ -448,17 +501,10 @@ void SceneView::setLandmarks(const std::vector<Landmark>& landmarks, const Landm
 }
 
 SceneView::LayerId SceneView::addLines(const LineSet& lines, const LineStyle& style) {
-  const LayerId id = impl_->nextId++;
-  detail::LineLayer& layer = impl_->content.lines[id];
-  try {
+  return impl_->addLayer(impl_->content.lines, [&](detail::LineLayer& layer) {
     detail::initializeLines(layer, lines);
-  } catch (...) {
-    impl_->content.lines.erase(id);
-    throw;
-  }
-  layer.style = style;
-  impl_->changed();
-  return id;
+    layer.style = style;
+  });
 }
 
 void SceneView::setLinePoints(LayerId id, const std::vector<Vec3>& points) {
@@ -480,13 +526,10 @@ void SceneView::setLineStyle(LayerId id, const LineStyle& style) {
 
 SceneView::LayerId SceneView::addArrows(const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors,
                                         const ArrowStyle& style) {
-  detail::ArrowLayer layer;
-  detail::updateArrows(layer, origins, vectors);  // validates before anything is added
-  layer.style = style;
-  const LayerId id = impl_->nextId++;
-  impl_->content.arrows.emplace(id, std::move(layer));
-  impl_->changed();
-  return id;
+  return impl_->addLayer(impl_->content.arrows, [&](detail::ArrowLayer& layer) {
+    detail::updateArrows(layer, origins, vectors);
+    layer.style = style;
+  });
 }
 
 void SceneView::setArrows(LayerId id, const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors) {
@@ -577,25 +620,10 @@ void SceneView::setViewportSize(int width, int height) {
 std::pair<Vec3, Vec3> SceneView::displayToWorldRay(double x, double y) const { return impl_->ray(x, y); }
 
 std::optional<Vec2> SceneView::worldToDisplay(const Vec3& point) const {
-  const Eigen::Matrix3d r = impl_->rotation();
-  const Vec3 position = toVec(impl_->camera->GetPosition());
-  const Vec3 local = r * (point - position);  // x right, y up, z back
-  const double aspect = static_cast<double>(impl_->width) / impl_->height;
-  double ndcX = 0.0;
-  double ndcY = 0.0;
-  if (impl_->camera->GetParallelProjection()) {
-    const double scale = impl_->camera->GetParallelScale();
-    ndcX = local.x() / (scale * aspect);
-    ndcY = local.y() / scale;
-  } else {
-    const double depth = -local.z();
-    if (!(depth > 0.0)) return std::nullopt;
-    const double t = impl_->tanHalfAngle();
-    ndcX = local.x() / (depth * t * aspect);
-    ndcY = local.y() / (depth * t);
-  }
-  const double deviceX = 0.5 * (ndcX + 1.0) * impl_->width;
-  const double deviceY = impl_->height - 0.5 * (ndcY + 1.0) * impl_->height;
+  const auto ndc = impl_->ndcOfWorld(point, static_cast<double>(impl_->width) / impl_->height);
+  if (!ndc) return std::nullopt;
+  const double deviceX = 0.5 * (ndc->x() + 1.0) * impl_->width;
+  const double deviceY = impl_->height - 0.5 * (ndc->y() + 1.0) * impl_->height;
   return Vec2(deviceX / impl_->pixelRatio, deviceY / impl_->pixelRatio);
 }
 
@@ -677,6 +705,7 @@ void SceneView::render() {
   if (!target.window) return;
   impl_->syncTarget(target, impl_->width, impl_->height);
   target.props->placeOverlays(impl_->width, impl_->height, 0, 0, impl_->width, impl_->height);
+  target.props->placeLabels(impl_->content, impl_->labelAnchors(impl_->width, impl_->height), 0, 0);
   target.axes->SetDraw(impl_->showAxes);
   if (impl_->showAxes) detail::updateOrientationAxes(*target.axes, *impl_->camera, impl_->width, impl_->height);
   target.window->Render();
@@ -708,6 +737,8 @@ std::vector<std::uint8_t> SceneView::renderRgba(int width, int height, bool tran
   return bottomUp;
 }
 
+RenderTimings SceneView::lastRenderTimings() const { return impl_->timings; }
+
 int SceneView::maximumTileSide() const {
   impl_->ensureOffscreen();
   return impl_->maxTileSide;
@@ -722,22 +753,33 @@ void SceneView::exportPng(const std::filesystem::path& path, int width, int heig
 }
 
 void SceneView::exportFigure(const FigureOutput& out) const {
-  requireSize(out.width, out.height);
+  detail::requireFigureSize(out.width, out.height);
   if (out.format == FigureOutput::Format::Png) {
     const bool alpha = out.transparentBackground;
     std::vector<std::uint8_t> pixels =
         impl_->renderOffscreen(out.width, out.height, alpha, out.transparentBackground, out.maxTileSide);
-    detail::writePng(out, pixels, alpha ? 4 : 3, /*bottomRowFirst=*/true);
+    detail::writePng(out, pixels, alpha ? 4 : 3, /*bottomRowFirst=*/true, &impl_->timings.encodeSeconds,
+                     &impl_->timings.writeSeconds);
     return;
+  }
+  std::string underlay;
+  if (out.format == FigureOutput::Format::Svg) {  // see writeVectorFigure: the 3D part as an image
+    impl_->ensureOffscreen();
+    impl_->offscreen.props->sync(impl_->content);
+    impl_->offscreen.props->setTextVisible(false);
+    std::vector<std::uint8_t> pixels = impl_->renderOffscreen(out.width, out.height, false, false, out.maxTileSide);
+    impl_->offscreen.props->setTextVisible(true);
+    underlay = detail::encodePng(out.width, out.height, pixels, 3, 6);
   }
   impl_->ensureOffscreen();
   Target& target = impl_->offscreen;
   target.window->SetSize(out.width, out.height);
   impl_->syncTarget(target, out.width, out.height);
   target.props->placeOverlays(out.width, out.height, 0, 0, out.width, out.height);
+  target.props->placeLabels(impl_->content, impl_->labelAnchors(out.width, out.height), 0, 0);
   if (target.axes) target.axes->SetDraw(false);
   target.window->Render();
-  detail::writeVectorFigure(out, *target.window);
+  detail::writeVectorFigure(out, *target.window, underlay.empty() ? nullptr : &underlay);
 }
 
 }  // namespace ms::viz
