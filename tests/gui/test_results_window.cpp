@@ -235,6 +235,12 @@ TEST_F(ResultsGui, RunsTheSampleMorphsAndExports) {
   }
   saveGrab(results, "map_normal_displacement.png");
 
+  // The grid and LOD overlays follow the morph (viz/views objects, updated in place).
+  results.findChild<QCheckBox*>(QStringLiteral("resultsGrid"))->setChecked(true);
+  results.findChild<QCheckBox*>(QStringLiteral("resultsLod"))->setChecked(true);
+  slider->setValue(600);
+  saveGrab(results, "morph_grid_lod.png");
+
   // A PNG figure at exactly the size asked, with the surface on it.
   FigureRequest png;
   png.path = QString::fromStdString((out.parent_path() / "figure.png").string());

@@ -66,7 +66,7 @@ PlotFrame PcaScatterPlot::frame() const {
   const int text = fontMetrics().height();
   PlotFrame f;
   f.left = 2.5 * text + 30;
-  f.top = text;
+  f.top = 1.8 * text;  // the legend row above the data area, so that it never covers a point
   f.width = std::max(10.0, width() - f.left - text);
   f.height = std::max(10.0, height() - f.top - 3.0 * text);
   return f;
@@ -116,15 +116,17 @@ void PcaScatterPlot::paintEvent(QPaintEvent* /*event*/) {
     p.setBrush(color);
     p.drawPath(marker(g, QPointF(at.x(), at.y()), emphasised ? 1.4 * kPointRadius : kPointRadius));
   }
-  double y = f.top + 0.6 * text;
+  double x = f.left + 6;
+  const double y = 0.8 * text;
   for (int g = 0; g < static_cast<int>(model_->groups().size()); ++g) {
     const QColor color = kGroupColors[g % std::size(kGroupColors)];
     p.setPen(QPen(color.darker(130), 1));
     p.setBrush(color);
-    p.drawPath(marker(g, QPointF(f.left + 12, y), kPointRadius));
+    p.drawPath(marker(g, QPointF(x, y), kPointRadius));
     p.setPen(ink);
-    p.drawText(QPointF(f.left + 22, y + 0.35 * text), QString::fromStdString(model_->groups()[g]));
-    y += 1.2 * text;
+    const QString name = QString::fromStdString(model_->groups()[g]);
+    p.drawText(QPointF(x + 10, y + 0.35 * text), name);
+    x += 10 + fontMetrics().horizontalAdvance(name) + 18;
   }
 }
 

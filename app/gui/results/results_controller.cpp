@@ -47,7 +47,7 @@ ResultsController::ResultsController(QMainWindow& window) : QObject(&window), wi
   dock_->setObjectName(QStringLiteral("analysis"));
   dock_->setWidget(panel_);
   dock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
-  window.addDockWidget(Qt::RightDockWidgetArea, dock_);
+  window.addDockWidget(Qt::BottomDockWidgetArea, dock_);  // the wide report table reads best below the view
   dock_->hide();
   results_ = new ResultsWindow(&window);
   results_->setWindowFlag(Qt::Window);

@@ -102,10 +102,10 @@ std::optional<ResultsFieldValues> ResultsViewModel::field() {
   out.values = it->second;
   // The meshes are unit-volume Procrustes shapes (docs/analysis.md): lengths are in units of the
   // cube root of the volume, not millimetres.
-  const char* units = "unit-volume length";
+  const char* units = "unit vol.";
   switch (options_.field) {
     case ResultsField::NormalDisplacement:
-      out.title = "Normal displacement, + outward";
+      out.title = "Normal displacement";  // short: the bar sits beside the surface; the caption says the rest
       out.units = units;
       out.signedField = true;
       break;
@@ -114,7 +114,7 @@ std::optional<ResultsFieldValues> ResultsViewModel::field() {
       out.units = units;
       break;
     default:
-      out.title = "Growth: log area ratio, + expands";
+      out.title = "Growth, log area ratio";
       out.signedField = true;
       break;
   }

@@ -149,6 +149,12 @@ void ResultsWindow::buildControls() {
   rangeRow->addWidget(lowSpin_);
   rangeRow->addWidget(highSpin_);
   edgesBox_ = new QCheckBox(tr("Triangle edges"));
+  gridBox_ = new QCheckBox(tr("Spherical grid (15°)"));
+  gridBox_->setObjectName(QStringLiteral("resultsGrid"));
+  gridBox_->setToolTip(tr("The coordinate grid of the consistent parameterization, carried onto the surface."));
+  lodBox_ = new QCheckBox(tr("LOD wireframe (level 3)"));
+  lodBox_->setObjectName(QStringLiteral("resultsLod"));
+  lodBox_->setToolTip(tr("The edges of the level-3 icosphere drawn through the remesh."));
   caption_ = new QLabel;
   caption_->setObjectName(QStringLiteral("resultsCaption"));
   caption_->setWordWrap(true);
@@ -164,6 +170,8 @@ void ResultsWindow::buildControls() {
   form->addRow(tr("Colour map:"), mapCombo_);
   form->addRow(tr("Range:"), rangeRow);
   form->addRow(QString(), edgesBox_);
+  form->addRow(QString(), gridBox_);
+  form->addRow(QString(), lodBox_);
   form->addRow(caption_);
 
   auto* dock = new QDockWidget(tr("Results"), this);
@@ -188,7 +196,16 @@ void ResultsWindow::buildControls() {
   });
   connect(lowSpin_, &QDoubleSpinBox::valueChanged, this, changed);
   connect(highSpin_, &QDoubleSpinBox::valueChanged, this, changed);
-  connect(edgesBox_, &QCheckBox::toggled, this, [this] { showShape(/*rebuild=*/true); });
+  connect(edgesBox_, &QCheckBox::toggled, this, [this](bool edges) {
+    viz::SurfaceStyle style;
+    style.showEdges = edges;
+    if (mainSurface_) mainView_->view().setStyle(*mainSurface_, style);
+    if (tpsSurface_) tpsView_->view().setStyle(*tpsSurface_, style);
+    mainView_->refresh();
+    if (tpsView_->isVisible()) tpsView_->refresh();
+  });
+  connect(gridBox_, &QCheckBox::toggled, this, [this] { showShape(/*rebuild=*/false); });
+  connect(lodBox_, &QCheckBox::toggled, this, [this] { showShape(/*rebuild=*/false); });
   connect(playButton_, &QPushButton::toggled, this, &ResultsWindow::setPlaying);
 
   pcaPanel_ = new PcaScatterPanel;
@@ -217,11 +234,13 @@ void ResultsWindow::openFolder(const QString& folder) {
   auto model = std::make_unique<ResultsViewModel>(openResultsFolder(folder.toStdString()));
   setPlaying(false);
   model_ = std::move(model);
+  overlays_.clear(mainView_->view());
   mainView_->view().clear();
   tpsView_->view().clear();
   mainSurface_.reset();
   tpsSurface_.reset();
   fieldShown_.reset();
+  overlaysShown_ = {};
   syncControlsFromModel();
   pcaPanel_->setScores(model_->folder().pca);
   setWindowTitle(tr("%1 — Results — MorphoSphere").arg(QDir(folder).dirName()));
@@ -297,6 +316,8 @@ void ResultsWindow::showShape(bool rebuild) {
     style.showEdges = edgesBox_->isChecked();
     viz::SceneView& view = mainView_->view();
     if (rebuild) {
+      overlays_.clear(view);
+      overlaysShown_ = {};
       if (mainSurface_) view.removeSurface(*mainSurface_);
       if (tpsSurface_) tpsView_->view().removeSurface(*tpsSurface_);
       mainSurface_.reset();
@@ -306,6 +327,20 @@ void ResultsWindow::showShape(bool rebuild) {
     QElapsedTimer update;
     update.start();
     mainSurface_ = showPositions(view, mainSurface_, mesh, model_->positions(), style);
+    // Grid and LOD lines on the icosphere-connected shapes; they follow the surface in place.
+    OverlayOptions overlays;
+    const bool icosphere = o.shape != ResultsShape::SpecimenSphere;
+    gridBox_->setEnabled(icosphere);
+    lodBox_->setEnabled(icosphere);
+    overlays.grid = icosphere && gridBox_->isChecked();
+    overlays.lod = icosphere && lodBox_->isChecked();
+    const int level = model_->folder().report.value("sampling_level", 7);
+    if (overlays.grid != overlaysShown_.grid || overlays.lod != overlaysShown_.lod) {
+      overlays_.show(view, view.surfaceMesh(*mainSurface_), level, overlays);
+      overlaysShown_ = overlays;
+    } else {
+      overlays_.update(view, view.surfaceMesh(*mainSurface_).vertices);
+    }
     lastUpdateMs_ = static_cast<double>(update.nsecsElapsed()) * 1e-6;
     const auto field = model_->field();
     if (field && (rebuild || !fieldShown_ || *fieldShown_ != o.field || o.colorMap != mapShown_)) {
@@ -343,7 +378,20 @@ void ResultsWindow::showShape(bool rebuild) {
       if (first) tpsView_->view().setCamera(view.camera());
       tpsView_->refresh();
     }
-    caption_->setText(QString::fromStdString(model_->caption()));
+    QString caption = QString::fromStdString(model_->caption());
+    if (field) {
+      caption += tr("\nColour: %1%2, lengths of the unit-volume Procrustes shapes.")
+                     .arg(QString::fromStdString(field->title))
+                     .arg(o.field == ResultsField::NormalDisplacement ? tr(" (+ outward)")
+                          : o.field == ResultsField::LogAreaRatio    ? tr(" (+ expands)")
+                                                                     : QString());
+    }
+    caption_->setText(caption);
+    // A new kind of shape (e.g. a specimen's remesh, in its own coordinates): bring it into view.
+    if (rebuild) {
+      view.resetCamera();
+      if (tps) tpsView_->view().setCamera(view.camera());
+    }
   } catch (const ms::Error& e) {
     caption_->setText(QString::fromStdString(e.what()));
   }

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "app/gui/results/export_figure_dialog.h"
+#include "app/gui/results/results_overlays.h"
 #include "app/gui/results/results_view_model.h"
 #include "viz/render/scene_view.h"
 
@@ -95,6 +96,10 @@ private:
   QDoubleSpinBox* lowSpin_ = nullptr;
   QDoubleSpinBox* highSpin_ = nullptr;
   QCheckBox* edgesBox_ = nullptr;
+  QCheckBox* gridBox_ = nullptr;
+  QCheckBox* lodBox_ = nullptr;
+  ResultsOverlays overlays_;
+  OverlayOptions overlaysShown_;
   QLabel* caption_ = nullptr;
   PcaScatterPanel* pcaPanel_ = nullptr;
   bool syncing_ = false;
