@@ -15,7 +15,7 @@ add_library(ms_gui STATIC ${gui_sources})
 set_target_properties(ms_gui PROPERTIES AUTOMOC ON AUTOGEN_ORIGIN_DEPENDS OFF)
 target_include_directories(ms_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ms_gui PUBLIC
-  ms_gui_annotation ms_viz_views ms_viz_render ms_viz_io
+  ms_gui_annotation ms_viz_views ms_viz_render ms_viz_io ms_core_results
   ms_core_pipeline ms_core_analysis ms_core_project ms_core_prepare ms_core_landmarks ms_core_topology ms_core_io
   ms_core_mesh ms_core_common
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Concurrent Threads::Threads)

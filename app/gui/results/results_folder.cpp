@@ -1,66 +1,28 @@
 #include "app/gui/results/results_folder.h"
 
 #include <fstream>
-#include <sstream>
 
 #include "core/analysis/shape_analysis.h"
 #include "core/common/errors.h"
 #include "core/io/mesh_io.h"
+#include "core/results/results_folder.h"
 
 namespace ms::gui {
 namespace fs = std::filesystem;
 namespace {
 
-std::vector<std::string> splitCsvLine(const std::string& line) {
-  // scores.csv quotes fields with commas or quotes (csvField); ids rarely need it, but read it right.
-  std::vector<std::string> fields;
-  std::string field;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        field += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.push_back(field);
-      field.clear();
-    } else if (c != '\r') {
-      field += c;
-    }
-  }
-  fields.push_back(field);
-  return fields;
-}
-
-PcaScores readScores(const fs::path& path, const nlohmann::json& components) {
-  std::ifstream in(path);
-  if (!in) throw FileError(path, "cannot be read.");
+// The scores through core/results (the one reader of a results folder's tables).
+PcaScores readScores(const fs::path& folder) {
+  const PcaTable table = readPcaTable(ms::openResultsFolder(folder));
   PcaScores scores;
-  std::string line;
-  std::getline(in, line);
-  const std::size_t columns = splitCsvLine(line).size();
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const std::vector<std::string> fields = splitCsvLine(line);
-    if (fields.size() != columns || columns < 2)
-      throw InvalidInputError(path.string() + ": a row has " + std::to_string(fields.size()) + " fields, the header " +
-                              std::to_string(columns) + ".");
-    scores.ids.push_back(fields[0]);
-    scores.groups.push_back(fields[1]);
-    std::vector<double> row;
-    for (std::size_t c = 2; c < fields.size(); ++c) row.push_back(std::stod(fields[c]));
+  scores.ids = table.ids;
+  scores.groups = table.groups;
+  scores.percent = table.percent;
+  for (Eigen::Index i = 0; i < table.scores.rows(); ++i) {
+    std::vector<double> row(static_cast<std::size_t>(table.scores.cols()));
+    for (Eigen::Index c = 0; c < table.scores.cols(); ++c) row[static_cast<std::size_t>(c)] = table.scores(i, c);
     scores.scores.push_back(std::move(row));
   }
-  for (const auto& c : components) scores.percent.push_back(c.value("percent", 0.0));
-  scores.percent.resize(columns >= 2 ? columns - 2 : 0, 0.0);
   return scores;
 }
 
@@ -91,7 +53,7 @@ ResultsFolder openResultsFolder(const fs::path& folder) {
   }
   const nlohmann::json pca = analysis.value("pca", nlohmann::json::object());
   results.pcShapeStandardDeviations = pca.value("pc_shape_standard_deviations", 0.0);
-  results.pca = readScores(folder / "pca" / "scores.csv", pca.value("components", nlohmann::json::array()));
+  results.pca = readScores(folder);
   return results;
 }
 
