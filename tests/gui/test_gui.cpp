@@ -151,7 +151,8 @@ TEST(GuiScreenshot, ColoursBySequentialVertexFieldWithAScalarBar) {
   // The scalar bar on the right of the view runs from purple (minimum) to yellow (maximum).
   bool purple = false;
   bool yellow = false;
-  for (int column = x + w * 86 / 100; column < x + w * 98 / 100; ++column) {
+  // The bar box is sized from its fonts (viz), so in a narrow view it starts further left.
+  for (int column = x + w * 70 / 100; column < x + w * 99 / 100; ++column) {
     for (int row = y + h / 5; row < y + h * 4 / 5; ++row) {
       const QColor c = image.pixelColor(column, row);
       purple = purple || (c.blue() > c.green() + 60 && c.red() > c.green() + 30);
