@@ -10,6 +10,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
@@ -134,6 +135,14 @@ void ResultsWindow::buildControls() {
   mapCombo_->addItem(tr("Automatic"), -1);
   mapCombo_->addItem(tr("Cool-warm (diverging)"), static_cast<int>(viz::ColorMap::CoolWarm));
   mapCombo_->addItem(tr("Viridis (sequential)"), static_cast<int>(viz::ColorMap::Viridis));
+  mapCombo_->addItem(tr("Green-red (diverging, the paper's displacement)"), static_cast<int>(viz::ColorMap::GreenRed));
+  mapCombo_->addItem(tr("Purple-yellow (diverging, the paper's growth)"), static_cast<int>(viz::ColorMap::PurpleYellow));
+  mapCombo_->addItem(tr("Blue-orange (diverging)"), static_cast<int>(viz::ColorMap::BlueOrange));
+  mapCombo_->setObjectName(QStringLiteral("resultsColorMap"));
+  // The last choice of map is remembered between sessions.
+  mapCombo_->setCurrentIndex(std::max(0, mapCombo_->findData(QSettings().value(QStringLiteral("results/colorMap"), -1).toInt())));
+  connect(mapCombo_, &QComboBox::currentIndexChanged, this,
+          [this] { QSettings().setValue(QStringLiteral("results/colorMap"), mapCombo_->currentData().toInt()); });
   autoRangeBox_ = new QCheckBox(tr("Automatic range"));
   autoRangeBox_->setChecked(true);
   lowSpin_ = new QDoubleSpinBox;
