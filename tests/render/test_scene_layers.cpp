@@ -2,6 +2,13 @@
 // picking returns the triangle the renderer drew under the pixel (decoded from a colour per
 // triangle) with barycentrics reproducing the world point, also at device pixel ratio 2.
 #include <gtest/gtest.h>
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkLookupTable.h>
+#include <vtkMapper.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
 
 #include <array>
 #include <cmath>
@@ -16,6 +23,7 @@
 #include "tests/render/require_display.h"
 #include "tests/render/test_meshes.h"
 #include "viz/render/color_map.h"
+#include "viz/render/scene_props.h"
 #include "viz/render/scene_view.h"
 
 namespace {
@@ -248,6 +256,19 @@ TEST(SceneLayers, ScalarRangeChangeRecoloursInPlace) {
   EXPECT_THROW(view.setScalarRange(id, 1.0, 1.0), ms::InvalidInputError);
 }
 
+// Red pixels (and all pixels) on the image row from a's to b's projection (same row), ends excluded.
+std::pair<int, int> redPixelsBetween(const SceneView& view, const RgbImage& image, const Vec3& a, const Vec3& b) {
+  int red = 0;
+  int total = 0;
+  const Vec2 pa = *view.worldToDisplay(a);
+  const Vec2 pb = *view.worldToDisplay(b);
+  for (int x = static_cast<int>(pa.x()) + 3; x < static_cast<int>(pb.x()) - 3; ++x, ++total) {
+    const auto p = pixel(image, x, static_cast<int>(pa.y()));
+    red += p[0] > p[1] + 80 && p[0] > p[2] + 80;
+  }
+  return {red, total};
+}
+
 TEST(SceneLayers, LinesOnASurfaceAreDrawnWholeAndFollowNewPoints) {
   REQUIRE_DISPLAY();
   SceneView view;
@@ -263,31 +284,20 @@ TEST(SceneLayers, LinesOnASurfaceAreDrawnWholeAndFollowNewPoints) {
   style.width = 3.0;
   const auto layer = view.addLines(lines, style);
   view.setViewportSize(400, 300);
-  auto redPixelsOnRow = [&view](const RgbImage& image, const Vec3& a, const Vec3& b) {
-    int red = 0;
-    int total = 0;
-    const Vec2 pa = *view.worldToDisplay(a);
-    const Vec2 pb = *view.worldToDisplay(b);
-    for (int x = static_cast<int>(pa.x()) + 2; x < static_cast<int>(pb.x()) - 2; ++x, ++total) {
-      const auto p = pixel(image, x, static_cast<int>(pa.y()));
-      if (p[0] > 200 && p[1] < 60 && p[2] < 60) ++red;
-    }
-    return std::pair{red, total};
-  };
   const RgbImage image = view.renderImage(400, 300);
-  const auto [red, total] = redPixelsOnRow(image, lines.points.front(), lines.points.back());
+  const auto [red, total] = redPixelsBetween(view, image, lines.points.front(), lines.points.back());
   EXPECT_GT(total, 50);
   EXPECT_EQ(red, total) << "the line is hidden by the surface it lies on in places";
   std::vector<Vec3> moved = lines.points;
   for (Vec3& p : moved) p.y() = 0.5;
   view.setLinePoints(layer, moved);
   const RgbImage after = view.renderImage(400, 300);
-  const auto [movedRed, movedTotal] = redPixelsOnRow(after, moved.front(), moved.back());
+  const auto [movedRed, movedTotal] = redPixelsBetween(view, after, moved.front(), moved.back());
   EXPECT_EQ(movedRed, movedTotal);
-  const auto [oldRed, oldTotal] = redPixelsOnRow(after, lines.points.front(), lines.points.back());
+  const auto [oldRed, oldTotal] = redPixelsBetween(view, after, lines.points.front(), lines.points.back());
   EXPECT_EQ(oldRed, 0);
   view.setLayerVisible(layer, false);
-  const auto [hiddenRed, hiddenTotal] = redPixelsOnRow(view.renderImage(400, 300), moved.front(), moved.back());
+  const auto [hiddenRed, hiddenTotal] = redPixelsBetween(view, view.renderImage(400, 300), moved.front(), moved.back());
   EXPECT_EQ(hiddenRed, 0);
   lines.polylines.push_back({0, 99});
   EXPECT_THROW(view.addLines(lines), ms::InvalidInputError);
@@ -367,6 +377,123 @@ TEST(SceneLayers, LabelsOfLandmarksBehindTheSurfaceAreHidden) {
   };
   EXPECT_GT(changedBeside(front), 100);
   EXPECT_EQ(changedBeside(back), 0);
+}
+
+TEST(SceneLayers, LandmarkStatesAreDrawnInTheirColoursAndTheCurrentOneLarger) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setBackground(kBackground);
+  view.addSurface(ms::makeIcosphere(3));
+  view.setCameraFitting(Vec3(0, 0, 1), Vec3(0, 1, 0));
+  view.setViewportSize(400, 300);
+  const Vec3 placed(-0.5, 0, 0.87);
+  const Vec3 proposed(0.5, 0, 0.87);
+  const Vec3 current(0, 0.5, 0.87);
+  ms::viz::LandmarkStyle style;
+  style.showLabels = false;
+  view.setLandmarks({{"", placed, ms::viz::LandmarkState::Placed, false},
+                     {"", proposed, ms::viz::LandmarkState::Proposed, false},
+                     {"", current, ms::viz::LandmarkState::Placed, true}},
+                    style);
+  const RgbImage image = view.renderImage(400, 300);
+  auto at = [&](const Vec3& p) {
+    const Vec2 d = *view.worldToDisplay(p);
+    return pixel(image, static_cast<int>(d.x()), static_cast<int>(d.y()));
+  };
+  const auto red = at(placed);
+  EXPECT_GT(red[0], red[1] + 60);
+  EXPECT_GT(red[0], red[2] + 60);
+  // The proposed one is a blue cage: blue on its outline (its centre may show the surface).
+  const Vec2 centre = *view.worldToDisplay(proposed);
+  int blue = 0;
+  for (int y = static_cast<int>(centre.y()) - 6; y <= static_cast<int>(centre.y()) + 6; ++y)
+    for (int x = static_cast<int>(centre.x()) - 6; x <= static_cast<int>(centre.x()) + 6; ++x) {
+      const auto c = pixel(image, x, y);
+      blue += c[2] > c[0] + 60;
+    }
+  EXPECT_GT(blue, 5);
+  const auto yellow = at(current);
+  EXPECT_GT(yellow[0], yellow[2] + 80);
+  EXPECT_GT(yellow[1], yellow[2] + 80);
+  // The current one is drawn larger: its disc covers more pixels of its colour than the placed one's.
+  auto discPixels = [&](const Vec3& p, auto test) {
+    const Vec2 d = *view.worldToDisplay(p);
+    int n = 0;
+    for (int y = static_cast<int>(d.y()) - 15; y <= static_cast<int>(d.y()) + 15; ++y)
+      for (int x = static_cast<int>(d.x()) - 15; x <= static_cast<int>(d.x()) + 15; ++x) n += test(pixel(image, x, y));
+    return n;
+  };
+  const int redDisc = discPixels(placed, [](const std::array<int, 3>& c) { return c[0] > c[1] + 60 && c[0] > c[2] + 60; });
+  const int yellowDisc = discPixels(current, [](const std::array<int, 3>& c) { return c[0] > c[2] + 80 && c[1] > c[2] + 80; });
+  EXPECT_GT(yellowDisc, 2 * redDisc);  // radius x 1.6: area x 2.56
+}
+
+TEST(SceneLayers, TubeLinesAreDrawnOverTheSurface) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setBackground(kBackground);
+  view.addSurface(ms::test::twoPanels());
+  ms::viz::LineSet lines;
+  lines.points = {Vec3(-1.9, 0, 0), Vec3(-0.35, 0, 0)};
+  lines.polylines = {{0, 1}};
+  ms::viz::LineStyle style;
+  style.color = {0.9, 0.05, 0.05};
+  style.width = 6.0;
+  style.renderAsTubes = true;
+  view.addLines(lines, style);
+  view.setViewportSize(400, 300);
+  const RgbImage image = view.renderImage(400, 300);
+  const auto [red, total] = redPixelsBetween(view, image, lines.points[0], lines.points[1]);
+  EXPECT_GT(total, 50);
+  EXPECT_EQ(red, total);
+}
+
+// The in-place contract, checked on the props themselves (no display needed): new positions,
+// scalars of the same count and a new colour range keep every actor and mapper and the data
+// object; only a structural change (a new style) rebuilds the one layer it concerns.
+TEST(SceneLayers, InPlaceUpdatesKeepActorsMappersAndData) {
+  ms::viz::detail::SceneContent content;
+  ms::viz::detail::initializeSurface(content.surfaces[1], ms::makeIcosphere(2));
+  ms::viz::LineSet lines;
+  lines.points = {Vec3(0, 0, 1), Vec3(1, 0, 0)};
+  lines.polylines = {{0, 1}};
+  ms::viz::detail::initializeLines(content.lines[2], lines);
+  vtkNew<vtkRenderer> renderer;
+  ms::viz::detail::RendererProps props(*renderer);
+  props.sync(content);
+  auto actors = [&renderer] {
+    std::vector<std::pair<vtkActor*, vtkMapper*>> result;
+    vtkActorCollection* collection = renderer->GetActors();
+    collection->InitTraversal();
+    while (vtkActor* actor = collection->GetNextActor()) result.emplace_back(actor, actor->GetMapper());
+    return result;
+  };
+  const auto before = actors();
+  ASSERT_EQ(before.size(), 2u);
+  ms::viz::detail::SurfaceLayer& surface = content.surfaces[1];
+  const vtkPolyData* data = surface.polyData;
+  const double* storage = surface.mesh.vertices.front().data();
+  std::vector<Vec3> moved = surface.mesh.vertices;
+  for (Vec3& v : moved) v *= 1.5;
+  const vtkMTimeType stamp = surface.polyData->GetMTime();
+  ms::viz::detail::updateSurfacePositions(surface, moved);
+  EXPECT_GT(surface.polyData->GetMTime(), stamp);  // the mapper will upload
+  surface.lookup->SetTableRange(-3, 3);
+  props.sync(content);
+  EXPECT_EQ(actors(), before);
+  EXPECT_EQ(surface.polyData.Get(), data);
+  EXPECT_EQ(surface.mesh.vertices.front().data(), storage);  // same storage, still wrapped by VTK
+  double point[3];
+  surface.polyData->GetPoint(0, point);
+  EXPECT_EQ(Vec3(point[0], point[1], point[2]), moved[0]);
+  // A style change rebuilds the surface's actor only.
+  ++surface.version;
+  props.sync(content);
+  const auto after = actors();
+  ASSERT_EQ(after.size(), 2u);
+  int kept = 0;
+  for (const auto& entry : after) kept += std::count(before.begin(), before.end(), entry) > 0;
+  EXPECT_EQ(kept, 1);
 }
 
 }  // namespace
