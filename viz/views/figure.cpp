@@ -415,6 +415,13 @@ std::vector<fs::path> renderPaperFigures(const ResultsFolder& results, const fs:
     spec.showLandmarks = false;
     MorphScene scene;
     buildMorph(view, results, spec, g, scene, r == 1);
+    // Small 4:3 tiles: the fit (which keeps the whole bounding sphere in view) leaves the flat braincase
+    // at under half the tile width; 1.9x closer it fills about 85 % of it, uncut.
+    const CameraDirection side = cameraDirection(CameraPreset::Left);
+    view.setCameraFitting(side.direction, side.up);
+    CameraPose pose = view.camera();
+    pose.position = pose.focalPoint + (pose.position - pose.focalPoint) / 1.9;
+    view.setCamera(pose);
     for (int c = 0; c < columns; ++c) {
       const double t = c / static_cast<double>(columns - 1);
       const std::vector<Vec3> positions = morphPositions(scene.from.vertices, scene.target.vertices, t);
