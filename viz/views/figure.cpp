@@ -93,15 +93,20 @@ ChosenSurface chosenSurface(const ResultsFolder& results, const FigureSpec& spec
   return {posed(pose, readMean(results, group)), posed(pose, meanLandmarks(results, group))};
 }
 
-void finishScene(SceneView& view, const FigureSpec& spec, std::vector<LabelledPoint> landmarks, double sceneDiagonal) {
-  // Landmarks of a mean are averages that may lie just inside the surface, and on the silhouette the
-  // engine hides a label whose landmark a ray finds behind the surface: shown half a sphere radius
-  // out from the centre (the posed origin), they sit on the surface and keep their labels.
+// Landmarks of a mean are averages that may lie just inside the surface, and on the silhouette the
+// engine hides a label whose landmark a ray finds behind the surface: shown half a sphere radius
+// out from the centre (the posed origin), they sit on the surface and keep their labels.
+void showLiftedLandmarks(SceneView& view, const FigureSpec& spec, std::vector<LabelledPoint> landmarks, double sceneDiagonal) {
+  if (!spec.showLandmarks) return;
   for (LabelledPoint& l : landmarks) {
     const double r = l.position.norm();
     if (r > 0.0) l.position *= 1.0 + 0.006 * sceneDiagonal / r;
   }
-  if (spec.showLandmarks) showLandmarks(view, landmarks);
+  showLandmarks(view, landmarks);
+}
+
+void finishScene(SceneView& view, const FigureSpec& spec, std::vector<LabelledPoint> landmarks, double sceneDiagonal) {
+  showLiftedLandmarks(view, spec, std::move(landmarks), sceneDiagonal);
   view.setBackground(kPaperBackground);
   const CameraDirection camera = cameraDirection(spec.camera.value_or(CameraPreset::Left));
   view.setCameraFitting(camera.direction, camera.up);
@@ -110,46 +115,6 @@ void finishScene(SceneView& view, const FigureSpec& spec, std::vector<LabelledPo
   CameraPose pose = view.camera();
   pose.position = pose.focalPoint + (pose.position - pose.focalPoint) / 1.25;
   view.setCamera(pose);
-}
-
-// Keeps the view objects alive as long as the scene (their layers are updated through them).
-struct MorphScene {
-  TriangleMesh from, target;
-  std::unique_ptr<SphericalGridView> grid;
-  SceneView::SurfaceId surface = 0;
-};
-
-void buildMorph(SceneView& view, const ResultsFolder& results, const FigureSpec& spec, const FolderGeometry& g,
-                MorphScene& scene, bool tps) {
-  scene.from = posed(g.pose, readMean(results, results.comparison->first));
-  scene.target = tps ? posed(g.pose, readTpsWarp(results)) : posed(g.pose, readMean(results, results.comparison->second));
-  TriangleMesh now = scene.from;
-  // Consistent: (1 − t)·from + t·to; TPS: (1 − t)·from + t·tps (the TPS-warped from-mean).
-  now.vertices = morphPositions(scene.from.vertices, scene.target.vertices, spec.t);
-  scene.surface = view.addSurface(now);
-  if (tps && spec.tpsDistanceColoring) {
-    const TriangleMesh to = posed(g.pose, readMean(results, results.comparison->second));
-    ScalarColoring coloring;
-    coloring.name = "Distance of the TPS morph to the target mean";
-    coloring.units = "unit-volume length";
-    coloring.values = distancesToSurface(now.vertices, to.vertices, to.triangles);
-    coloring.map = ColorMap::Viridis;
-    coloring.minimum = 0.0;
-    view.setScalars(scene.surface, coloring);
-  }
-  GridViewOptions options;
-  options.spacingDegrees = spec.gridSpacingDegrees;
-  scene.grid = std::make_unique<SphericalGridView>(now, g.sphere.vertices, g.gridFrame, options);
-  scene.grid->apply(view);
-  // Landmarks move with the morph: the means' landmarks interpolated (TPS: exact at the landmarks).
-  auto from = posed(g.pose, meanLandmarks(results, results.comparison->first));
-  const auto to = posed(g.pose, meanLandmarks(results, results.comparison->second));
-  for (LabelledPoint& l : from) {
-    for (const LabelledPoint& m : to) {
-      if (m.label == l.label) l.position = (1.0 - spec.t) * l.position + spec.t * m.position;
-    }
-  }
-  finishScene(view, spec, from, boundingBox(now).diagonal());
 }
 
 void requireDisplay() {
@@ -323,8 +288,7 @@ void buildFigureScene(SceneView& view, const ResultsFolder& results, const Figur
     }
     case ViewKind::Morph:
     case ViewKind::Tps: {
-      MorphScene scene;
-      buildMorph(view, results, spec, g, scene, spec.view == ViewKind::Tps);
+      MorphView(results, spec).apply(view);
       return;
     }
     case ViewKind::Sphere: {
@@ -347,17 +311,75 @@ void buildFigureScene(SceneView& view, const ResultsFolder& results, const Figur
   }
 }
 
+MorphView::MorphView(const ResultsFolder& results, const FigureSpec& spec) : spec_(spec) {
+  FigureSpec checked = spec;
+  if (checked.view != ViewKind::Tps) checked.view = ViewKind::Morph;
+  validateFigureSpec(results, checked);
+  tps_ = checked.view == ViewKind::Tps;
+  const FolderGeometry g = folderGeometry(results, checked);
+  from_ = posed(g.pose, readMean(results, results.comparison->first));
+  to_ = posed(g.pose, readMean(results, results.comparison->second));
+  target_ = tps_ ? posed(g.pose, readTpsWarp(results)).vertices : to_.vertices;
+  fromLandmarks_ = posed(g.pose, meanLandmarks(results, results.comparison->first));
+  toLandmarks_ = posed(g.pose, meanLandmarks(results, results.comparison->second));
+  GridViewOptions options;
+  options.spacingDegrees = spec.gridSpacingDegrees;
+  grid_ = std::make_unique<SphericalGridView>(from_, g.sphere.vertices, g.gridFrame, options);
+  diagonal_ = boundingBox(from_).diagonal();
+}
+
+MorphView::~MorphView() = default;
+
+std::vector<Vec3> MorphView::positions(double t) const { return morphPositions(from_.vertices, target_, t); }
+
+void MorphView::apply(SceneView& view) {
+  TriangleMesh now = from_;
+  now.vertices = positions(spec_.t);
+  surface_ = view.addSurface(now);
+  grid_->apply(view);
+  grid_->update(view, now.vertices);
+  setDistanceColoring(view, now.vertices);
+  finishScene(view, spec_, landmarksAt(spec_.t), diagonal_);
+}
+
+void MorphView::setT(SceneView& view, double t) {
+  if (!surface_) return;
+  const std::vector<Vec3> now = positions(t);
+  view.setSurfacePositions(*surface_, now);
+  grid_->update(view, now);
+  setDistanceColoring(view, now);
+  showLiftedLandmarks(view, spec_, landmarksAt(t), diagonal_);
+}
+
+void MorphView::setDistanceColoring(SceneView& view, const std::vector<Vec3>& now) const {
+  if (!tps_ || !spec_.tpsDistanceColoring) return;
+  ScalarColoring coloring;
+  coloring.name = "Distance of the TPS morph to the target mean";
+  coloring.units = "unit-volume length";
+  coloring.values = distancesToSurface(now, to_.vertices, to_.triangles);  // core/analysis, exact point-triangle
+  coloring.map = ColorMap::Viridis;
+  coloring.minimum = 0.0;
+  view.setScalars(*surface_, coloring);
+}
+
+// The means' landmarks interpolated like the surface (the TPS is exact at the landmarks).
+std::vector<LabelledPoint> MorphView::landmarksAt(double t) const {
+  std::vector<LabelledPoint> out = fromLandmarks_;
+  for (LabelledPoint& l : out) {
+    for (const LabelledPoint& m : toLandmarks_) {
+      if (m.label == l.label) l.position = (1.0 - t) * l.position + t * m.position;
+    }
+  }
+  return out;
+}
+
 Pose figurePose(const ResultsFolder& results) { return folderGeometry(results, FigureSpec{}).pose; }
 
 std::vector<Vec3> morphSurfacePositions(const ResultsFolder& results, ViewKind kind, double t) {
   FigureSpec spec;
   spec.view = kind;
   spec.t = t;
-  validateFigureSpec(results, spec);
-  const Pose pose = figurePose(results);
-  const TriangleMesh from = posed(pose, readMean(results, results.comparison->first));
-  const TriangleMesh target = kind == ViewKind::Tps ? posed(pose, readTpsWarp(results)) : posed(pose, readMean(results, results.comparison->second));
-  return morphPositions(from.vertices, target.vertices, t);
+  return MorphView(results, spec).positions(t);
 }
 
 void renderFigure(const ResultsFolder& results, const FigureSpec& spec, const FigureOutput& out) {
@@ -405,7 +427,6 @@ std::vector<fs::path> renderPaperFigures(const ResultsFolder& results, const fs:
   // row is one scene whose surface and grid are updated in place, under one camera.
   const int columns = 5, tileW = std::max(4, width / columns), tileH = tileW * 3 / 4;  // 4:3 tiles, as every figure
   Canvas row(tileW * columns, tileH * 2);
-  const FolderGeometry g = folderGeometry(results, FigureSpec{});
   for (int r = 0; r < 2; ++r) {
     SceneView view;
     view.setViewportSize(tileW, tileH);
@@ -413,8 +434,8 @@ std::vector<fs::path> renderPaperFigures(const ResultsFolder& results, const fs:
     spec.view = r == 0 ? ViewKind::Morph : ViewKind::Tps;
     spec.t = 0.0;
     spec.showLandmarks = false;
-    MorphScene scene;
-    buildMorph(view, results, spec, g, scene, r == 1);
+    MorphView morph(results, spec);
+    morph.apply(view);
     // Small 4:3 tiles: the fit (which keeps the whole bounding sphere in view) leaves the flat braincase
     // at under half the tile width; 1.9x closer it fills about 85 % of it, uncut.
     const CameraDirection side = cameraDirection(CameraPreset::Left);
@@ -424,9 +445,7 @@ std::vector<fs::path> renderPaperFigures(const ResultsFolder& results, const fs:
     view.setCamera(pose);
     for (int c = 0; c < columns; ++c) {
       const double t = c / static_cast<double>(columns - 1);
-      const std::vector<Vec3> positions = morphPositions(scene.from.vertices, scene.target.vertices, t);
-      view.setSurfacePositions(scene.surface, positions);
-      scene.grid->update(view, positions);
+      morph.setT(view, t);
       row.paste(view.renderRgba(tileW, tileH, false), tileW, tileH, c * tileW, r * tileH);
     }
   }
@@ -459,11 +478,10 @@ std::vector<fs::path> renderMorphFrames(const ResultsFolder& results, const Figu
   }
   requireDisplay();
   StagedFolder staged(dir);
-  const FolderGeometry g = folderGeometry(results, morph);
   SceneView view;
   view.setViewportSize(width, height);
-  MorphScene scene;
-  buildMorph(view, results, morph, g, scene, morph.view == ViewKind::Tps);
+  MorphView animation(results, morph);
+  animation.apply(view);
   // Theora needs even sizes; the video is cropped by at most one pixel per side.
   const int videoW = width & ~1, videoH = height & ~1;
   vtkNew<vtkImageData> frameImage;
@@ -480,9 +498,7 @@ std::vector<fs::path> renderMorphFrames(const ResultsFolder& results, const Figu
   char name[32];
   for (int k = 0; k < frames; ++k) {
     const double t = k / static_cast<double>(frames - 1);
-    const std::vector<Vec3> positions = morphPositions(scene.from.vertices, scene.target.vertices, t);
-    view.setSurfacePositions(scene.surface, positions);
-    scene.grid->update(view, positions);
+    animation.setT(view, t);
     std::snprintf(name, sizeof name, "frame_%04d.png", k);
     const std::vector<std::uint8_t> rgba = view.renderRgba(width, height, false);
     writeTexturePng(TextureImage{width, height, rgba}, staged.path() / name);

@@ -2,6 +2,7 @@
 // One figure function for every view of a results folder: `morphosphere-cli render` and the GUI's
 // export dialog both call renderFigure, so every figure a user publishes comes from one code path.
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -68,6 +69,36 @@ void validateFigureSpec(const ResultsFolder& results, const FigureSpec& spec);
 // Fills `view` with the figure's scene (surfaces, lines, arrows, landmarks, camera) for a surface
 // view (every kind but Pca). The GUI shows it interactively; renderFigure exports it.
 void buildFigureScene(SceneView& view, const ResultsFolder& results, const FigureSpec& spec);
+
+class SphericalGridView;
+
+// The morph between the compared means with its grid following (Specht et al. 2007, Fig. 5):
+// consistent (1 − t)·from + t·to, or with spec.view == Tps the landmark-only TPS morph
+// (1 − t)·from + t·tps, optionally coloured by its distance to the target mean (core's exact
+// point-to-triangle distance). setT rewrites the surface, the grid and the landmarks in place.
+class MorphView {
+public:
+  // Throws as validateFigureSpec (e.g. no comparison in the folder).
+  MorphView(const ResultsFolder& results, const FigureSpec& spec);
+  ~MorphView();
+  MorphView(const MorphView&) = delete;
+  MorphView& operator=(const MorphView&) = delete;
+  void apply(SceneView& view);             // at spec.t, with the figure camera
+  void setT(SceneView& view, double t);    // in place
+  std::vector<Vec3> positions(double t) const;
+
+private:
+  void setDistanceColoring(SceneView& view, const std::vector<Vec3>& now) const;
+  std::vector<LabelledPoint> landmarksAt(double t) const;
+  FigureSpec spec_;
+  bool tps_ = false;
+  TriangleMesh from_, to_;
+  std::vector<Vec3> target_;
+  std::vector<LabelledPoint> fromLandmarks_, toLandmarks_;
+  std::unique_ptr<SphericalGridView> grid_;
+  std::optional<SceneView::SurfaceId> surface_;
+  double diagonal_ = 0.0;
+};
 
 // The pose every figure of the folder uses (canonical pose of the grand mean, view_pose.h).
 Pose figurePose(const ResultsFolder& results);
