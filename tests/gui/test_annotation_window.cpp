@@ -33,13 +33,15 @@ using ms::gui::AnnotatedPoint;
 using ms::gui::MainWindow;
 using ms::gui::PointState;
 
-char* programName = const_cast<char*>("test_annotation_window");
+char programName[] = "test_annotation_window";
+char* arguments[] = {programName, nullptr};  // argv is null-terminated
 
 // One QApplication for the process, made only when there is a display; settings and recovery
 // files go to a scratch home, not the user's.
 QApplication* application(const fs::path& home) {
-  static std::unique_ptr<QApplication> app;
-  if (!app) {
+  // Never destroyed: tearing Qt down after VTK's statics at exit crashes; the process ends anyway.
+  static QApplication* app = nullptr;
+  if (app == nullptr) {
     // A child process (the kill test) inherits its parent's scratch home: the same recovery folder.
     if (std::getenv("MORPHOSPHERE_TEST_CHILD_DIR") == nullptr) {
       fs::create_directories(home);
@@ -47,11 +49,11 @@ QApplication* application(const fs::path& home) {
       qputenv("XDG_DATA_HOME", QByteArray::fromStdString((home / "data").string()));
     }
     static int argc = 1;
-    app = std::make_unique<QApplication>(argc, &programName);
+    app = new QApplication(argc, arguments);
     QApplication::setOrganizationName(QStringLiteral("MorphoSphere"));
     QApplication::setApplicationName(QStringLiteral("MorphoSphere"));
   }
-  return app.get();
+  return app;
 }
 
 fs::path scratch(const std::string& name) {
@@ -148,12 +150,14 @@ double distanceToTrianglePlane(const ms::TriangleMesh& mesh, int triangle, const
 }
 
 // Deletes the vertex landmark of specimen 0, then clicks where a known point shows: the vertex is placed there.
-AnnotatedPoint deleteAndPlaceByClick(MainWindow& window, Target& target) {
+AnnotatedPoint deleteAndPlaceByClick(MainWindow& window, Target& target, const std::string& screenshotBeforeClick = {}) {
   window.selectRow(0);
   window.selection().setLandmark(kVertex);
   window.annotation().deleteCurrent();
   EXPECT_EQ(window.document().points(0)[kVertex].state, PointState::Missing);
   EXPECT_EQ(window.annotationPanel().model().nextToPlace(), kVertex);
+  EXPECT_TRUE(window.annotationPanel().cueText().contains(QStringLiteral("Next to place")));
+  if (!screenshotBeforeClick.empty()) saveScreenshot(window, screenshotBeforeClick);
   target = targetNearCentre(window, 0.0);
   EXPECT_GE(target.triangle, 0);
   click(window.scene(), target.pixel);
@@ -170,7 +174,7 @@ TEST(AnnotationWindow, PlaceDragUndoRedoSaveAndReopen) {
   saveScreenshot(window, "annotation_opened.png");
 
   Target target;
-  const AnnotatedPoint placed = deleteAndPlaceByClick(window, target);
+  const AnnotatedPoint placed = deleteAndPlaceByClick(window, target, "annotation_next_to_place.png");
   ASSERT_EQ(placed.state, PointState::Placed);
   // On the clicked triangle, exactly on the surface, and where the click was (half a pixel of rounding).
   EXPECT_EQ(placed.surface.triangle, target.triangle);
