@@ -41,10 +41,11 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY
 
 # The analysis and results half, driven in process (QTest) on the real widgets.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+find_library(XCB_LIBRARY xcb REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)
 morphosphere_test(test_gui_results
   SOURCES test_results_window.cpp
-  LIBS ms_gui ms_core_sample Qt6::Test
+  LIBS ms_gui ms_core_sample Qt6::Test ${XCB_LIBRARY}
   LABELS "app;gui")
 set_target_properties(test_gui_results PROPERTIES AUTOMOC ON)
 vtk_module_autoinit(TARGETS test_gui_results MODULES ${VTK_LIBRARIES})

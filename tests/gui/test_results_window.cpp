@@ -22,6 +22,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
+#include <xcb/xcb.h>
 
 #include "app/gui/main_window.h"
 #include "app/gui/results/analysis_panel.h"
@@ -54,7 +56,26 @@ fs::path artefacts() {
   return dir;
 }
 
+// Xvfb resets itself when its last client disconnects, and refuses connections while it does: the
+// previous test program's exit can make this one's QApplication fail to connect (qFatal). One
+// connection, opened with retries and held for the program's life, waits the reset out and keeps
+// the server from resetting under the tests.
+void holdDisplayConnection() {
+  static xcb_connection_t* held = nullptr;
+  if (std::getenv("DISPLAY") == nullptr) return;
+  for (int attempt = 0; held == nullptr && attempt < 50; ++attempt) {
+    xcb_connection_t* c = xcb_connect(nullptr, nullptr);
+    if (xcb_connection_has_error(c) == 0) {
+      held = c;
+    } else {
+      xcb_disconnect(c);
+      usleep(100000);
+    }
+  }
+}
+
 QApplication& application() {
+  holdDisplayConnection();
   static int argc = 1;
   static char name[] = "test_gui_results";
   static char* argv[] = {name, nullptr};
@@ -147,6 +168,7 @@ TEST(RunReportRows, ListsAnalysedFailedAndSkippedSpecimensWithTheirNumbers) {
 class ResultsGui : public ::testing::Test {
 protected:
   void SetUp() override {
+    holdDisplayConnection();
     const std::string reason = viz::renderingUnavailableReason();
     if (!reason.empty()) {
       const char* required = std::getenv("MORPHOSPHERE_REQUIRE_DISPLAY");
