@@ -70,6 +70,7 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
   table_->setAlternatingRowColors(true);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setWordWrap(false);
+  table_->setMinimumHeight(4 * table_->fontMetrics().height());
 
   auto* form = new QFormLayout;
   form->addRow(tr("Project:"), projectLabel_);

@@ -11,6 +11,7 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
+#include <algorithm>
 #include <cstdio>
 
 #include "app/gui/results/analysis_panel.h"
@@ -115,6 +116,8 @@ void ResultsController::buildMenus() {
   connect(run, &QAction::triggered, this, [this] {
     dock_->show();
     dock_->raise();
+    // A third of the window at most: the 3D view stays the main thing on a small screen.
+    window_.resizeDocks({dock_}, {std::max(220, window_.height() / 3)}, Qt::Vertical);
   });
   QAction* cancel = analysis->addAction(tr("&Cancel Analysis"));
   connect(cancel, &QAction::triggered, &panel_->run(), &AnalysisRun::cancel);
