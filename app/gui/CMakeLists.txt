@@ -6,16 +6,22 @@ find_package(VTK 9.1 REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 Renderin
 
 add_subdirectory(annotation)
 
-file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+# Everything but main() in one library, so that in-process GUI tests (tests/gui) drive the real window.
+file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/results/*.h)
 list(REMOVE_ITEM gui_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(ms_gui STATIC ${gui_sources})
 # moc needs no library built first: let it run (and the objects compile) while the dependencies build.
 set_target_properties(ms_gui PROPERTIES AUTOMOC ON AUTOGEN_ORIGIN_DEPENDS OFF)
 target_include_directories(ms_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ms_gui PUBLIC
-  ms_gui_annotation ms_viz_render ms_viz_io
-  ms_core_project ms_core_prepare ms_core_landmarks ms_core_topology ms_core_io ms_core_mesh ms_core_common
+  ms_gui_annotation ms_viz_views ms_viz_render ms_viz_io ms_core_results
+  ms_core_pipeline ms_core_analysis ms_core_project ms_core_prepare ms_core_landmarks ms_core_topology ms_core_io
+  ms_core_mesh ms_core_common
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Concurrent Threads::Threads)
+# libxcb: the screenshot reads a window's own pixels (results/window_grab.h).
+find_library(XCB_LIBRARY xcb REQUIRED)
+target_link_libraries(ms_gui PRIVATE ${XCB_LIBRARY})
 morphosphere_warnings(ms_gui)
 
 # morphosphere.qrc: the window icon, built into the program (Qt resource system).

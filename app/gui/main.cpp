@@ -2,12 +2,15 @@
 //   morphosphere [FILE...]                 open a project (.json) and/or add meshes
 //   morphosphere --screenshot PATH FILE... open, render, save a grab of the window to PATH, quit
 //   morphosphere --screenshot PATH --prepare FILE   the same after Specimen > Prepare… on the file
+//   morphosphere [PROJECT.json] --results DIR       also open a results folder of `run`
 #include <functional>
 
 #include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
+#include <QElapsedTimer>
+#include <QWindow>
 #include <QPixmap>
 #include <QScreen>
 #include <QTimer>
@@ -15,20 +18,35 @@
 
 #include "app/gui/main_window.h"
 #include "core/common/version.h"
+#include "app/gui/results/desktop_platform.h"
+#include "app/gui/results/results_controller.h"
+#include "app/gui/results/window_grab.h"
 
 namespace {
 
 // Saves a grab of the window, including the natively rendered 3D view, and quits. Prints the
 // 3D view's rectangle inside the image so that tests can look at exactly that region.
 void takeScreenshotAndQuit(ms::gui::MainWindow& window, const QString& path) {
+  // Under a window manager (e.g. weston's for XWayland) the window is reparented and exposed some
+  // time after show(); grabbing before that gives black. Wait for the exposure (at most 10 s).
+  QElapsedTimer exposure;
+  exposure.start();
+  while (window.windowHandle() != nullptr && !window.windowHandle()->isExposed() && exposure.elapsed() < 10000) {
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
+  }
   window.scene().refresh();
   // Let the window manager and layout settle before the final render and grab.
   QTimer::singleShot(250, &window, [&window, path] {
     // Settle pending layout and expose events, then render synchronously right before the grab.
     QApplication::processEvents();
     window.scene().refresh();
+    // The window's own pixels (also under XWayland, where a grab of the screen is black), else
+    // the screen's grab (platforms other than xcb).
+    QImage image = window.windowHandle() != nullptr ? ms::gui::grabNativeWindow(*window.windowHandle()) : QImage();
     QScreen* screen = window.screen();
-    const QPixmap pixmap = screen != nullptr ? screen->grabWindow(window.winId()) : QPixmap();
+    const QPixmap pixmap = !image.isNull() ? QPixmap::fromImage(image)
+                           : screen != nullptr ? screen->grabWindow(window.winId())
+                                               : QPixmap();
     if (pixmap.isNull() || !pixmap.save(path, "PNG")) {
       std::fprintf(stderr, "morphosphere: could not save the screenshot to %s\n", path.toLocal8Bit().constData());
       QApplication::exit(1);
@@ -47,6 +65,8 @@ void takeScreenshotAndQuit(ms::gui::MainWindow& window, const QString& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before QApplication: on a Wayland session the whole program runs on XWayland (desktop_platform.h).
+  ms::gui::applyPlatformChoice();
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("MorphoSphere"));
   QApplication::setApplicationVersion(QString::fromLatin1(ms::kVersion));
@@ -75,6 +95,11 @@ int main(int argc, char** argv) {
                                    QStringLiteral("With --screenshot: run Specimen > Prepare… on the current specimen "
                                                   "once the files are open, and grab the window when it is done."));
   parser.addOption(prepare);
+  const QCommandLineOption results(QStringLiteral("results"),
+                                   QStringLiteral("Open the results folder DIR of a finished run (morphosphere-cli run "
+                                                  "--out DIR, or Analysis > Run)."),
+                                   QStringLiteral("DIR"));
+  parser.addOption(results);
   parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Meshes and projects (.json) to open."),
                                QStringLiteral("[FILE...]"));
   parser.process(app);
@@ -87,9 +112,13 @@ int main(int argc, char** argv) {
   }
   else window.restoreWindowGeometry();
   if (parser.isSet(colorBy)) window.setColorBy(parser.value(colorBy).toStdString());
+  ms::gui::ResultsController resultsUi(window);
+  resultsUi.setBatch(batch);
+  QObject::connect(&window, &ms::gui::MainWindow::projectOpened, &resultsUi, &ms::gui::ResultsController::setProjectFile);
   window.show();
   if (!batch) window.offerRecovery();
   window.openFiles(parser.positionalArguments());
+  if (parser.isSet(results) && !resultsUi.openResults(parser.value(results)) && batch) return 1;
 
   if (batch) {
     const QString path = parser.value(screenshot);

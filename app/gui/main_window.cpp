@@ -311,6 +311,7 @@ void MainWindow::openFiles(const QStringList& paths) {
     if (!maybeKeepChanges()) return;
     const QString name = QFileInfo(path).fileName();
     rememberRecent(QFileInfo(path).absoluteFilePath());
+    emit projectOpened(QFileInfo(path).absoluteFilePath());
     tasks_.submit(tr("Opening project %1").arg(name), [this, file](const ms::Progress& progress) {
       auto result = std::make_shared<SpecimenLoadResult>(loadProjectSpecimens(file, progress));
       return TaskRunner::Apply([this, result] {

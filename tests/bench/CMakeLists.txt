@@ -14,5 +14,6 @@ foreach(source IN LISTS bench_sources)
   morphosphere_warnings(${name})
   morphosphere_runtime_tuning(${name})
 endforeach()
-# The rendering benchmark needs the viz engine (VTK); the others stay core-only.
+# The rendering benchmarks need the viz layer (VTK); the others stay core-only.
 target_link_libraries(bench_render PRIVATE ms_viz_render)
+target_link_libraries(bench_views PRIVATE ms_viz_views)

@@ -1,0 +1,82 @@
+#include "app/gui/results/results_folder.h"
+
+#include <fstream>
+
+#include "core/analysis/shape_analysis.h"
+#include "core/common/errors.h"
+#include "core/io/mesh_io.h"
+#include "core/results/results_folder.h"
+
+namespace ms::gui {
+namespace fs = std::filesystem;
+namespace {
+
+// The scores through core/results (the one reader of a results folder's tables).
+PcaScores readScores(const fs::path& folder) {
+  const PcaTable table = readPcaTable(ms::openResultsFolder(folder));
+  PcaScores scores;
+  scores.ids = table.ids;
+  scores.groups = table.groups;
+  scores.percent = table.percent;
+  for (Eigen::Index i = 0; i < table.scores.rows(); ++i) {
+    std::vector<double> row(static_cast<std::size_t>(table.scores.cols()));
+    for (Eigen::Index c = 0; c < table.scores.cols(); ++c) row[static_cast<std::size_t>(c)] = table.scores(i, c);
+    scores.scores.push_back(std::move(row));
+  }
+  return scores;
+}
+
+}  // namespace
+
+ResultsFolder openResultsFolder(const fs::path& folder) {
+  const fs::path reportPath = folder / "report.json";
+  std::ifstream in(reportPath);
+  if (!in)
+    throw InvalidInputError(folder.string() + " is not a results folder of MorphoSphere: it has no report.json (a "
+                            "finished `run` writes one).");
+  ResultsFolder results;
+  results.folder = folder;
+  try {
+    results.report = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInputError(reportPath.string() + " is not valid JSON: " + e.what());
+  }
+  if (results.report.value("format", "") != "morphosphere-run-report")
+    throw InvalidInputError(reportPath.string() + " is not a run report (\"format\" is not \"morphosphere-run-report\").");
+  for (const auto& s : results.report.value("specimens", nlohmann::json::array())) results.specimenIds.push_back(s.value("id", ""));
+  const nlohmann::json analysis = results.report.value("analysis", nlohmann::json::object());
+  if (analysis.is_null() || analysis.empty())
+    throw InvalidInputError(reportPath.string() + " has no shape analysis (\"analysis\"): the run stopped before it.");
+  if (const auto c = analysis.find("comparison"); c != analysis.end() && c->is_object()) {
+    results.compareFrom = c->value("from", "");
+    results.compareTo = c->value("to", "");
+  }
+  const nlohmann::json pca = analysis.value("pca", nlohmann::json::object());
+  results.pcShapeStandardDeviations = pca.value("pc_shape_standard_deviations", 0.0);
+  results.pca = readScores(folder);
+  return results;
+}
+
+fs::path ResultsFolder::meanMesh(const std::string& group) const { return folder / "means" / (groupFileStem(group) + ".ply"); }
+fs::path ResultsFolder::comparisonMesh() const {
+  return folder / "compare" / (groupFileStem(compareFrom.value_or("")) + "_to_" + groupFileStem(compareTo.value_or("")) + ".ply");
+}
+fs::path ResultsFolder::tpsMesh() const {
+  return folder / "compare" /
+         (groupFileStem(compareFrom.value_or("")) + "_to_" + groupFileStem(compareTo.value_or("")) + "_tps.ply");
+}
+fs::path ResultsFolder::remesh(const std::string& id) const { return folder / "remesh" / (id + ".ply"); }
+fs::path ResultsFolder::sphere(const std::string& id) const { return folder / "spheres" / (id + ".ply"); }
+fs::path ResultsFolder::pcShape(int component, bool plus) const {
+  return folder / "pca" / ("PC" + std::to_string(component + 1) + (plus ? "_plus.ply" : "_minus.ply"));
+}
+
+TriangleMesh readResultsMesh(const fs::path& path) { return readMesh(path); }
+
+std::vector<double> readResultsField(const fs::path& path, const std::string& field) {
+  for (ScalarField& f : readPlyVertexScalars(path))
+    if (f.name == field) return std::move(f.values);
+  throw InvalidInputError(path.string() + " has no vertex field \"" + field + "\".");
+}
+
+}  // namespace ms::gui
