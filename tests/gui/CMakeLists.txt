@@ -25,19 +25,23 @@ morphosphere_test(test_annotation_window
   LIBS ms_gui ms_core_sample
   LABELS "app;gui")
 
-# After the discovered tests are defined at ctest time: the screenshot tests map real windows on
-# the shared X screen, where a second window would cover the first (no window manager), so they
-# run one at a time.
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_gui_properties.cmake [=[
-if(test_gui_TESTS)
-  foreach(name IN LISTS test_gui_TESTS)
-    if(name MATCHES "^GuiScreenshot\\." OR name MATCHES "^AnnotationWindow\\.")
-      set_tests_properties(${name} PROPERTIES RESOURCE_LOCK morphosphere_x_screen)
+# After the discovered tests are defined at ctest time: the tests that map real windows on the
+# shared X screen, where a second window would cover the first (no window manager), run one at a
+# time (one lock for every such test of every GUI test program).
+function(morphosphere_lock_x_screen test_program name_regex)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${test_program}_x_screen.cmake "
+if(${test_program}_TESTS)
+  foreach(name IN LISTS ${test_program}_TESTS)
+    if(name MATCHES \"${name_regex}\")
+      set_tests_properties(\${name} PROPERTIES RESOURCE_LOCK morphosphere_x_screen)
     endif()
   endforeach()
 endif()
-]=])
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/test_gui_properties.cmake)
+")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${test_program}_x_screen.cmake)
+endfunction()
+morphosphere_lock_x_screen(test_gui "^GuiScreenshot[.]")
+morphosphere_lock_x_screen(test_annotation_window "^AnnotationWindow[.]")
 
 # The analysis and results half, driven in process (QTest) on the real widgets.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
@@ -49,13 +53,4 @@ morphosphere_test(test_gui_results
   LABELS "app;gui")
 set_target_properties(test_gui_results PROPERTIES AUTOMOC ON)
 vtk_module_autoinit(TARGETS test_gui_results MODULES ${VTK_LIBRARIES})
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_gui_results_properties.cmake [=[
-if(test_gui_results_TESTS)
-  foreach(name IN LISTS test_gui_results_TESTS)
-    if(name MATCHES "^ResultsGui\\.")
-      set_tests_properties(${name} PROPERTIES RESOURCE_LOCK morphosphere_x_screen)
-    endif()
-  endforeach()
-endif()
-]=])
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/test_gui_results_properties.cmake)
+morphosphere_lock_x_screen(test_gui_results "^ResultsGui[.]")
