@@ -31,6 +31,16 @@ struct WendlandKernel {
     const double s2 = s * s;
     return -56.0 / 3.0 * s2 * s2 * s * (5.0 * r + 1.0) / (width * width);
   }
+  // (d gradientFactor / d|d|) / |d| = 560 (1 - r)^4 / width^4, so that the variation of
+  // gradientFactor(|d|^2) is gradientFactorSlope * <d, delta d> (the shooting's exact Jacobian).
+  double gradientFactorSlope(double d2) const {
+    const double r2 = d2 / (width * width);
+    if (r2 >= 1.0) return 0.0;
+    const double s = 1.0 - std::sqrt(r2);
+    const double s2 = s * s;
+    const double w2 = width * width;
+    return 560.0 * s2 * s2 / (w2 * w2);
+  }
 };
 
 }  // namespace ms

@@ -8,136 +8,23 @@
 #include <sstream>
 
 #include "core/common/errors.h"
+#include "core/correspondence/landmark_hamiltonian.h"
 #include "core/correspondence/sphere_geometry.h"
 
 namespace ms {
 namespace {
 
-using Points = std::vector<Vec3>;
+using landmark_hamiltonian::integrate;
+using landmark_hamiltonian::logMapVariation;
+using landmark_hamiltonian::Points;
+using landmark_hamiltonian::projectTangent;
+using landmark_hamiltonian::rk4Step;
+using landmark_hamiltonian::velocityAt;
+using landmark_hamiltonian::Variations;
 
 std::string landmarkName(const std::vector<std::string>& names, size_t k) {
   if (k < names.size()) return "'" + names[k] + "'";
   return std::to_string(k);
-}
-
-Vec3 projectTangent(const Vec3& y, const Vec3& w) { return w - y * (y.dot(w) / y.dot(y)); }
-
-// sum_l phi(|y - x_l|) a_l: the unprojected field. One function for landmarks and points alike, so
-// a point on a landmark gets exactly the landmark's velocity.
-Vec3 fieldSum(const WendlandKernel& kernel, const Vec3& y, const Points& x, const Points& a) {
-  Vec3 s = Vec3::Zero();
-  for (size_t l = 0; l < x.size(); ++l) {
-    const double phi = kernel.value((y - x[l]).squaredNorm());
-    if (phi != 0.0) s += phi * a[l];
-  }
-  return s;
-}
-
-Vec3 velocityAt(const WendlandKernel& kernel, const Vec3& y, const Points& x, const Points& a) {
-  return projectTangent(y, fieldSum(kernel, y, x, a));
-}
-
-// Right-hand side of the Hamiltonian system; `a` receives the projected momenta of this state.
-void hamiltonianRates(const WendlandKernel& kernel, const Points& x, const Points& p, Points& a, Points& dx, Points& dp) {
-  const size_t n = x.size();
-  a.resize(n);
-  dx.resize(n);
-  dp.resize(n);
-  for (size_t k = 0; k < n; ++k) a[k] = projectTangent(x[k], p[k]);
-  for (size_t k = 0; k < n; ++k) {
-    const Vec3 s = fieldSum(kernel, x[k], x, a);
-    dx[k] = projectTangent(x[k], s);
-    Vec3 grad = Vec3::Zero();
-    for (size_t l = 0; l < n; ++l) {
-      if (l == k) continue;
-      const Vec3 d = x[k] - x[l];
-      const double g = kernel.gradientFactor(d.squaredNorm());
-      if (g != 0.0) grad += (g * a[k].dot(a[l])) * d;
-    }
-    // d a_k / d x_k transposed applied to s (a_k = p - x (x.p) / (x.x)).
-    const double xx = x[k].dot(x[k]);
-    const double xp = x[k].dot(p[k]);
-    const double xs = x[k].dot(s);
-    grad += -(xp / xx) * s - (xs / xx) * p[k] + (2.0 * xp * xs / (xx * xx)) * x[k];
-    dp[k] = -grad;
-  }
-}
-
-Points axpy(const Points& x, double h, const Points& dx) {
-  Points out(x.size());
-  for (size_t k = 0; k < x.size(); ++k) out[k] = x[k] + h * dx[k];
-  return out;
-}
-
-// One RK4 step of a point, re-projected on the sphere. A point the field does not reach (outside the
-// kernel's support) keeps its exact bits.
-Vec3 rk4Step(const Vec3& y, double h, const Vec3& k1, const Vec3& k2, const Vec3& k3, const Vec3& k4) {
-  if (k1.isZero(0.0) && k2.isZero(0.0) && k3.isZero(0.0) && k4.isZero(0.0)) return y;
-  return (y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)).normalized();
-}
-
-// Bound on |v| near any point: a point within the support of landmarks k and m has |x_k - x_m| <
-// 2 width, so max_l sum_{k : |x_k - x_l| < 2 width} |a_k| bounds sum_k phi |a_k| everywhere.
-double localMomentumBound(const WendlandKernel& kernel, const Points& x, const Points& a) {
-  const double reach2 = 4.0 * kernel.width * kernel.width;
-  double bound = 0.0;
-  for (size_t l = 0; l < x.size(); ++l) {
-    double sum = 0.0;
-    for (size_t k = 0; k < x.size(); ++k)
-      if ((x[k] - x[l]).squaredNorm() < reach2) sum += a[k].norm();
-    bound = std::max(bound, sum);
-  }
-  return bound;
-}
-
-struct Integration {
-  Points reached;
-  double maxStepDeformation = 0.0;
-};
-
-// Integrates the landmark system from (x0, a0) for t in [0, 1]; records the stages into `flow` if given.
-Integration integrate(const WendlandKernel& kernel, int steps, const Points& x0, const Points& a0, SphereLandmarkFlow* flow) {
-  const size_t n = x0.size();
-  const double h = 1.0 / steps;
-  Points x = x0, p = a0;
-  Points a1, a2, a3, a4, dx1, dx2, dx3, dx4, dp1, dp2, dp3, dp4;
-  Integration result;
-  if (flow) {
-    flow->kernel = kernel;
-    flow->steps = steps;
-    flow->stagePositions.assign(4 * steps, {});
-    flow->stageMomenta.assign(4 * steps, {});
-  }
-  for (int step = 0; step < steps; ++step) {
-    hamiltonianRates(kernel, x, p, a1, dx1, dp1);
-    const Points x2 = axpy(x, h / 2.0, dx1), p2 = axpy(p, h / 2.0, dp1);
-    hamiltonianRates(kernel, x2, p2, a2, dx2, dp2);
-    const Points x3 = axpy(x, h / 2.0, dx2), p3 = axpy(p, h / 2.0, dp2);
-    hamiltonianRates(kernel, x3, p3, a3, dx3, dp3);
-    const Points x4 = axpy(x, h, dx3), p4 = axpy(p, h, dp3);
-    hamiltonianRates(kernel, x4, p4, a4, dx4, dp4);
-    const Points* stagePositions[] = {&x, &x2, &x3, &x4};
-    const Points* stageMomenta[] = {&a1, &a2, &a3, &a4};
-    for (int s = 0; s < 4; ++s)
-      result.maxStepDeformation =
-          std::max(result.maxStepDeformation, h * localMomentumBound(kernel, *stagePositions[s], *stageMomenta[s]) / kernel.width);
-    if (flow) {
-      flow->stagePositions[4 * step] = x;
-      flow->stagePositions[4 * step + 1] = x2;
-      flow->stagePositions[4 * step + 2] = x3;
-      flow->stagePositions[4 * step + 3] = x4;
-      flow->stageMomenta[4 * step] = a1;
-      flow->stageMomenta[4 * step + 1] = a2;
-      flow->stageMomenta[4 * step + 2] = a3;
-      flow->stageMomenta[4 * step + 3] = a4;
-    }
-    for (size_t k = 0; k < n; ++k) {
-      x[k] = rk4Step(x[k], h, dx1[k], dx2[k], dx3[k], dx4[k]);
-      p[k] += (h / 6.0) * (dp1[k] + 2.0 * dp2[k] + 2.0 * dp3[k] + dp4[k]);
-    }
-  }
-  result.reached = x;
-  return result;
 }
 
 struct Shooting {
@@ -164,6 +51,25 @@ struct Shooting {
   Eigen::VectorXd evaluate(int steps, const Eigen::VectorXd& u) const {
     return residual(integrate(kernel, steps, sources, momenta(u), nullptr).reached);
   }
+  // The residual and its exact Jacobian with respect to u: the tangent-linear map of the RK4
+  // integration along the 2n coordinate directions, composed with the derivative of the residual.
+  Eigen::VectorXd evaluate(int steps, const Eigen::VectorXd& u, Eigen::MatrixXd& jacobian) const {
+    const size_t n = sources.size();
+    std::vector<Variations> directions(n, Variations::Zero(3, 2 * n));
+    for (size_t k = 0; k < n; ++k) {
+      directions[k].col(2 * k) = e1[k];
+      directions[k].col(2 * k + 1) = e2[k];
+    }
+    const landmark_hamiltonian::TangentIntegration flow =
+        landmark_hamiltonian::integrateWithTangents(kernel, steps, sources, momenta(u), directions);
+    jacobian.resize(2 * n, 2 * n);
+    for (size_t k = 0; k < n; ++k) {
+      const Variations dLog = logMapVariation(targets[k], flow.reached[k], flow.dReached[k]);
+      jacobian.row(2 * k) = f1[k].transpose() * dLog;
+      jacobian.row(2 * k + 1) = f2[k].transpose() * dLog;
+    }
+    return residual(flow.reached);
+  }
 };
 
 double maxLandmarkError(const Eigen::VectorXd& r) {
@@ -172,41 +78,61 @@ double maxLandmarkError(const Eigen::VectorXd& r) {
   return m;
 }
 
+// The Jacobian the Newton steps use: exact where it was computed, and reused for the next steps
+// (chord steps) while they still shrink the residual at least kChordContraction-fold, because one
+// tangent-linear pass costs about as much as 2n residual evaluations. A step that does not shrink
+// the residual gets a fresh Jacobian before any damping.
+struct ShootingJacobian {
+  static constexpr double kChordContraction = 0.25;
+  Eigen::MatrixXd matrix;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu;
+  bool current = false;  // computed at the present u and step count
+  int evaluations = 0;
+
+  // Recomputes the Jacobian at u; returns the residual there (bit for bit Shooting::evaluate's).
+  Eigen::VectorXd refresh(const Shooting& shooting, int steps, const Eigen::VectorXd& u) {
+    Eigen::VectorXd r = shooting.evaluate(steps, u, matrix);
+    lu.compute(matrix);
+    current = true;
+    ++evaluations;
+    return r;
+  }
+};
+
 // Newton / Levenberg-Marquardt on the tangent coordinates. Returns the iterations used.
-int solveShooting(const Shooting& shooting, int steps, Eigen::VectorXd& u, const SphereLddmmOptions& options,
-                  const Progress& progress) {
+int solveShooting(const Shooting& shooting, int steps, Eigen::VectorXd& u, ShootingJacobian& jacobian,
+                  const SphereLddmmOptions& options, const Progress& progress) {
   Eigen::VectorXd r = shooting.evaluate(steps, u);
-  const Eigen::Index m = u.size();
+  jacobian.current = false;
+  bool stale = jacobian.matrix.size() == 0;
   double lambda = 0.0;
   for (int iteration = 0; iteration < options.maxShootingIterations; ++iteration) {
     progress.step(std::min(1.0, iteration / 10.0), "LDDMM shooting");
     if (maxLandmarkError(r) <= options.shootingTolerance) return iteration;
-    Eigen::MatrixXd jacobian(m, m);
-    const double h = 1e-6 * std::max(1.0, u.cwiseAbs().maxCoeff());
-    for (Eigen::Index j = 0; j < m; ++j) {
-      Eigen::VectorXd plus = u, minus = u;
-      plus[j] += h;
-      minus[j] -= h;
-      jacobian.col(j) = (shooting.evaluate(steps, plus) - shooting.evaluate(steps, minus)) / (2.0 * h);
-    }
+    if (stale) r = jacobian.refresh(shooting, steps, u);
     bool improved = false;
     for (int attempt = 0; attempt < 12 && !improved; ++attempt) {
       Eigen::VectorXd delta;
       if (lambda == 0.0) {
-        delta = -jacobian.fullPivLu().solve(r);
+        delta = -jacobian.lu.solve(r);
       } else {
-        Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
+        Eigen::MatrixXd normal = jacobian.matrix.transpose() * jacobian.matrix;
         normal.diagonal() += lambda * normal.diagonal().cwiseMax(1e-12);
-        delta = -normal.ldlt().solve(jacobian.transpose() * r);
+        delta = -normal.ldlt().solve(jacobian.matrix.transpose() * r);
       }
       const Eigen::VectorXd candidate = u + delta;
       const Eigen::VectorXd rCandidate = shooting.evaluate(steps, candidate);
       if (delta.allFinite() && rCandidate.allFinite() && rCandidate.norm() < r.norm()) {
+        stale = rCandidate.norm() > ShootingJacobian::kChordContraction * r.norm();
         u = candidate;
         r = rCandidate;
         improved = true;
+        jacobian.current = false;
         lambda = lambda == 0.0 ? 0.0 : lambda / 10.0;
         if (lambda < 1e-8) lambda = 0.0;
+      } else if (!jacobian.current) {
+        r = jacobian.refresh(shooting, steps, u);  // a reused Jacobian failed: retry Newton with the exact one
+        lambda = 0.0;
       } else {
         lambda = lambda == 0.0 ? 1e-4 : lambda * 10.0;
       }
@@ -315,6 +241,7 @@ SphereLddmmResult shootSphereLandmarks(const std::vector<Vec3>& sources, const s
       steps = static_cast<int>(std::ceil(steps * deformation / options.maxStepDeformation));
   }
   int iterations = 0;
+  ShootingJacobian jacobian;  // carried across step refinements as the first (reused) Jacobian
   for (int refinement = 0;; ++refinement) {
     if (steps > options.maxSteps)
       throw NumericalError("LDDMM on the sphere: " + options.context + " needs more than " +
@@ -322,18 +249,19 @@ SphereLddmmResult shootSphereLandmarks(const std::vector<Vec3>& sources, const s
                            std::to_string(result.kernelWidth) + "; the largest landmark move is " +
                            std::to_string(largestMove) + " rad)." +
                            closeLandmarksHint(sources, targets, options.landmarkNames, result.kernelWidth));
-    iterations += solveShooting(shooting, steps, u, options, progress.sub(0.0, 0.9));
-    const Integration check = integrate(shooting.kernel, steps, sources, shooting.momenta(u), nullptr);
+    iterations += solveShooting(shooting, steps, u, jacobian, options, progress.sub(0.0, 0.9));
+    const landmark_hamiltonian::Integration check = integrate(shooting.kernel, steps, sources, shooting.momenta(u), nullptr);
     if (check.maxStepDeformation <= options.maxStepDeformation * (1.0 + 1e-9) || refinement >= 4) break;
     steps = static_cast<int>(std::ceil(steps * check.maxStepDeformation / options.maxStepDeformation * 1.1));
   }
 
   result.initialMomenta = shooting.momenta(u);
-  const Integration final = integrate(shooting.kernel, steps, sources, result.initialMomenta, &result.flow);
+  const landmark_hamiltonian::Integration final = integrate(shooting.kernel, steps, sources, result.initialMomenta, &result.flow);
   result.reached = final.reached;
   result.steps = steps;
   result.maxStepDeformation = final.maxStepDeformation;
   result.shootingIterations = iterations;
+  result.jacobianEvaluations = jacobian.evaluations;
   for (size_t k = 0; k < n; ++k) {
     result.landmarkResidual = std::max(result.landmarkResidual, sphere::geodesicDistance(final.reached[k], targets[k]));
     for (size_t l = 0; l < n; ++l)

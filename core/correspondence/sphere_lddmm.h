@@ -11,7 +11,7 @@
 //   dx_k/dt  = dH/dp_k = v_t(x_k),    dp_k/dt = -dH/dx_k,
 // integrated over t in [0, 1] with classical RK4 (points re-normalized after every step). The
 // initial tangent momenta are found by shooting: Newton / Levenberg-Marquardt on the 2n tangent
-// coordinates with a central finite-difference Jacobian, starting from the linearized solution
+// coordinates with the exact Jacobian (the tangent-linear map of the RK4 integration, landmark_hamiltonian.h), starting from the linearized solution
 // sum_l phi_kl a_l = log_{x_k}(c_k), until every landmark reaches its target within
 // `shootingTolerance`. Every other point then flows through the same time-dependent field with the
 // same RK4 steps (stage by stage), so a point placed on a landmark follows it bit for bit.
@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/common/progress.h"
+#include "core/correspondence/landmark_hamiltonian.h"
 #include "core/correspondence/sphere_kernel.h"
 #include "core/mesh/triangle_mesh.h"
 
@@ -45,15 +46,6 @@ struct SphereLddmmOptions {
   std::string context = "the landmark set";
 };
 
-// The recorded time-dependent field: landmark positions and projected momenta at every RK4 stage.
-struct SphereLandmarkFlow {
-  WendlandKernel kernel;
-  int steps = 0;
-  // [4 * step + stage][landmark], stage 0..3 in RK4 order; t = (step + {0, .5, .5, 1}) / steps.
-  std::vector<std::vector<Vec3>> stagePositions;
-  std::vector<std::vector<Vec3>> stageMomenta;
-};
-
 struct SphereLddmmResult {
   SphereLandmarkFlow flow;
   std::vector<Vec3> initialMomenta;  // a_k(0), tangent at the sources
@@ -62,6 +54,7 @@ struct SphereLddmmResult {
   double landmarkResidual = 0.0;     // max_k geodesic |x_k(1), c_k| (rad)
   double kernelWidth = 0.0;
   int shootingIterations = 0;
+  int jacobianEvaluations = 0;       // exact (tangent-linear) Jacobians the shooting computed
   int steps = 0;
   double maxStepDeformation = 0.0;   // the largest h * B(t) / width over the steps
 };
