@@ -262,8 +262,10 @@ SphereLddmmResult shootSphereLandmarks(const std::vector<Vec3>& sources, const s
   result.maxStepDeformation = final.maxStepDeformation;
   result.shootingIterations = iterations;
   result.jacobianEvaluations = jacobian.evaluations;
+  size_t worst = 0;
   for (size_t k = 0; k < n; ++k) {
-    result.landmarkResidual = std::max(result.landmarkResidual, sphere::geodesicDistance(final.reached[k], targets[k]));
+    const double error = sphere::geodesicDistance(final.reached[k], targets[k]);
+    if (error > result.landmarkResidual) result.landmarkResidual = error, worst = k;
     for (size_t l = 0; l < n; ++l)
       result.energy += 0.5 * shooting.kernel.value((sources[k] - sources[l]).squaredNorm()) *
                        result.initialMomenta[k].dot(result.initialMomenta[l]);
@@ -271,7 +273,9 @@ SphereLddmmResult shootSphereLandmarks(const std::vector<Vec3>& sources, const s
   if (!(result.landmarkResidual <= options.requiredTolerance)) {
     std::ostringstream message;
     message << "LDDMM on the sphere: the shooting for " << options.context << " stopped with a landmark error of "
-            << result.landmarkResidual << " rad (required " << options.requiredTolerance << " rad).";
+            << result.landmarkResidual << " rad at landmark " << landmarkName(options.landmarkNames, worst) << " (required "
+            << options.requiredTolerance << " rad)."
+            << closeLandmarksHint(sources, targets, options.landmarkNames, result.kernelWidth);
     throw NumericalError(message.str());
   }
   progress.step(1.0, "LDDMM shooting");

@@ -184,6 +184,50 @@ TEST(SphereLddmm, CoincidingLandmarksAreRefusedByName) {
   }
 }
 
+// Two landmarks 1e-5 rad apart that must end 0.3 rad apart: no field of this width separates them.
+// The failure names both landmarks and the specimen, and says which kernel width would work.
+TEST(SphereLddmm, NearlyCoincidingLandmarksThatMustSeparateAreNamedNotFolded) {
+  std::vector<Vec3> sources = scatteredLandmarks();
+  std::vector<Vec3> targets = sources;
+  Vec3 e1, e2;
+  sphere::tangentBasis(sources[1], e1, e2);
+  sources[3] = sphere::expMap(sources[1], 1e-5 * e1);
+  targets[3] = sphere::expMap(sources[1], 0.3 * e2);
+  SphereLddmmOptions options;
+  options.landmarkNames = {"a", "bregma", "c", "lambda", "e", "f"};
+  options.context = "specimen 'X'";
+  try {
+    shootSphereLandmarks(sources, targets, options);
+    FAIL() << "a field this smooth cannot separate the pair; the shooting must not report success";
+  } catch (const NumericalError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("specimen 'X'"), std::string::npos) << message;
+    EXPECT_NE(message.find("'bregma' and 'lambda'"), std::string::npos) << message;
+    EXPECT_NE(message.find("kernel_width of about"), std::string::npos) << message;
+  }
+}
+
+// Landmarks moved by 90 degrees in six different directions: the shooting converges, and the map
+// of a fine grid is measured, not assumed, to be fold-free: here it folds (the flow compresses
+// the regions between the landmarks below the grid's resolution), and measureSphereFolds reports it,
+// which is what makes the pipeline refuse the specimen (docs/correspondence.md, Bijectivity).
+TEST(SphereLddmm, VeryLargeDeformationsConvergeAndTheirFoldsAreReported) {
+  const std::vector<Vec3> sources = scatteredLandmarks();
+  const SphereLddmmResult result = shootSphereLandmarks(sources, moved(sources, 90.0));
+  EXPECT_LE(result.landmarkResidual, 1e-9);
+  const TriangleMesh grid = makeIcosphere(4);
+  std::vector<Vec3> points = grid.vertices;
+  flowOnSphere(result.flow, points);
+  const SphereFoldReport folds = measureSphereFolds(grid.triangles, grid.vertices, points);
+  EXPECT_GT(folds.foldedTriangles, 0);
+  EXPECT_LT(folds.minAreaRatio, 0.0);
+  // At 20 degrees the same configuration is matched without a fold.
+  const SphereLddmmResult gentle = shootSphereLandmarks(sources, moved(sources, 20.0));
+  std::vector<Vec3> gentlePoints = grid.vertices;
+  flowOnSphere(gentle.flow, gentlePoints);
+  EXPECT_EQ(measureSphereFolds(grid.triangles, grid.vertices, gentlePoints).foldedTriangles, 0);
+}
+
 TEST(SphereLddmm, FoldReportCountsAFlippedTriangle) {
   const TriangleMesh grid = makeIcosphere(2);
   std::vector<Vec3> after = grid.vertices;
