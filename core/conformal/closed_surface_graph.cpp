@@ -6,21 +6,15 @@
 #include <string>
 
 #include "core/common/errors.h"
+#include "core/mesh/disjoint_sets.h"
 
 namespace ms {
 namespace {
 
-int findRoot(std::vector<int>& parent, int v) {
-  while (parent[v] != v) {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
-}
-
 std::string edgeName(int a, int b) { return "(" + std::to_string(a) + ", " + std::to_string(b) + ")"; }
 
 }  // namespace
+
 
 VertexGraphPattern vertexGraphPattern(const TriangleMesh& mesh) {
   const int n = mesh.vertexCount();
@@ -56,7 +50,10 @@ VertexGraphPattern vertexGraphPattern(const TriangleMesh& mesh) {
   return pattern;
 }
 
-ClosedSurfaceGraph buildClosedSurfaceGraph(const TriangleMesh& mesh) {
+namespace {
+
+// At least a tetrahedron, and every triangle names three distinct existing vertices.
+void requireValidTriangles(const TriangleMesh& mesh) {
   const int vertexCount = mesh.vertexCount();
   const int triangleCount = mesh.triangleCount();
   if (vertexCount < 4 || triangleCount < 4)
@@ -72,43 +69,59 @@ ClosedSurfaceGraph buildClosedSurfaceGraph(const TriangleMesh& mesh) {
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0])
       throw InvalidInputError("Triangle " + std::to_string(t) + " repeats a vertex; the mesh is not a valid surface.");
   }
+}
 
-  // Bucket the 3F half-edges by their smaller vertex (counting sort), then sort each bucket by the
-  // larger vertex: linear work, and a deterministic order.
-  std::vector<int> bucketStart(vertexCount + 1, 0);
+// Half-edge record: the larger vertex of the edge and the corner id 3t+k opposite to it.
+struct HalfEdge {
+  int other;
+  int corner;
+};
+
+// The 3F half-edges bucketed by their smaller vertex (counting sort): bucket v is
+// [bucketStart[v], bucketStart[v + 1]). Linear work, a deterministic order.
+struct HalfEdgeBuckets {
+  std::vector<int> bucketStart;
+  std::vector<HalfEdge> halfEdges;
+};
+
+HalfEdgeBuckets bucketHalfEdges(const TriangleMesh& mesh) {
+  const int vertexCount = mesh.vertexCount();
+  const int triangleCount = mesh.triangleCount();
+  HalfEdgeBuckets buckets;
+  std::vector<int>& bucketStart = buckets.bucketStart;
+  bucketStart.assign(vertexCount + 1, 0);
   for (const Triangle& tri : mesh.triangles)
     for (int k = 0; k < 3; ++k) ++bucketStart[std::min(tri[(k + 1) % 3], tri[(k + 2) % 3]) + 1];
   std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
-  // Half-edge record: larger vertex, direction (0 when it runs small -> large), and its corner id 3t+k.
-  struct HalfEdge {
-    int other;
-    int corner;
-  };
-  std::vector<HalfEdge> halfEdges(3 * static_cast<size_t>(triangleCount));
-  {
-    std::vector<int> fill(bucketStart.begin(), bucketStart.end() - 1);
-    for (int t = 0; t < triangleCount; ++t) {
-      const Triangle& tri = mesh.triangles[t];
-      for (int k = 0; k < 3; ++k) {
-        const int a = tri[(k + 1) % 3], b = tri[(k + 2) % 3];
-        halfEdges[fill[std::min(a, b)]++] = {std::max(a, b), 3 * t + k};
-      }
+  buckets.halfEdges.resize(3 * static_cast<size_t>(triangleCount));
+  std::vector<int> fill(bucketStart.begin(), bucketStart.end() - 1);
+  for (int t = 0; t < triangleCount; ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const int a = tri[(k + 1) % 3], b = tri[(k + 2) % 3];
+      buckets.halfEdges[fill[std::min(a, b)]++] = {std::max(a, b), 3 * t + k};
     }
   }
+  return buckets;
+}
 
+// Sorts each bucket by the larger vertex and makes one column slot per edge, after checking that
+// every edge has exactly two triangles that traverse it in opposite directions. Joins the edge's
+// vertices in `components` and marks them used.
+ClosedSurfaceGraph assembleEdgeSlots(const TriangleMesh& mesh, HalfEdgeBuckets& buckets, DisjointSets& components,
+                                     std::vector<char>& used) {
+  const int vertexCount = mesh.vertexCount();
   ClosedSurfaceGraph graph;
   graph.vertexCount = vertexCount;
   graph.columnStart.assign(vertexCount + 1, 0);
-  graph.rowIndex.reserve(vertexCount + 3 * static_cast<size_t>(triangleCount) / 2);
-  graph.edgeSlot.resize(triangleCount);
-  std::vector<int> parent(vertexCount);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::vector<char> used(vertexCount, 0);
-
+  graph.rowIndex.reserve(vertexCount + 3 * static_cast<size_t>(mesh.triangleCount()) / 2);
+  graph.edgeSlot.resize(mesh.triangleCount());
+  used.assign(vertexCount, 0);
   for (int v = 0; v < vertexCount; ++v) {
     graph.columnStart[v] = static_cast<int>(graph.rowIndex.size());
     graph.rowIndex.push_back(v);
-    auto begin = halfEdges.begin() + bucketStart[v], end = halfEdges.begin() + bucketStart[v + 1];
+    auto begin = buckets.halfEdges.begin() + buckets.bucketStart[v];
+    auto end = buckets.halfEdges.begin() + buckets.bucketStart[v + 1];
     std::sort(begin, end, [](const HalfEdge& x, const HalfEdge& y) {
       return x.other != y.other ? x.other < y.other : x.corner < y.corner;
     });
@@ -136,23 +149,28 @@ ClosedSurfaceGraph buildClosedSurfaceGraph(const TriangleMesh& mesh) {
       graph.rowIndex.push_back(other);
       for (auto h = it; h != next; ++h) graph.edgeSlot[h->corner / 3][h->corner % 3] = slot;
       used[v] = used[other] = 1;
-      const int ra = findRoot(parent, v), rb = findRoot(parent, other);
-      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+      components.unite(v, other);
       ++graph.edgeCount;
       it = next;
     }
   }
   graph.columnStart[vertexCount] = static_cast<int>(graph.rowIndex.size());
+  return graph;
+}
 
+// Every vertex is used, the edges connect them into one component, and V - E + F = 2.
+void requireOneGenusZeroComponent(const ClosedSurfaceGraph& graph, int triangleCount, DisjointSets& components,
+                                  const std::vector<char>& used) {
+  const int vertexCount = graph.vertexCount;
   for (int v = 0; v < vertexCount; ++v)
     if (!used[v])
       throw InvalidInputError("Vertex " + std::to_string(v) +
                               " is used by no triangle; remove unreferenced vertices before mapping.");
-  int components = 0;
+  int componentCount = 0;
   for (int v = 0; v < vertexCount; ++v)
-    if (findRoot(parent, v) == v) ++components;
-  if (components != 1)
-    throw InvalidInputError("The mesh has " + std::to_string(components) +
+    if (components.find(v) == v) ++componentCount;
+  if (componentCount != 1)
+    throw InvalidInputError("The mesh has " + std::to_string(componentCount) +
                             " connected components; a spherical map needs exactly one.");
   const int euler = vertexCount - graph.edgeCount + triangleCount;
   if (euler != 2) {
@@ -162,8 +180,13 @@ ClosedSurfaceGraph buildClosedSurfaceGraph(const TriangleMesh& mesh) {
                             " = " + std::to_string(euler) + ", i.e. genus " + std::to_string(genus) +
                             " (handles must be removed before a spherical map exists).");
   }
-  // A pinched vertex (two fans sharing it) can still give chi = 2 (two spheres glued at two
-  // points), so walk the fan of every vertex and compare with its number of triangles.
+}
+
+// A pinched vertex (two fans sharing it) can still give chi = 2 (two spheres glued at two
+// points), so walk the fan of every vertex and compare with its number of triangles.
+void requireSingleFans(const TriangleMesh& mesh, const ClosedSurfaceGraph& graph) {
+  const int vertexCount = mesh.vertexCount();
+  const int triangleCount = mesh.triangleCount();
   std::vector<std::array<int, 2>> slotTriangles(graph.rowIndex.size(), {-1, -1});
   for (int t = 0; t < triangleCount; ++t)
     for (int k = 0; k < 3; ++k) {
@@ -189,6 +212,18 @@ ClosedSurfaceGraph buildClosedSurfaceGraph(const TriangleMesh& mesh) {
       throw InvalidInputError("The mesh is not manifold at vertex " + std::to_string(v) + ": its " +
                               std::to_string(incident[v]) + " triangles form more than one fan.");
   }
+}
+
+}  // namespace
+
+ClosedSurfaceGraph buildClosedSurfaceGraph(const TriangleMesh& mesh) {
+  requireValidTriangles(mesh);
+  HalfEdgeBuckets buckets = bucketHalfEdges(mesh);
+  DisjointSets components(mesh.vertexCount());
+  std::vector<char> used;
+  ClosedSurfaceGraph graph = assembleEdgeSlots(mesh, buckets, components, used);
+  requireOneGenusZeroComponent(graph, mesh.triangleCount(), components, used);
+  requireSingleFans(mesh, graph);
   return graph;
 }
 

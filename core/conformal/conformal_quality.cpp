@@ -8,6 +8,7 @@
 #include "core/common/parallel_for.h"
 #include "core/conformal/mobius_centring.h"
 #include "core/conformal/spherical_conformal_map.h"
+#include "core/mesh/sphere_folds.h"
 
 namespace ms {
 namespace {
@@ -86,7 +87,7 @@ ConformalQuality measureConformalQuality(const TriangleMesh& surface, const Conf
           const double sphereShare = triangleArea(sphere, static_cast<int>(t)) / sphereTotal;
           const double surfaceShare = reference.triangleAreas[t] / surfaceTotal;
           partial.logArea += std::abs(std::log(sphereShare / surfaceShare));
-          if (a.dot(b.cross(c)) <= 0.0) ++partial.folds;
+          if (isFoldedOnSphere(a, b, c)) ++partial.folds;
         }
         return partial;
       },

@@ -8,9 +8,7 @@
 namespace ms {
 namespace {
 
-bool folded(const Triangle& tri, const std::vector<Vec3>& f) {
-  return !(f[tri[0]].dot(f[tri[1]].cross(f[tri[2]])) > 0.0);
-}
+bool folded(const Triangle& tri, const std::vector<Vec3>& f) { return isFoldedOnSphere(f[tri[0]], f[tri[1]], f[tri[2]]); }
 
 // 2 area / (longest edge)^2 of the chordal triangle, negative when it is folded.
 double signedShapeQuality(const Triangle& tri, const std::vector<Vec3>& f) {
@@ -23,13 +21,6 @@ double signedShapeQuality(const Triangle& tri, const std::vector<Vec3>& f) {
 }
 
 }  // namespace
-
-int countSphericalFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere) {
-  int folds = 0;
-  for (const Triangle& tri : triangles)
-    if (folded(tri, sphere)) ++folds;
-  return folds;
-}
 
 int countBadSphericalTriangles(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere,
                                double minShapeQuality) {

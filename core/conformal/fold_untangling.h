@@ -13,6 +13,7 @@
 // as many but with a better worst shape.
 #include <vector>
 
+#include "core/mesh/sphere_folds.h"  // countSphericalFolds
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms {
@@ -37,9 +38,6 @@ struct FoldUntanglingResult {
 // `sphere`: unit vectors, one per vertex, updated in place. Deterministic (fixed visiting order).
 FoldUntanglingResult untangleSphericalMap(const std::vector<Triangle>& triangles, std::vector<Vec3>& sphere,
                                           const FoldUntanglingOptions& options = {});
-
-// Triangles whose corners are not counter-clockwise seen from outside: det(f_a, f_b, f_c) <= 0.
-int countSphericalFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere);
 
 // Folded triangles plus positively oriented ones below `minShapeQuality`.
 int countBadSphericalTriangles(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere,

@@ -39,13 +39,4 @@ inline Vec3 expMap(const Vec3& x, const Vec3& v) {
   return (std::cos(t) * x + std::sin(t) * (v / t)).normalized();
 }
 
-// Twice the signed area of the flat triangle (a, b, c), positive when counter-clockwise seen from
-// outside the sphere (normal along a + b + c).
-inline double signedDoubleArea(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 n = (b - a).cross(c - a);
-  const Vec3 outward = a + b + c;
-  const double len = outward.norm();
-  return len > 0.0 ? n.dot(outward) / len : n.norm();
-}
-
 }  // namespace ms::sphere

@@ -306,22 +306,4 @@ void flowOnSphere(const SphereLandmarkFlow& flow, std::vector<Vec3>& points, con
   progress.step(1.0, "LDDMM flow");
 }
 
-SphereFoldReport measureSphereFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& before,
-                                    const std::vector<Vec3>& after) {
-  SphereFoldReport report;
-  report.minAreaRatio = std::numeric_limits<double>::infinity();
-  for (const Triangle& t : triangles) {
-    const double a0 = sphere::signedDoubleArea(before[t[0]], before[t[1]], before[t[2]]);
-    if (!(a0 > 0.0)) {
-      ++report.nonPositiveBefore;
-      continue;
-    }
-    const double ratio = sphere::signedDoubleArea(after[t[0]], after[t[1]], after[t[2]]) / a0;
-    report.minAreaRatio = std::min(report.minAreaRatio, ratio);
-    if (!(ratio > 0.0)) ++report.foldedTriangles;
-  }
-  if (std::isinf(report.minAreaRatio)) report.minAreaRatio = 1.0;
-  return report;
-}
-
 }  // namespace ms

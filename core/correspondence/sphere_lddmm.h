@@ -75,13 +75,4 @@ SphereLddmmResult shootSphereLandmarks(const std::vector<Vec3>& sources, const s
 // Moves unit `points` (in place) through the recorded field from t = 0 to 1.
 void flowOnSphere(const SphereLandmarkFlow& flow, std::vector<Vec3>& points, const Progress& progress = {});
 
-// Signed area ratios of the flat triangles before and after a deformation of the sphere.
-struct SphereFoldReport {
-  double minAreaRatio = 1.0;    // smallest after / before over triangles with a positive area before
-  int foldedTriangles = 0;      // such triangles whose signed area is <= 0 after
-  int nonPositiveBefore = 0;    // triangles already degenerate or folded before (not counted above)
-};
-SphereFoldReport measureSphereFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& before,
-                                    const std::vector<Vec3>& after);
-
 }  // namespace ms

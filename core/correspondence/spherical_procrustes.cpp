@@ -62,22 +62,10 @@ std::vector<std::optional<Vec3>> consensusOf(const SphericalLandmarkSets& sets, 
   return consensus;
 }
 
-}  // namespace
-
-Eigen::Matrix3d bestRotation(const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
-  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
-  for (size_t k = 0; k < from.size(); ++k) h += from[k] * to[k].transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-  d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
-  return svd.matrixV() * d * svd.matrixU().transpose();
-}
-
-SphericalProcrustesResult alignSphericalLandmarks(const SphericalLandmarkSets& landmarks,
-                                                  const SphericalProcrustesOptions& options, const Progress& progress) {
-  if (landmarks.empty()) throw InvalidInputError("Spherical Procrustes needs at least one specimen.");
-  const size_t n = landmarks.front().size();
-  SphericalLandmarkSets sets = landmarks;
+// Same landmark count everywhere, unit present landmarks (normalized in place), two independent
+// landmarks per specimen, and every landmark present somewhere.
+void requireUsableLandmarks(SphericalLandmarkSets& sets, const SphericalProcrustesOptions& options) {
+  const size_t n = sets.front().size();
   for (size_t i = 0; i < sets.size(); ++i) {
     const std::string specimen = nameOf(options.specimenNames, static_cast<int>(i), "specimen");
     if (sets[i].size() != n)
@@ -101,8 +89,11 @@ SphericalProcrustesResult alignSphericalLandmarks(const SphericalLandmarkSets& l
       throw InvalidInputError("Spherical Procrustes: " + nameOf(options.landmarkNames, static_cast<int>(j), "landmark") +
                               " is missing in every specimen.");
   }
+}
 
-  // Start: the most complete specimen (lowest index on ties) is the reference everyone is fitted to.
+// Start: the most complete specimen (lowest index on ties) is the reference everyone is fitted to.
+std::vector<Eigen::Matrix3d> initialRotations(const SphericalLandmarkSets& sets) {
+  const size_t n = sets.front().size();
   size_t reference = 0;
   auto countPresent = [](const std::vector<std::optional<Vec3>>& s) {
     int c = 0;
@@ -118,10 +109,15 @@ SphericalProcrustesResult alignSphericalLandmarks(const SphericalLandmarkSets& l
       if (sets[i][j] && sets[reference][j]) common[j] = sets[i][j];
     if (i != reference && hasTwoIndependentLandmarks(common)) rotations[i] = fitSpecimen(sets[i], sets[reference]);
   }
+  return rotations;
+}
 
-  SphericalProcrustesResult result;
-  std::vector<std::optional<Vec3>> consensus = consensusOf(sets, rotations, options);
-  bool converged = false;
+// Alternates the rotation fits and the consensus until no rotation changes by more than the
+// tolerance. Returns the iterations; `consensus` receives the last consensus.
+int alternateFitsAndConsensus(const SphericalLandmarkSets& sets, std::vector<Eigen::Matrix3d>& rotations,
+                              std::vector<std::optional<Vec3>>& consensus, const SphericalProcrustesOptions& options,
+                              const Progress& progress) {
+  consensus = consensusOf(sets, rotations, options);
   for (int iteration = 1; iteration <= options.maxIterations; ++iteration) {
     progress.step(std::min(1.0, iteration / 50.0), "spherical Procrustes");
     double largestChange = 0.0;
@@ -131,20 +127,19 @@ SphericalProcrustesResult alignSphericalLandmarks(const SphericalLandmarkSets& l
       rotations[i] = updated;
     }
     consensus = consensusOf(sets, rotations, options);
-    result.iterations = iteration;
-    if (largestChange <= options.tolerance) {
-      converged = true;
-      break;
-    }
+    if (largestChange <= options.tolerance) return iteration;
   }
-  if (!converged)
-    throw NumericalError("Spherical Procrustes did not converge in " + std::to_string(options.maxIterations) +
-                         " iterations (tolerance " + std::to_string(options.tolerance) + " rad).");
+  throw NumericalError("Spherical Procrustes did not converge in " + std::to_string(options.maxIterations) +
+                       " iterations (tolerance " + std::to_string(options.tolerance) + " rad).");
+}
 
-  // Canonical orientation: c_a -> +z, c_b into the xz half-plane with x > 0.
+// Canonical orientation: c_a -> +z, c_b into the xz half-plane with x > 0. Sets the two landmark
+// indices in `result` and returns the global rotation.
+Eigen::Matrix3d canonicalOrientation(const std::vector<std::optional<Vec3>>& consensus,
+                                     SphericalProcrustesResult& result) {
   result.canonicalFirst = 0;
   result.canonicalSecond = -1;
-  for (size_t j = 1; j < n; ++j)
+  for (size_t j = 1; j < consensus.size(); ++j)
     if (consensus[0]->cross(*consensus[j]).norm() > 1e-6) {
       result.canonicalSecond = static_cast<int>(j);
       break;
@@ -161,11 +156,13 @@ SphericalProcrustesResult alignSphericalLandmarks(const SphericalLandmarkSets& l
     canonical.row(1) = e3.cross(e1).transpose();
     canonical.row(2) = e3.transpose();
   }
-  for (auto& r : rotations) r = canonical * r;
-  result.rotations = rotations;
-  result.consensus.resize(n);
-  for (size_t j = 0; j < n; ++j) result.consensus[j] = (canonical * *consensus[j]).normalized();
+  return canonical;
+}
 
+// The aligned landmarks and their geodesic residuals against the consensus: per specimen (mean),
+// overall (mean) and the largest.
+void measureResiduals(const SphericalLandmarkSets& sets, SphericalProcrustesResult& result) {
+  const size_t n = result.consensus.size();
   result.aligned.assign(sets.size(), std::vector<std::optional<Vec3>>(n));
   result.specimenResidual.assign(sets.size(), 0.0);
   double total = 0.0;
@@ -175,7 +172,7 @@ SphericalProcrustesResult alignSphericalLandmarks(const SphericalLandmarkSets& l
     int present = 0;
     for (size_t j = 0; j < n; ++j) {
       if (!sets[i][j]) continue;
-      const Vec3 p = (rotations[i] * *sets[i][j]).normalized();
+      const Vec3 p = (result.rotations[i] * *sets[i][j]).normalized();
       result.aligned[i][j] = p;
       const double d = sphere::geodesicDistance(p, result.consensus[j]);
       sum += d;
@@ -187,6 +184,34 @@ SphericalProcrustesResult alignSphericalLandmarks(const SphericalLandmarkSets& l
     count += present;
   }
   result.residual = total / count;
+}
+
+}  // namespace
+
+Eigen::Matrix3d bestRotation(const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  for (size_t k = 0; k < from.size(); ++k) h += from[k] * to[k].transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+  return svd.matrixV() * d * svd.matrixU().transpose();
+}
+
+SphericalProcrustesResult alignSphericalLandmarks(const SphericalLandmarkSets& landmarks,
+                                                  const SphericalProcrustesOptions& options, const Progress& progress) {
+  if (landmarks.empty()) throw InvalidInputError("Spherical Procrustes needs at least one specimen.");
+  SphericalLandmarkSets sets = landmarks;
+  requireUsableLandmarks(sets, options);
+  std::vector<Eigen::Matrix3d> rotations = initialRotations(sets);
+  SphericalProcrustesResult result;
+  std::vector<std::optional<Vec3>> consensus;
+  result.iterations = alternateFitsAndConsensus(sets, rotations, consensus, options, progress);
+  const Eigen::Matrix3d canonical = canonicalOrientation(consensus, result);
+  for (auto& r : rotations) r = canonical * r;
+  result.rotations = rotations;
+  result.consensus.resize(consensus.size());
+  for (size_t j = 0; j < consensus.size(); ++j) result.consensus[j] = (canonical * *consensus[j]).normalized();
+  measureResiduals(sets, result);
   progress.step(1.0, "spherical Procrustes");
   return result;
 }

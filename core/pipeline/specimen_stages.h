@@ -10,6 +10,7 @@
 #include "core/common/progress.h"
 #include "core/conformal/spherical_conformal_map.h"
 #include "core/correspondence/sphere_lddmm.h"
+#include "core/mesh/sphere_folds.h"
 #include "core/io/mesh_io.h"
 #include "core/landmarks/landmark_projection.h"
 #include "core/pipeline/correspondence_pipeline.h"

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "core/common/errors.h"
+#include "core/mesh/disjoint_sets.h"
 #include "core/prepare/mesh_components.h"
 
 namespace ms {
@@ -65,11 +66,6 @@ Connectivity buildConnectivity(const TriangleMesh& mesh) {
   return c;
 }
 
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
 struct Loop {
   double length = std::numeric_limits<double>::infinity();
   std::vector<int> vertices;  // a simple cycle; consecutive vertices share an edge, last to first too
@@ -110,15 +106,12 @@ Loop shortestLoopThrough(const TriangleMesh& mesh, const Connectivity& c, int ro
   }
   // Maximum spanning tree of the dual graph (Kruskal, longest loops first; ties by edge id).
   std::stable_sort(others.begin(), others.end(), [&](int x, int y) { return loopLength[x] > loopLength[y]; });
-  std::vector<int> faceParent(mesh.triangles.size());
-  std::iota(faceParent.begin(), faceParent.end(), 0);
+  DisjointSets faceSets(mesh.triangleCount());
   Loop best;
   int bestEdge = -1;
   for (int e : others) {
-    const int fa = findRoot(faceParent, c.edges[e].faceAB), fb = findRoot(faceParent, c.edges[e].faceBA);
-    if (fa != fb) {
-      faceParent[std::max(fa, fb)] = std::min(fa, fb);
-    } else if (loopLength[e] < best.length) {  // a generator: in neither tree nor cotree
+    const bool joinsTwoDualTrees = faceSets.unite(c.edges[e].faceAB, c.edges[e].faceBA);
+    if (!joinsTwoDualTrees && loopLength[e] < best.length) {  // a generator: in neither tree nor cotree
       best.length = loopLength[e];
       bestEdge = e;
     }

@@ -1,35 +1,18 @@
 #include "core/prepare/mesh_components.h"
 
-#include <numeric>
+#include "core/mesh/disjoint_sets.h"
 
 namespace ms {
-namespace {
-
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];  // path halving
-    x = parent[x];
-  }
-  return x;
-}
-
-}  // namespace
 
 std::vector<int> triangleComponents(const TriangleMesh& mesh, int* componentCount) {
-  std::vector<int> parent(mesh.vertices.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  for (const Triangle& t : mesh.triangles) {
-    for (int k = 1; k < 3; ++k) {
-      const int a = findRoot(parent, t[0]);
-      const int b = findRoot(parent, t[k]);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
+  DisjointSets sets(static_cast<int>(mesh.vertices.size()));
+  for (const Triangle& t : mesh.triangles)
+    for (int k = 1; k < 3; ++k) sets.unite(t[0], t[k]);
   std::vector<int> idOfRoot(mesh.vertices.size(), -1);
   std::vector<int> component(mesh.triangles.size());
   int count = 0;
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const int root = findRoot(parent, mesh.triangles[f][0]);
+    const int root = sets.find(mesh.triangles[f][0]);
     if (idOfRoot[root] < 0) idOfRoot[root] = count++;
     component[f] = idOfRoot[root];
   }

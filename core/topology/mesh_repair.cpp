@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "core/common/errors.h"
-#include "core/topology/disjoint_sets.h"
+#include "core/mesh/disjoint_sets.h"
 #include "core/topology/face_defects.h"
 #include "core/topology/face_orientation.h"
 #include "core/topology/mesh_edges.h"

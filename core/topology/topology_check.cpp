@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/common/errors.h"
-#include "core/topology/disjoint_sets.h"
+#include "core/mesh/disjoint_sets.h"
 #include "core/topology/face_defects.h"
 #include "core/topology/face_orientation.h"
 #include "core/topology/mesh_edges.h"
@@ -59,22 +59,9 @@ std::vector<int> fansPerVertex(const TriangleMesh& mesh, const MeshEdges& edges)
   return fans;
 }
 
-}  // namespace
-
-TopologyReport checkTopology(const TriangleMesh& mesh, const TopologyCheckOptions& options,
-                             const Progress& progress) {
-  progress.step(0.0, "checking topology");
-  validateIndices(mesh);
-  TopologyReport report;
-  report.vertices = mesh.vertexCount();
-  report.faces = mesh.triangleCount();
-  const int faceCount = report.faces;
-
-  const MeshEdges edges = buildMeshEdges(mesh);
-  report.edges = edges.edgeCount();
-  progress.step(0.3, "checking topology");
-
-  // Components through shared vertices, labelled in the order of their lowest face.
+// Components through shared vertices, labelled in the order of their lowest face; fills each
+// component's face and vertex counts. Returns the component of every vertex (-1: unreferenced).
+std::vector<int> labelComponents(const TriangleMesh& mesh, TopologyReport& report) {
   DisjointSets vertexSets(mesh.vertexCount());
   for (const Triangle& t : mesh.triangles) {
     if (hasRepeatedVertex(t)) continue;
@@ -83,7 +70,7 @@ TopologyReport checkTopology(const TriangleMesh& mesh, const TopologyCheckOption
   }
   std::vector<int> componentOfRoot(mesh.vertices.size(), -1);
   std::vector<int> componentOfVertex(mesh.vertices.size(), -1);
-  for (int f = 0; f < faceCount; ++f) {
+  for (int f = 0; f < mesh.triangleCount(); ++f) {
     const Triangle& t = mesh.triangles[f];
     if (hasRepeatedVertex(t)) continue;
     int& component = componentOfRoot[vertexSets.find(t[0])];
@@ -102,8 +89,13 @@ TopologyReport checkTopology(const TriangleMesh& mesh, const TopologyCheckOption
     }
   }
   report.components = static_cast<int>(report.componentDetails.size());
+  return componentOfVertex;
+}
 
-  // Edges: boundary (one face), non-manifold (more than two); boundary loops as connected sets.
+// Edges: boundary (one face), non-manifold (more than two); boundary loops as connected sets of
+// boundary edges.
+void classifyEdges(const TriangleMesh& mesh, const MeshEdges& edges, const std::vector<int>& componentOfVertex,
+                   TopologyReport& report) {
   DisjointSets boundarySets(mesh.vertexCount());
   for (int e = 0; e < edges.edgeCount(); ++e) {
     ComponentTopology& c = report.componentDetails[componentOfVertex[edges.vertices[e][0]]];
@@ -118,19 +110,20 @@ TopologyReport checkTopology(const TriangleMesh& mesh, const TopologyCheckOption
       ++report.nonManifoldEdges;
     }
   }
-  {
-    std::vector<char> counted(mesh.vertices.size(), 0);
-    for (int e = 0; e < edges.edgeCount(); ++e) {
-      if (edges.faceCount(e) != 1) continue;
-      const int root = boundarySets.find(edges.vertices[e][0]);
-      if (!counted[root]) {
-        counted[root] = 1;
-        ++report.boundaryLoops;
-      }
+  std::vector<char> counted(mesh.vertices.size(), 0);
+  for (int e = 0; e < edges.edgeCount(); ++e) {
+    if (edges.faceCount(e) != 1) continue;
+    const int root = boundarySets.find(edges.vertices[e][0]);
+    if (!counted[root]) {
+      counted[root] = 1;
+      ++report.boundaryLoops;
     }
   }
-  progress.step(0.5, "checking topology");
+}
 
+// Vertices whose faces form more than one fan.
+void countNonManifoldVertices(const TriangleMesh& mesh, const MeshEdges& edges,
+                              const std::vector<int>& componentOfVertex, TopologyReport& report) {
   const std::vector<int> fans = fansPerVertex(mesh, edges);
   for (int v = 0; v < mesh.vertexCount(); ++v) {
     if (fans[v] > 1) {
@@ -138,19 +131,26 @@ TopologyReport checkTopology(const TriangleMesh& mesh, const TopologyCheckOption
       ++report.componentDetails[componentOfVertex[v]].nonManifoldVertices;
     }
   }
+}
 
+// Consistent orientation across edges, and orientability of every patch.
+void checkOrientation(const TriangleMesh& mesh, const MeshEdges& edges, const std::vector<int>& componentOfVertex,
+                      TopologyReport& report) {
   const FaceOrientation orientation = orientFaces(mesh, edges);
   report.inconsistentEdges = orientation.inconsistentEdges;
   report.consistentlyOriented = orientation.inconsistentEdges == 0;
-  for (int f = 0; f < faceCount; ++f) report.facesAgainstNeighbours += orientation.flip[f];
-  for (int f = 0; f < faceCount; ++f) {
+  for (int f = 0; f < mesh.triangleCount(); ++f) report.facesAgainstNeighbours += orientation.flip[f];
+  for (int f = 0; f < mesh.triangleCount(); ++f) {
     const int patch = orientation.patchOfFace[f];
     if (patch < 0 || orientation.patchOrientable[patch]) continue;
     report.orientable = false;
     report.componentDetails[componentOfVertex[mesh.triangles[f][0]]].orientable = false;
   }
-  progress.step(0.7, "checking topology");
+}
 
+// Euler characteristic of every component and, for a closed orientable manifold one, its genus
+// g = (2 - chi) / 2.
+void computeEulerAndGenus(TopologyReport& report) {
   for (ComponentTopology& c : report.componentDetails) {
     c.closed = c.boundaryEdges == 0;
     c.manifold = c.nonManifoldEdges == 0 && c.nonManifoldVertices == 0;
@@ -161,7 +161,10 @@ TopologyReport checkTopology(const TriangleMesh& mesh, const TopologyCheckOption
       report.genus = report.genus.value_or(0) + *c.genus;
     }
   }
+}
 
+// Per-face and per-vertex defects, and the global measures (area, volume, bounds).
+void countDefectsAndMeasure(const TriangleMesh& mesh, const TopologyCheckOptions& options, TopologyReport& report) {
   for (char d : findDegenerateFaces(mesh, options.degenerateAreaRelative)) report.degenerateFaces += d;
   for (char d : findDuplicateFaces(mesh)) report.duplicateFaces += d;
   for (char u : findUnreferencedVertices(mesh)) report.unreferencedVertices += u;
@@ -171,11 +174,32 @@ TopologyReport checkTopology(const TriangleMesh& mesh, const TopologyCheckOption
   report.signedVolume = signedVolume(mesh);
   report.outwardOriented = report.signedVolume > 0.0;
   report.bounds = boundingBox(mesh);
-  progress.step(0.8, "checking topology");
+}
 
-  if (options.findSelfIntersections) {
+}  // namespace
+
+TopologyReport checkTopology(const TriangleMesh& mesh, const TopologyCheckOptions& options,
+                             const Progress& progress) {
+  progress.step(0.0, "checking topology");
+  validateIndices(mesh);
+  TopologyReport report;
+  report.vertices = mesh.vertexCount();
+  report.faces = mesh.triangleCount();
+  const MeshEdges edges = buildMeshEdges(mesh);
+  report.edges = edges.edgeCount();
+  progress.step(0.3, "checking topology");
+
+  const std::vector<int> componentOfVertex = labelComponents(mesh, report);
+  classifyEdges(mesh, edges, componentOfVertex, report);
+  progress.step(0.5, "checking topology");
+  countNonManifoldVertices(mesh, edges, componentOfVertex, report);
+  checkOrientation(mesh, edges, componentOfVertex, report);
+  progress.step(0.7, "checking topology");
+  computeEulerAndGenus(report);
+  countDefectsAndMeasure(mesh, options, report);
+  progress.step(0.8, "checking topology");
+  if (options.findSelfIntersections)
     report.selfIntersectingFaces = findSelfIntersections(mesh, progress.sub(0.8, 1.0)).intersectingFaces;
-  }
 
   report.problems = describeTopologyProblems(report);
   report.validGenus0 = report.problems.empty();

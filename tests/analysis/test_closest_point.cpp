@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "analysis_test_shapes.h"
-#include "core/analysis/point_triangle_distance.h"
 #include "core/analysis/surface_distance.h"
 #include "core/common/errors.h"
+#include "core/mesh/closest_point_on_triangle.h"
 
 namespace ms {
 namespace {
@@ -32,6 +32,11 @@ Vec3 referenceClosest(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c
   return best;
 }
 
+Vec3 nearestPoint(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 w = closestPointOnTriangle(p, a, b, c);
+  return w[0] * a + w[1] * b + w[2] * c;
+}
+
 TEST(PointTriangleDistance, MatchesAnIndependentReferenceInEveryRegion) {
   std::mt19937 rng(17);
   for (int trial = 0; trial < 2000; ++trial) {
@@ -39,7 +44,7 @@ TEST(PointTriangleDistance, MatchesAnIndependentReferenceInEveryRegion) {
     const Vec3 b = test::randomVector(rng, 1.0);
     const Vec3 c = test::randomVector(rng, 1.0);
     const Vec3 p = test::randomVector(rng, 2.0);
-    const Vec3 mine = nearestPointOnTriangle(p, a, b, c);
+    const Vec3 mine = nearestPoint(p, a, b, c);
     const Vec3 reference = referenceClosest(p, a, b, c);
     EXPECT_NEAR((mine - p).norm(), (reference - p).norm(), 1e-12);
   }
@@ -47,11 +52,11 @@ TEST(PointTriangleDistance, MatchesAnIndependentReferenceInEveryRegion) {
 
 TEST(PointTriangleDistance, CornersAreReturnedExactlyAndDegenerateTrianglesWork) {
   const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
-  EXPECT_EQ(nearestPointOnTriangle(b, a, b, c), b);
-  EXPECT_EQ(nearestPointOnTriangle(Vec3(-1, -1, 5), a, b, c), a);
-  EXPECT_NEAR((nearestPointOnTriangle(Vec3(0.25, 0.25, 3.0), a, b, c) - Vec3(0.25, 0.25, 0.0)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(closestPointOnTriangle(b, a, b, c), Vec3(0, 1, 0));
+  EXPECT_EQ(closestPointOnTriangle(Vec3(-1, -1, 5), a, b, c), Vec3(1, 0, 0));
+  EXPECT_NEAR((nearestPoint(Vec3(0.25, 0.25, 3.0), a, b, c) - Vec3(0.25, 0.25, 0.0)).norm(), 0.0, 1e-15);
   // Collinear corners: nearest point of the segment.
-  EXPECT_NEAR((nearestPointOnTriangle(Vec3(0.5, 1.0, 0.0), a, b, Vec3(2, 0, 0)) - Vec3(0.5, 0, 0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((nearestPoint(Vec3(0.5, 1.0, 0.0), a, b, Vec3(2, 0, 0)) - Vec3(0.5, 0, 0)).norm(), 0.0, 1e-15);
 }
 
 TEST(SurfaceDistance, VerticesOfTheTargetAreAtZeroAndAScaledSphereAtItsRadiusGap) {

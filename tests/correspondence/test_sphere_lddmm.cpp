@@ -10,6 +10,7 @@
 #include "core/correspondence/sphere_geometry.h"
 #include "core/correspondence/sphere_lddmm.h"
 #include "core/mesh/icosphere.h"
+#include "core/mesh/sphere_folds.h"
 
 namespace ms {
 namespace {
@@ -226,18 +227,6 @@ TEST(SphereLddmm, VeryLargeDeformationsConvergeAndTheirFoldsAreReported) {
   std::vector<Vec3> gentlePoints = grid.vertices;
   flowOnSphere(gentle.flow, gentlePoints);
   EXPECT_EQ(measureSphereFolds(grid.triangles, grid.vertices, gentlePoints).foldedTriangles, 0);
-}
-
-TEST(SphereLddmm, FoldReportCountsAFlippedTriangle) {
-  const TriangleMesh grid = makeIcosphere(2);
-  std::vector<Vec3> after = grid.vertices;
-  const Triangle& t = grid.triangles[5];
-  // Move one corner across the opposite edge: its triangle turns over.
-  const Vec3 mid = (after[t[1]] + after[t[2]]).normalized();
-  after[t[0]] = (mid + 0.3 * (mid - after[t[0]])).normalized();
-  const SphereFoldReport folds = measureSphereFolds(grid.triangles, grid.vertices, after);
-  EXPECT_GE(folds.foldedTriangles, 1);
-  EXPECT_LT(folds.minAreaRatio, 0.0);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "core/common/errors.h"
 #include "core/conformal/spherical_conformal_map.h"
 #include "core/correspondence/sphere_lddmm.h"
+#include "core/mesh/sphere_folds.h"
 #include "core/correspondence/spherical_procrustes.h"
 #include "core/io/mesh_io.h"
 #include "core/landmarks/closest_point.h"
