@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/common/errors.h"
+#include "core/mesh/surface_point.h"
 
 namespace ms {
 
@@ -29,9 +30,7 @@ SphereResamplingResult resampleOnSphere(const TriangleMesh& surface, const std::
     const size_t end = std::min(n, begin + kChunk);
     for (size_t i = begin; i < end; ++i) {
       const SphereLocation location = locator.locate(samplingSphere.vertices[i]);
-      const Triangle& t = surface.triangles[location.triangle];
-      const Vec3& b = location.barycentric;
-      result.remesh.vertices[i] = b[0] * surface.vertices[t[0]] + b[1] * surface.vertices[t[1]] + b[2] * surface.vertices[t[2]];
+      result.remesh.vertices[i] = evaluateSurfacePoint(surface, SurfacePoint{location.triangle, location.barycentric});
       if (location.fallback) {
         ++result.fallbackPoints;
         result.maxFallbackDistance = std::max(result.maxFallbackDistance, location.distance);

@@ -1,7 +1,7 @@
 #pragma once
 // The closest point of a mesh as a SurfacePoint (triangle + barycentric weights), for landmarks.
 // The search itself is core/mesh/triangle_bvh.h.
-#include "core/landmarks/surface_point.h"
+#include "core/mesh/surface_point.h"
 #include "core/mesh/triangle_bvh.h"
 
 namespace ms {

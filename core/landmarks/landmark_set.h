@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/landmarks/surface_point.h"
+#include "core/mesh/surface_point.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms {

@@ -113,9 +113,7 @@ void mapSpecimenToSphere(SpecimenWork& work, const std::vector<std::string>& lan
       work.sphereLandmarks.push_back(std::nullopt);
       continue;
     }
-    const Triangle& t = work.surface.triangles[point->triangle];
-    const Vec3& b = point->barycentric;
-    const Vec3 sum = b[0] * work.sphere[t[0]] + b[1] * work.sphere[t[1]] + b[2] * work.sphere[t[2]];
+    const Vec3 sum = evaluateSurfacePoint(work.surface, work.sphere, *point);
     if (!sum.allFinite() || !(sum.norm() > 1e-300))
       throw NumericalError("Specimen '" + work.entry->id + "': the conformal map sends landmark '" +
                            landmarkNames[j] + "' to no point of the sphere (the images of its triangle's corners " +
@@ -180,9 +178,7 @@ void correspondSpecimen(SpecimenWork& work, const Eigen::Matrix3d& rotation, con
                          "); try a larger kernel_width.");
   for (size_t j = 0, k = 0; j < consensus.size(); ++j) {
     if (!work.landmarkPoints[j]) continue;
-    const Triangle& t = work.surface.triangles[work.landmarkPoints[j]->triangle];
-    const Vec3& b = work.landmarkPoints[j]->barycentric;
-    const Vec3 image = Vec3(b[0] * mapped[t[0]] + b[1] * mapped[t[1]] + b[2] * mapped[t[2]]).normalized();
+    const Vec3 image = evaluateSurfacePoint(work.surface, mapped, *work.landmarkPoints[j]).normalized();
     work.meshLandmarkResidual = std::max(work.meshLandmarkResidual, sphere::geodesicDistance(image, targets[k++]));
   }
 

@@ -1,4 +1,4 @@
-#include "core/landmarks/surface_point.h"
+#include "core/mesh/surface_point.h"
 
 #include <cmath>
 #include <string>
