@@ -42,8 +42,8 @@ bool samePath(const std::filesystem::path& a, const std::filesystem::path& b) {
   return std::filesystem::weakly_canonical(a, error) == std::filesystem::weakly_canonical(b, error);
 }
 
-nlohmann::json statisticsJson(const DeviationStatistics& s) {
-  return {{"samples", s.samples}, {"mean", s.mean}, {"p95", s.percentile95}, {"max", s.max}};
+nlohmann::json statisticsJson(const DistanceStatistics& s) {
+  return {{"samples", s.count}, {"mean", s.mean}, {"p95", s.percentile95}, {"max", s.max}};
 }
 
 nlohmann::json preparationJson(const PreparationResult& r) {

@@ -3,17 +3,11 @@
 // triangle, accelerated by a BVH) and their summary (mean, 95th percentile, maximum).
 #include <vector>
 
+#include "core/common/distance_statistics.h"  // summarizeDistances
 #include "core/common/progress.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms {
-
-struct DistanceStatistics {
-  int count = 0;
-  double mean = 0.0;
-  double percentile95 = 0.0;  // nearest rank: the ⌈0.95·N⌉-th smallest distance
-  double max = 0.0;
-};
 
 class TriangleBvh;
 
@@ -30,8 +24,5 @@ std::vector<double> distancesToSurface(const std::vector<Vec3>& points, const Tr
 
 // For each vertex, the first triangle (in list order) that uses it; −1 for an unused vertex.
 std::vector<int> firstIncidentTriangles(const std::vector<Triangle>& triangles, int vertexCount);
-
-// Throws InvalidInputError for an empty list.
-DistanceStatistics summarizeDistances(const std::vector<double>& distances);
 
 }  // namespace ms

@@ -11,9 +11,10 @@
 //   dx_k/dt  = dH/dp_k = v_t(x_k),    dp_k/dt = -dH/dx_k,
 // integrated over t in [0, 1] with classical RK4 (points re-normalized after every step). The
 // initial tangent momenta are found by shooting: Newton / Levenberg-Marquardt on the 2n tangent
-// coordinates with the exact Jacobian (the tangent-linear map of the RK4 integration, landmark_hamiltonian.h), starting from the linearized solution
-// sum_l phi_kl a_l = log_{x_k}(c_k), until every landmark reaches its target within
-// `shootingTolerance`. Every other point then flows through the same time-dependent field with the
+// coordinates with the exact Jacobian of the discrete map (the tangent-linear map of the RK4
+// integration, landmark_hamiltonian.h; reused for chord steps while they converge fast), starting
+// from the linearized solution sum_l phi_kl a_l = log_{x_k}(c_k), until every landmark reaches its
+// target within `shootingTolerance`. Every other point then flows through the same time-dependent field with the
 // same RK4 steps (stage by stage), so a point placed on a landmark follows it bit for bit.
 //
 // Step count: at least `minSteps`, raised until h * B(t) / width <= maxStepDeformation on every

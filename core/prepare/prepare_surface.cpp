@@ -130,7 +130,7 @@ std::string describePreparation(const PreparationResult& result) {
     s << ". " << a.outcome << "\n";
   }
   const SurfaceDeviation& d = result.deviation;
-  s << "deviation from input (two-sided, " << d.twoSided.samples << " samples): mean " << d.twoSided.mean << ", 95th "
+  s << "deviation from input (two-sided, " << d.twoSided.count << " samples): mean " << d.twoSided.mean << ", 95th "
     << d.twoSided.percentile95 << ", max " << d.twoSided.max << " mesh units = mean " << 100.0 * d.meanRelative()
     << " %, 95th " << 100.0 * d.percentile95Relative() << " %, max " << 100.0 * d.maxRelative()
     << " % of the bounding-box diagonal " << d.referenceDiagonal << "\n";

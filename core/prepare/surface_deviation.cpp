@@ -63,21 +63,6 @@ std::vector<double> distancesToSurface(const TriangleMesh& from, const TriangleM
   return distances;
 }
 
-DeviationStatistics statisticsOf(std::vector<double> values) {
-  DeviationStatistics s;
-  s.samples = static_cast<int>(values.size());
-  if (values.empty()) return s;
-  double sum = 0.0;
-  for (double d : values) sum += d;
-  s.mean = sum / static_cast<double>(values.size());
-  std::sort(values.begin(), values.end());
-  s.max = values.back();
-  // nearest-rank percentile: the smallest value with at least 95 % of the samples at or below it
-  const size_t rank = static_cast<size_t>(std::ceil(0.95 * static_cast<double>(values.size())));
-  s.percentile95 = values[std::max<size_t>(rank, 1) - 1];
-  return s;
-}
-
 }  // namespace
 
 SurfaceDeviation measureSurfaceDeviation(const TriangleMesh& reference, const TriangleMesh& result,
@@ -90,9 +75,9 @@ SurfaceDeviation measureSurfaceDeviation(const TriangleMesh& reference, const Tr
   std::vector<double> backward = distancesToSurface(result, reference, progress.sub(0.5, 1.0), "measuring deviation");
   std::vector<double> pooled = forward;
   pooled.insert(pooled.end(), backward.begin(), backward.end());
-  deviation.referenceToResult = statisticsOf(std::move(forward));
-  deviation.resultToReference = statisticsOf(std::move(backward));
-  deviation.twoSided = statisticsOf(std::move(pooled));
+  deviation.referenceToResult = summarizeDistances(forward);
+  deviation.resultToReference = summarizeDistances(backward);
+  deviation.twoSided = summarizeDistances(pooled);
   return deviation;
 }
 

@@ -3,22 +3,16 @@
 // vertices and triangle centroids of both meshes and measured exactly to the other mesh's
 // triangles (AABB tree).
 // This is the vertex-sampled form of the symmetric Hausdorff distance (Cignon et al. 1998, Metro).
+#include "core/common/distance_statistics.h"
 #include "core/common/progress.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms {
 
-struct DeviationStatistics {
-  int samples = 0;
-  double mean = 0.0;
-  double percentile95 = 0.0;
-  double max = 0.0;
-};
-
 struct SurfaceDeviation {
-  DeviationStatistics referenceToResult;  // reference vertices and centroids -> closest point on the result
-  DeviationStatistics resultToReference;  // result vertices and centroids -> closest point on the reference
-  DeviationStatistics twoSided;           // both sample sets pooled
+  DistanceStatistics referenceToResult;  // reference vertices and centroids -> closest point on the result
+  DistanceStatistics resultToReference;  // result vertices and centroids -> closest point on the reference
+  DistanceStatistics twoSided;           // both sample sets pooled
   double referenceDiagonal = 0.0;         // bounding-box diagonal of the reference, the unit of the *Relative values
   double meanRelative() const { return referenceDiagonal > 0 ? twoSided.mean / referenceDiagonal : 0.0; }
   double percentile95Relative() const {

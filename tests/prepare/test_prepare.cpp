@@ -43,11 +43,11 @@ TEST(SurfaceDeviation, ConcentricCubesGiveTheAnalyticDistances) {
   // outer face; outer centroids are 0.01 from the inner cube, outer corners sqrt(3) * 0.01.
   const double s3 = std::sqrt(3.0);
   const SurfaceDeviation d = measureSurfaceDeviation(makeCube(1.0), makeCube(1.01));
-  EXPECT_EQ(d.referenceToResult.samples, 20);
+  EXPECT_EQ(d.referenceToResult.count, 20);
   EXPECT_NEAR(d.referenceToResult.mean, 0.01, 1e-12);
   EXPECT_NEAR(d.referenceToResult.max, 0.01, 1e-12);
   EXPECT_NEAR(d.resultToReference.mean, (8 * s3 * 0.01 + 12 * 0.01) / 20, 1e-12);
-  EXPECT_EQ(d.twoSided.samples, 40);
+  EXPECT_EQ(d.twoSided.count, 40);
   EXPECT_NEAR(d.twoSided.mean, (32 * 0.01 + 8 * s3 * 0.01) / 40, 1e-12);
   EXPECT_NEAR(d.twoSided.max, s3 * 0.01, 1e-12);
   EXPECT_NEAR(d.twoSided.percentile95, s3 * 0.01, 1e-12);  // nearest rank 38 of 40
