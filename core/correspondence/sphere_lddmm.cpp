@@ -83,7 +83,7 @@ double maxLandmarkError(const Eigen::VectorXd& r) {
 // tangent-linear pass costs about as much as 2n residual evaluations. A step that does not shrink
 // the residual gets a fresh Jacobian before any damping.
 struct ShootingJacobian {
-  static constexpr double kChordContraction = 0.25;
+  static constexpr double kChordContraction = 0.5;
   Eigen::MatrixXd matrix;
   Eigen::FullPivLU<Eigen::MatrixXd> lu;
   bool current = false;  // computed at the present u and step count
