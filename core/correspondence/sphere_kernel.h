@@ -15,31 +15,42 @@ struct WendlandKernel {
 
   // phi(|d|/width) for the squared chordal distance d2 = |x - y|^2; phi(0) = 1.
   double value(double d2) const {
-    const double r2 = d2 / (width * width);
-    if (r2 >= 1.0) return 0.0;
-    const double r = std::sqrt(r2);
-    const double s = 1.0 - r;
-    const double s2 = s * s;
-    return s2 * s2 * s2 * (35.0 * r2 + 18.0 * r + 3.0) / 3.0;
+    const Radius q = radius(d2);
+    if (!q.inside) return 0.0;
+    const double s2 = q.s * q.s;
+    return s2 * s2 * s2 * (35.0 * q.r2 + 18.0 * q.r + 3.0) / 3.0;
   }
   // (d phi/d r) / r / width^2, so that grad_x phi(|x - y|/width) = gradientFactor * (x - y).
   double gradientFactor(double d2) const {
-    const double r2 = d2 / (width * width);
-    if (r2 >= 1.0) return 0.0;
-    const double r = std::sqrt(r2);
-    const double s = 1.0 - r;
-    const double s2 = s * s;
-    return -56.0 / 3.0 * s2 * s2 * s * (5.0 * r + 1.0) / (width * width);
+    const Radius q = radius(d2);
+    if (!q.inside) return 0.0;
+    const double s2 = q.s * q.s;
+    return -56.0 / 3.0 * s2 * s2 * q.s * (5.0 * q.r + 1.0) / (width * width);
   }
   // (d gradientFactor / d|d|) / |d| = 560 (1 - r)^4 / width^4, so that the variation of
   // gradientFactor(|d|^2) is gradientFactorSlope * <d, delta d> (the shooting's exact Jacobian).
   double gradientFactorSlope(double d2) const {
-    const double r2 = d2 / (width * width);
-    if (r2 >= 1.0) return 0.0;
-    const double s = 1.0 - std::sqrt(r2);
-    const double s2 = s * s;
+    const Radius q = radius(d2);
+    if (!q.inside) return 0.0;
+    const double s2 = q.s * q.s;
     const double w2 = width * width;
     return 560.0 * s2 * s2 / (w2 * w2);
+  }
+
+ private:
+  // r = |d| / width, its square, and s = 1 - r; `inside` when r < 1 (the support).
+  struct Radius {
+    bool inside = false;
+    double r2 = 0.0, r = 0.0, s = 0.0;
+  };
+  Radius radius(double d2) const {
+    Radius q;
+    q.r2 = d2 / (width * width);
+    if (q.r2 >= 1.0) return q;
+    q.inside = true;
+    q.r = std::sqrt(q.r2);
+    q.s = 1.0 - q.r;
+    return q;
   }
 };
 
