@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -40,70 +41,67 @@ std::string formatNumber(double value) {
   return buffer;
 }
 
-}  // namespace
-
-SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
-                                                const SphericalConformalMapOptions& options,
-                                                const Progress& progress) {
-  const auto start = std::chrono::steady_clock::now();
-  SphericalMapResult result;
-  StageClock clock(result.stageSeconds);
-
-  progress.step(0.0, "checking the surface");
+void requireFiniteVertices(const TriangleMesh& surface) {
   for (int v = 0; v < surface.vertexCount(); ++v)
     if (!surface.vertices[v].allFinite())
       throw InvalidInputError("Vertex " + std::to_string(v) + " has a non-finite coordinate.");
-  // The fill-reducing ordering (symbolic analysis) needs only the vertex graph's pattern: with a
-  // second core it runs while this thread checks the topology and assembles the first system,
-  // which together take about as long.
-  struct Analysis {
-    VertexGraphPattern pattern;
-    std::unique_ptr<SurfaceSpdSolver> solver;
-  };
-  BackgroundTask<Analysis> analysis(options.threads != 1 && hardwareThreadCount() > 1, [&surface] {
-    Analysis a{vertexGraphPattern(surface), nullptr};
-    a.solver = std::make_unique<SurfaceSpdSolver>(a.pattern.vertexCount, a.pattern.columnStart, a.pattern.rowIndex);
-    return a;
-  });
-  const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(surface);
-  clock.finish("topology");
-  // Surface-only work for the later stages, done here while the ordering may still be running.
-  const ConformalQualityReference qualityReference = conformalQualityReference(surface);
-  const std::vector<double>& areas = qualityReference.vertexAreas;
-  const ConformalRefinementSurface refinementSurface =
-      options.refinementIterations > 0 ? prepareConformalRefinement(surface, options.threads) : ConformalRefinementSurface{};
+}
 
-  progress.step(0.1, "ordering the sparse system");
-  SurfaceSpdSolver* solver = nullptr;
-  const auto analysedSolver = [&]() -> SurfaceSpdSolver& {
-    if (solver != nullptr) return *solver;
-    Analysis& ready = analysis.get();
-    if (ready.pattern.columnStart != graph.columnStart || ready.pattern.rowIndex != graph.rowIndex)
-      throw NumericalError("Internal error: the solver's vertex graph differs from the checked surface's.");
-    solver = ready.solver.get();
-    clock.finish("symbolic_analysis");  // what is left of it once the first system is assembled
-    return *solver;
-  };
+// FLASH south-pole step (Choi, Lam & Lui 2015, Sec. 3.2) on `sphere`, kept only when it folds no
+// more triangles than the harmonic north-pole step left: the Beltrami system has no positivity
+// guarantee on a poor triangulation (the refinement then lowers the north-step map's distortion).
+void applySouthPoleStep(const TriangleMesh& surface, const ClosedSurfaceGraph& graph, double fixedFraction,
+                        std::vector<Vec3>& sphere, std::vector<std::string>& notes) {
+  const int northFolds = countSphericalFolds(surface.triangles, sphere);
+  const std::vector<Vec3> northSphere = sphere;
+  const SouthPoleStepResult south = flashSouthPoleStep(surface, graph, fixedFraction, sphere);
+  if (const int southFolds = countSphericalFolds(surface.triangles, sphere); southFolds > northFolds) {
+    notes.push_back("The south-pole Beltrami step would have folded " + std::to_string(southFolds) +
+                    " triangles (the harmonic step folded " + std::to_string(northFolds) + "); it was skipped.");
+    sphere = northSphere;
+  }
+  if (south.attempts > 1)
+    notes.push_back("The south-pole Beltrami solve needed " + std::to_string(south.fixedVertices) +
+                    " fixed vertices (attempt " + std::to_string(south.attempts) + ").");
+}
+
+// Folded or degenerate spherical triangles after the FLASH steps are untangled (the refinement
+// never creates a fold, so a fold-free start gives a fold-free result). False when there were none.
+bool untangleFolds(const TriangleMesh& surface, std::vector<Vec3>& sphere, std::vector<std::string>& notes) {
+  const FoldUntanglingOptions untangling;
+  if (countBadSphericalTriangles(surface.triangles, sphere, untangling.minShapeQuality) == 0) return false;
+  const FoldUntanglingResult untangled = untangleSphericalMap(surface.triangles, sphere, untangling);
+  notes.push_back("Untangling: " + std::to_string(untangled.initialFolds) + " folded and " +
+                  std::to_string(untangled.initialDegenerate) + " degenerate spherical triangles after the FLASH steps; " +
+                  std::to_string(untangled.movedVertices) + " vertex moves in " + std::to_string(untangled.sweeps) +
+                  " sweeps left " + std::to_string(untangled.finalFolds) + " folded and " +
+                  std::to_string(untangled.finalDegenerate) + " degenerate.");
+  return true;
+}
+
+// Postcondition for every caller: a map with a non-finite vertex is a failure, never an output.
+void requireFiniteMap(const std::vector<Vec3>& sphere) {
+  for (size_t v = 0; v < sphere.size(); ++v)
+    if (!sphere[v].allFinite())
+      throw NumericalError("The spherical map sends vertex " + std::to_string(v) + " to a point that is not finite.");
+}
+
+}  // namespace
+
+// Steps 1-4 on a checked surface (`graph`) with its analysed solver: FLASH north- and south-pole
+// steps, Möbius centring, untangling, refinement, the quality report.
+static void mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
+                       const std::function<SurfaceSpdSolver&()>& analysedSolver,
+                       const ConformalQualityReference& qualityReference,
+                       const ConformalRefinementSurface& refinementSurface, const SphericalConformalMapOptions& options,
+                       StageClock& clock, SphericalMapResult& result, const Progress& progress) {
+  const std::vector<double>& areas = qualityReference.vertexAreas;
   NorthPoleStepResult north = flashNorthPoleStep(surface, graph, analysedSolver);
   std::vector<Vec3> sphere = std::move(north.sphere);
   clock.finish("north_pole_step");
 
   progress.step(0.45, "Beltrami correction (FLASH south-pole step)");
-  const int northFolds = countSphericalFolds(surface.triangles, sphere);
-  const std::vector<Vec3> northSphere = sphere;
-  const SouthPoleStepResult south =
-      flashSouthPoleStep(surface, graph, options.southPoleFixedFraction, sphere);
-  if (const int southFolds = countSphericalFolds(surface.triangles, sphere); southFolds > northFolds) {
-    // The Beltrami system has no positivity guarantee on a poor triangulation: keep the north-step
-    // map (the refinement then lowers its distortion without folding).
-    result.notes.push_back("The south-pole Beltrami step would have folded " + std::to_string(southFolds) +
-                           " triangles (the harmonic step folded " + std::to_string(northFolds) +
-                           "); it was skipped.");
-    sphere = northSphere;
-  }
-  if (south.attempts > 1)
-    result.notes.push_back("The south-pole Beltrami solve needed " + std::to_string(south.fixedVertices) +
-                           " fixed vertices (attempt " + std::to_string(south.attempts) + ").");
+  applySouthPoleStep(surface, graph, options.southPoleFixedFraction, sphere, result.notes);
   clock.finish("south_pole_step");
 
   MobiusCentringOptions centring;
@@ -115,16 +113,7 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     clock.finish("mobius_centring");
   }
 
-  const FoldUntanglingOptions untangling;
-  if (countBadSphericalTriangles(surface.triangles, sphere, untangling.minShapeQuality) > 0) {
-    // The refinement never creates a fold, so a fold-free start gives a fold-free result.
-    const FoldUntanglingResult untangled = untangleSphericalMap(surface.triangles, sphere, untangling);
-    result.notes.push_back("Untangling: " + std::to_string(untangled.initialFolds) + " folded and " +
-                           std::to_string(untangled.initialDegenerate) +
-                           " degenerate spherical triangles after the FLASH steps; " +
-                           std::to_string(untangled.movedVertices) + " vertex moves in " +
-                           std::to_string(untangled.sweeps) + " sweeps left " + std::to_string(untangled.finalFolds) +
-                           " folded and " + std::to_string(untangled.finalDegenerate) + " degenerate.");
+  if (untangleFolds(surface, sphere, result.notes)) {
     if (options.centreMass) centreOnSphere(sphere, areas, centring);
     clock.finish("untangling");
   }
@@ -148,10 +137,7 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     clock.finish("refinement");
   }
 
-  // Postcondition for every caller: a map with a non-finite vertex is a failure, never an output.
-  for (size_t v = 0; v < sphere.size(); ++v)
-    if (!sphere[v].allFinite())
-      throw NumericalError("The spherical map sends vertex " + std::to_string(v) + " to a point that is not finite.");
+  requireFiniteMap(sphere);
 
   progress.step(0.95, "measuring distortion");
   result.sphere.vertices = std::move(sphere);
@@ -161,8 +147,83 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
   if (result.quality.foldedTriangles > 0)
     result.notes.push_back(std::to_string(result.quality.foldedTriangles) +
                            " spherical triangles are folded (orientation not positive).");
+}
+
+SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
+                                                const SphericalConformalMapOptions& options,
+                                                const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  SphericalMapResult result;
+  StageClock clock(result.stageSeconds);
+
+  progress.step(0.0, "checking the surface");
+  requireFiniteVertices(surface);
+  // The fill-reducing ordering (symbolic analysis) needs only the vertex graph's pattern: with a
+  // second core it runs while this thread checks the topology and assembles the first system,
+  // which together take about as long.
+  struct Analysis {
+    VertexGraphPattern pattern;
+    std::unique_ptr<SurfaceSpdSolver> solver;
+  };
+  BackgroundTask<Analysis> analysis(options.threads != 1 && hardwareThreadCount() > 1, [&surface] {
+    Analysis a{vertexGraphPattern(surface), nullptr};
+    a.solver = std::make_unique<SurfaceSpdSolver>(a.pattern.vertexCount, a.pattern.columnStart, a.pattern.rowIndex);
+    return a;
+  });
+  const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(surface);
+  clock.finish("topology");
+  // Surface-only work for the later stages, done here while the ordering may still be running.
+  const ConformalQualityReference qualityReference = conformalQualityReference(surface);
+  const ConformalRefinementSurface refinementSurface =
+      options.refinementIterations > 0 ? prepareConformalRefinement(surface, options.threads) : ConformalRefinementSurface{};
+
+  progress.step(0.1, "ordering the sparse system");
+  SurfaceSpdSolver* solver = nullptr;
+  const auto analysedSolver = [&]() -> SurfaceSpdSolver& {
+    if (solver != nullptr) return *solver;
+    Analysis& ready = analysis.get();
+    if (ready.pattern.columnStart != graph.columnStart || ready.pattern.rowIndex != graph.rowIndex)
+      throw NumericalError("Internal error: the solver's vertex graph differs from the checked surface's.");
+    solver = ready.solver.get();
+    clock.finish("symbolic_analysis");  // what is left of it once the first system is assembled
+    return *solver;
+  };
+  mapCheckedSurface(surface, graph, analysedSolver, qualityReference, refinementSurface, options, clock, result,
+                    progress);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.step(1.0, "spherical map done");
+  return result;
+}
+
+SphericalConformalMapper::SphericalConformalMapper(const TriangleMesh& connectivity, SphericalConformalMapOptions options)
+    : triangles_(connectivity.triangles), vertexCount_(connectivity.vertexCount()), options_(options) {
+  auto graph = std::make_unique<ClosedSurfaceGraph>(buildClosedSurfaceGraph(connectivity));
+  solver_ = std::make_unique<SurfaceSpdSolver>(*graph);  // the ordering: once for every map
+  graph_ = std::move(graph);
+}
+
+SphericalConformalMapper::~SphericalConformalMapper() = default;
+
+SphericalMapResult SphericalConformalMapper::map(const TriangleMesh& surface, const Progress& progress) {
+  if (surface.vertexCount() != vertexCount_ || surface.triangles != triangles_)
+    throw InvalidInputError("This conformal mapper was made for " + std::to_string(vertexCount_) + " vertices and " +
+                            std::to_string(triangles_.size()) + " triangles; the surface has other triangles.");
+  const auto start = std::chrono::steady_clock::now();
+  SphericalMapResult result;
+  StageClock clock(result.stageSeconds);
+  progress.step(0.0, "checking the surface");
+  requireFiniteVertices(surface);
+  const ConformalQualityReference qualityReference = conformalQualityReference(surface);
+  const ConformalRefinementSurface refinementSurface = options_.refinementIterations > 0
+                                                           ? prepareConformalRefinement(surface, options_.threads)
+                                                           : ConformalRefinementSurface{};
+  clock.finish("surface_data");
+  SurfaceSpdSolver& solver = *solver_;
+  mapCheckedSurface(surface, *graph_, [&solver]() -> SurfaceSpdSolver& { return solver; }, qualityReference,
+                    refinementSurface, options_, clock, result, progress);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.step(1.0, "spherical map done");
+  ++maps_;
   return result;
 }
 

@@ -12,4 +12,7 @@ foreach(source IN LISTS bench_sources)
   target_link_libraries(${name} PRIVATE ${core_modules} benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE MORPHOSPHERE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   morphosphere_warnings(${name})
+  morphosphere_runtime_tuning(${name})
 endforeach()
+# The rendering benchmark needs the viz engine (VTK); the others stay core-only.
+target_link_libraries(bench_render PRIVATE ms_viz_render)
