@@ -19,7 +19,8 @@
 #include "core/conformal/spherical_conformal_map.h"
 #include "core/correspondence/sphere_lddmm.h"
 #include "core/correspondence/spherical_procrustes.h"
-#include "core/landmarks/surface_point.h"
+#include "core/mesh/sphere_folds.h"
+#include "core/mesh/surface_point.h"
 #include "core/mesh/triangle_mesh.h"
 #include "core/project/project.h"
 

@@ -233,9 +233,7 @@ std::vector<std::optional<Vec3>> landmarkImagesOnSphere(const SpecimenResults& s
       result.push_back(std::nullopt);
       continue;
     }
-    const Triangle& t = specimen.input.surface.triangles[point->triangle];
-    const Vec3& b = point->barycentric;
-    const Vec3 sum = b[0] * sphere[t[0]] + b[1] * sphere[t[1]] + b[2] * sphere[t[2]];
+    const Vec3 sum = evaluateSurfacePoint(specimen.input.surface, sphere, *point);
     if (!sum.allFinite() || !(sum.norm() > 1e-300))
       throw NumericalError("Specimen '" + id + "': the conformal map sends landmark '" + landmarkNames[j] +
                            "' to no point of the sphere (the images of its triangle's corners cancel or are not finite).");
@@ -307,9 +305,7 @@ void flowSpecimen(const SpecimenResults& specimen, SpecimenFlow& flow, const std
   for (size_t j = 0, k = 0; j < specimen.input.landmarkPoints.size(); ++j) {
     const auto& point = specimen.input.landmarkPoints[j];
     if (!point) continue;
-    const Triangle& t = surface.triangles[point->triangle];
-    const Vec3& b = point->barycentric;
-    const Vec3 image = Vec3(b[0] * flow.mapped[t[0]] + b[1] * flow.mapped[t[1]] + b[2] * flow.mapped[t[2]]).normalized();
+    const Vec3 image = evaluateSurfacePoint(surface, flow.mapped, *point).normalized();
     flow.meshLandmarkResidual = std::max(flow.meshLandmarkResidual, sphere::geodesicDistance(image, flow.targets[k++]));
   }
   progress.step(1.0, "flowed " + id);

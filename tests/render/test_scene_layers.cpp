@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "core/common/errors.h"
-#include "core/landmarks/surface_point.h"
+#include "core/mesh/surface_point.h"
 #include "core/mesh/icosphere.h"
 #include "tests/render/pixel_checks.h"
 #include "tests/render/require_display.h"

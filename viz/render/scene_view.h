@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 #include <utility>
 
-#include "core/landmarks/surface_point.h"
+#include "core/mesh/surface_point.h"
 #include "core/mesh/triangle_mesh.h"
 #include "viz/render/color_map.h"
 #include "viz/render/figure_output.h"

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/landmarks/landmark_set.h"
-#include "core/landmarks/surface_point.h"
+#include "core/mesh/surface_point.h"
 
 namespace ms::gui {
 
