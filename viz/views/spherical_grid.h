@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/landmarks/surface_point.h"
+#include "core/mesh/surface_point.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms::viz {
