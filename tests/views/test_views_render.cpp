@@ -4,11 +4,11 @@
 // texture seam, the TPS morph at t = 1 on the target; `render` bad input exits 2 and writes nothing;
 // small baselines of the figures of a sample results folder (tolerant metric).
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "core/analysis/surface_comparison.h"
 #include "core/analysis/surface_distance.h"
@@ -55,10 +55,9 @@ const fs::path& sampleResults() {
     const auto sample = ms::testing::runCli("sample --out " + ms::testing::quoted((root / "project").string()));
     EXPECT_EQ(sample.exitCode, 0);
     const fs::path project = root / "project" / "project.json";
-    std::ifstream in(project);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    text = std::regex_replace(text, std::regex("\"sampling_level\": *7"), "\"sampling_level\": 4");
-    std::ofstream(project) << text;
+    nlohmann::json projectJson = nlohmann::json::parse(std::ifstream(project));
+    projectJson["settings"]["sampling_level"] = 4;
+    std::ofstream(project) << projectJson.dump(2);
     const auto run = ms::testing::runCli("run " + ms::testing::quoted(project.string()) + " --out " +
                                          ms::testing::quoted((root / "results").string()) + " --quiet");
     EXPECT_EQ(run.exitCode, 0);
