@@ -109,6 +109,10 @@ MainWindow::MainWindow(bool batch, QWidget* parent) : QMainWindow(parent), batch
 }
 
 MainWindow::~MainWindow() {
+  // The document's undo stack signals cleanChanged while it is destroyed, after the selection this
+  // window's slots read is gone: stop listening first.
+  document_.undoStack().disconnect(this);
+  document_.disconnect(this);
   annotation_.reset();  // before the scene widget it filters goes
   // The panels' models read the document, a member that goes before QWidget's destructor would
   // delete (and first hide) the panels: delete them while the document is still there.

@@ -14,6 +14,14 @@
 namespace ms {
 namespace {
 
+// The step count `wanted` rounded up; one more than options.maxSteps when it is larger or not
+// finite (a huge or infinite step deformation), which the shooting then refuses with its message
+// instead of converting an out-of-range double to int.
+int stepCountWithin(double wanted, const SphereLddmmOptions& options) {
+  if (!(wanted <= static_cast<double>(options.maxSteps))) return options.maxSteps + 1;
+  return std::max(1, static_cast<int>(std::ceil(wanted)));
+}
+
 using landmark_hamiltonian::integrate;
 using landmark_hamiltonian::logMapVariation;
 using landmark_hamiltonian::Points;
@@ -238,7 +246,7 @@ SphereLddmmResult shootSphereLandmarks(const std::vector<Vec3>& sources, const s
   {
     const double deformation = integrate(shooting.kernel, steps, sources, shooting.momenta(u), nullptr).maxStepDeformation;
     if (deformation > options.maxStepDeformation)
-      steps = static_cast<int>(std::ceil(steps * deformation / options.maxStepDeformation));
+      steps = stepCountWithin(steps * deformation / options.maxStepDeformation, options);
   }
   int iterations = 0;
   ShootingJacobian jacobian;  // carried across step refinements as the first (reused) Jacobian
@@ -252,7 +260,7 @@ SphereLddmmResult shootSphereLandmarks(const std::vector<Vec3>& sources, const s
     iterations += solveShooting(shooting, steps, u, jacobian, options, progress.sub(0.0, 0.9));
     const landmark_hamiltonian::Integration check = integrate(shooting.kernel, steps, sources, shooting.momenta(u), nullptr);
     if (check.maxStepDeformation <= options.maxStepDeformation * (1.0 + 1e-9) || refinement >= 4) break;
-    steps = static_cast<int>(std::ceil(steps * check.maxStepDeformation / options.maxStepDeformation * 1.1));
+    steps = stepCountWithin(steps * check.maxStepDeformation / options.maxStepDeformation * 1.1, options);
   }
 
   result.initialMomenta = shooting.momenta(u);
