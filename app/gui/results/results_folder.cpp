@@ -12,8 +12,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // The scores through core/results (the one reader of a results folder's tables).
-PcaScores readScores(const fs::path& folder) {
-  const PcaTable table = readPcaTable(ms::openResultsFolder(folder));
+PcaScores readScores(const ms::ResultsFolder& folder) {
+  const PcaTable table = readPcaTable(folder);
   PcaScores scores;
   scores.ids = table.ids;
   scores.groups = table.groups;
@@ -29,31 +29,20 @@ PcaScores readScores(const fs::path& folder) {
 }  // namespace
 
 ResultsFolder openResultsFolder(const fs::path& folder) {
-  const fs::path reportPath = folder / "report.json";
-  std::ifstream in(reportPath);
-  if (!in)
-    throw InvalidInputError(folder.string() + " is not a results folder of MorphoSphere: it has no report.json (a "
-                            "finished `run` writes one).");
+  // core/results is the one reader of a results folder: it checks the folder and the report.
+  const ms::ResultsFolder core = ms::openResultsFolder(folder);
   ResultsFolder results;
   results.folder = folder;
-  try {
-    results.report = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidInputError(reportPath.string() + " is not valid JSON: " + e.what());
+  std::ifstream in(folder / "report.json");
+  results.report = nlohmann::json::parse(in);  // parsed once already by openResultsFolder
+  for (const ResultsSpecimen& specimen : core.specimens) results.specimenIds.push_back(specimen.id);
+  if (core.comparison) {
+    results.compareFrom = core.comparison->first;
+    results.compareTo = core.comparison->second;
   }
-  if (results.report.value("format", "") != "morphosphere-run-report")
-    throw InvalidInputError(reportPath.string() + " is not a run report (\"format\" is not \"morphosphere-run-report\").");
-  for (const auto& s : results.report.value("specimens", nlohmann::json::array())) results.specimenIds.push_back(s.value("id", ""));
-  const nlohmann::json analysis = results.report.value("analysis", nlohmann::json::object());
-  if (analysis.is_null() || analysis.empty())
-    throw InvalidInputError(reportPath.string() + " has no shape analysis (\"analysis\"): the run stopped before it.");
-  if (const auto c = analysis.find("comparison"); c != analysis.end() && c->is_object()) {
-    results.compareFrom = c->value("from", "");
-    results.compareTo = c->value("to", "");
-  }
-  const nlohmann::json pca = analysis.value("pca", nlohmann::json::object());
+  const nlohmann::json pca = results.report.at("analysis").value("pca", nlohmann::json::object());
   results.pcShapeStandardDeviations = pca.value("pc_shape_standard_deviations", 0.0);
-  results.pca = readScores(folder);
+  results.pca = readScores(core);
   return results;
 }
 

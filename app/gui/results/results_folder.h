@@ -37,7 +37,8 @@ struct ResultsFolder {
   std::filesystem::path pcShape(int component, bool plus) const;       // component from 0
 };
 
-// Throws InvalidInputError naming the folder and what is missing when it is not a finished run.
+// Through core's openResultsFolder: InvalidInputError naming the folder and what is missing when
+// it is not a finished run.
 ResultsFolder openResultsFolder(const std::filesystem::path& folder);
 
 // A results mesh (PLY); FileError / InvalidInputError naming the file.
