@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 
 #include <cmath>
@@ -18,6 +17,7 @@
 #include <sstream>
 #include <string>
 
+#include "viz/render/png_image.h"
 #include "viz/render/scene_view.h"
 
 namespace ms::test {
@@ -60,26 +60,12 @@ inline ImageDifference compareImages(const viz::RgbImage& actual, const viz::Rgb
 
 inline std::optional<viz::RgbImage> readPngImage(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) return std::nullopt;
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(path.string().c_str());
-  reader->Update();
-  vtkImageData* data = reader->GetOutput();
-  int dims[3];
-  data->GetDimensions(dims);
-  const int channels = data->GetNumberOfScalarComponents();
-  if (dims[0] < 1 || dims[1] < 1 || channels < 3) return std::nullopt;
+  const viz::TextureImage rgba = viz::readPngImage(path);
   viz::RgbImage image;
-  image.width = dims[0];
-  image.height = dims[1];
-  image.pixels.resize(3 * static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]));
-  const auto* source = static_cast<const unsigned char*>(data->GetScalarPointer());
-  for (int y = 0; y < dims[1]; ++y) {
-    for (int x = 0; x < dims[0]; ++x) {
-      const std::size_t from = static_cast<std::size_t>(channels) * (static_cast<std::size_t>(dims[1] - 1 - y) * dims[0] + x);
-      const std::size_t to = 3 * (static_cast<std::size_t>(y) * dims[0] + x);
-      std::memcpy(image.pixels.data() + to, source + from, 3);
-    }
-  }
+  image.width = rgba.width;
+  image.height = rgba.height;
+  image.pixels.resize(3 * static_cast<std::size_t>(rgba.width) * static_cast<std::size_t>(rgba.height));
+  for (std::size_t p = 0; p < image.pixels.size() / 3; ++p) std::memcpy(&image.pixels[3 * p], &rgba.rgba[4 * p], 3);
   return image;
 }
 

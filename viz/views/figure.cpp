@@ -14,6 +14,7 @@
 #include "core/analysis/surface_distance.h"
 #include "core/common/errors.h"
 #include "core/io/mesh_io.h"
+#include "viz/render/png_image.h"
 #include "viz/views/pca_chart.h"
 #include "viz/views/surface_views.h"
 
@@ -252,7 +253,7 @@ void buildFigureScene(SceneView& view, const ResultsFolder& results, const Figur
       const ChosenSurface s = chosenSurface(results, spec, g.pose);
       if (spec.view == ViewKind::Texture) {
         TextureView texture(s.mesh, g.sphere.vertices, g.gridFrame,
-                            spec.texture.empty() ? graticuleTexture() : readTexturePng(spec.texture));
+                            spec.texture.empty() ? graticuleTexture() : readPngImage(spec.texture));
         texture.apply(view);
       } else {
         view.addSurface(s.mesh);
@@ -457,7 +458,7 @@ std::vector<fs::path> renderPaperFigures(const ResultsFolder& results, const fs:
   Canvas sheet(sheetW, sheetH);
   const std::vector<std::string> order{"pca.png", "source_grid.png", "target_grid.png", "morph_row.png", "normal_arrows.png", "growth.png"};
   for (std::size_t i = 0; i < order.size(); ++i) {
-    const TextureImage tile = fitted(readTexturePng(staged.path() / order[i]), cellW, cellH);
+    const TextureImage tile = fitted(readPngImage(staged.path() / order[i]), cellW, cellH);
     sheet.pasteImage(tile, static_cast<int>(i % 3) * cellW + (cellW - tile.width) / 2,
                      static_cast<int>(i / 3) * cellH + (cellH - tile.height) / 2);
   }

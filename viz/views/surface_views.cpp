@@ -2,7 +2,6 @@
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
@@ -181,36 +180,6 @@ TextureImage graticuleTexture(int width, int height, double spacingDegrees) {
       if (primeMeridian || equator) rgb[0] = 170, rgb[1] = 30, rgb[2] = 30;  // reference lines in red
       std::memcpy(p, rgb, 3);
       p[3] = 255;
-    }
-  }
-  return image;
-}
-
-TextureImage readTexturePng(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) throw FileError(path, "does not exist (a texture must be a PNG file).");
-  vtkNew<vtkPNGReader> reader;
-  if (reader->CanReadFile(path.string().c_str()) == 0) throw FileError(path, "is not a PNG image.");
-  reader->SetFileName(path.string().c_str());
-  reader->Update();
-  vtkImageData* data = reader->GetOutput();
-  int dims[3];
-  data->GetDimensions(dims);
-  const int channels = data->GetNumberOfScalarComponents();
-  if (dims[0] < 1 || dims[1] < 1 || data->GetScalarType() != VTK_UNSIGNED_CHAR || channels < 1 || channels > 4) {
-    throw FileError(path, "is not an 8-bit PNG image this program can use as a texture.");
-  }
-  TextureImage image{dims[0], dims[1], std::vector<std::uint8_t>(4 * static_cast<std::size_t>(dims[0]) * dims[1])};
-  const auto* src = static_cast<const std::uint8_t*>(data->GetScalarPointer());
-  for (int y = 0; y < dims[1]; ++y) {
-    const int srcRow = dims[1] - 1 - y;  // VTK's first row is the bottom of the picture
-    for (int x = 0; x < dims[0]; ++x) {
-      const std::uint8_t* s = src + (static_cast<std::size_t>(srcRow) * dims[0] + x) * channels;
-      std::uint8_t* d = &image.rgba[4 * (static_cast<std::size_t>(y) * dims[0] + x)];
-      const bool grey = channels <= 2;
-      d[0] = s[0];
-      d[1] = grey ? s[0] : s[1];
-      d[2] = grey ? s[0] : s[2];
-      d[3] = channels == 2 ? s[1] : channels == 4 ? s[3] : 255;
     }
   }
   return image;

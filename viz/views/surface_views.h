@@ -78,8 +78,6 @@ private:
 // Rows top first (row 0 = v = 0 = the north pole θ = 0).
 TextureImage checkerboardTexture(int width = 1024, int height = 512, int squaresAround = 36);
 TextureImage graticuleTexture(int width = 2048, int height = 1024, double spacingDegrees = 10.0);
-// Any PNG as a texture (rows top first). Throws FileError / ParseError naming the file.
-TextureImage readTexturePng(const std::filesystem::path& path);
 // Writes an RGBA texture as PNG (atomically).
 void writeTexturePng(const TextureImage& image, const std::filesystem::path& path);
 
