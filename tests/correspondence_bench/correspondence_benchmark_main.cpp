@@ -3,8 +3,9 @@
 // counts and prints the table of docs/correspondence.md (optionally writing it there).
 //
 //   correspondence-benchmark [--base MESH] [--specimens N] [--base-vertices V] [--level L]
-//       [--landmarks 6,12,30,60] [--seed S] [--kernel-width W] [--workers N] [--keep DIR]
-//       [--write-doc docs/correspondence.md]
+//       [--landmarks 6,12,30,60] [--seed S] [--lipschitz X] [--affine A] [--kernel-width W]
+//       [--workers N] [--keep DIR] [--write-doc docs/correspondence.md]
+// --lipschitz 0 --affine 0 gives specimens of one shape that differ only by their triangulation.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -27,8 +28,8 @@ constexpr const char* kTableEnd = "<!-- /correspondence-benchmark-table -->";
 
 void usage() {
   std::cerr << "usage: correspondence-benchmark [--base MESH] [--specimens N] [--base-vertices V] [--level L]\n"
-               "         [--landmarks 6,12,30,60] [--seed S] [--kernel-width W] [--workers N] [--keep DIR]\n"
-               "         [--write-doc docs/correspondence.md]\n";
+               "         [--landmarks 6,12,30,60] [--seed S] [--lipschitz X] [--affine A] [--kernel-width W]\n"
+               "         [--workers N] [--keep DIR] [--write-doc docs/correspondence.md]\n";
 }
 
 std::vector<int> parseCounts(const std::string& text) {
@@ -73,6 +74,8 @@ int main(int argc, char** argv) {
       else if (arg == "--level") measure.settings.samplingLevel = std::stoi(value);
       else if (arg == "--landmarks") measure.landmarkCounts = parseCounts(value);
       else if (arg == "--seed") population.seed = std::stoull(value);
+      else if (arg == "--lipschitz") population.deformation.lipschitzPerScale = std::stod(value);
+      else if (arg == "--affine") population.deformation.affineStrength = std::stod(value);
       else if (arg == "--kernel-width") measure.settings.kernelWidth = std::stod(value);
       else if (arg == "--workers") measure.analysis.workers = std::stoi(value);
       else if (arg == "--keep") measure.workDir = value;
@@ -105,13 +108,20 @@ int main(int argc, char** argv) {
       for (const FailedSpecimen& failed : row.failed)
         std::fprintf(stderr, "  failed %s (%s): %s\n", failed.id.c_str(), failed.stage.c_str(), failed.message.c_str());
     }
-    char header[512];
+    std::string scales;
+    for (const double s : population.deformation.scales) scales += (scales.empty() ? "" : " / ") + std::to_string(s).substr(0, 5);
+    char header[1024];
     std::snprintf(header, sizeof header,
-                  "Population: %d specimens from `%s` simplified to %d vertices (seed %llu), each remeshed "
-                  "independently; sampling level %d (%d semilandmarks); %d ordered pairs; size = mean "
-                  "bounding-box diagonal %.1f mm.\n\n",
+                  "Population: %d specimens from `%s` simplified to %d vertices (seed %llu): linear part I + A "
+                  "(|A_ij| <= %.2f), then Gaussian-bump fields of widths %s x the diagonal, %d bumps each, "
+                  "Lipschitz %.2f each; each specimen remeshed independently (edge length x 1 +- %.2f). "
+                  "`run` at sampling level %d (%d semilandmarks), kernel width %s; %d ordered pairs; "
+                  "size = mean bounding-box diagonal %.1f mm.\n\n",
                   result.specimens, basePath.filename().string().c_str(), result.baseVertices,
-                  static_cast<unsigned long long>(population.seed), result.samplingLevel, result.samplingVertices,
+                  static_cast<unsigned long long>(population.seed), population.deformation.affineStrength,
+                  scales.c_str(), population.deformation.bumpsPerScale, population.deformation.lipschitzPerScale,
+                  population.edgeJitter, result.samplingLevel, result.samplingVertices,
+                  measure.settings.kernelWidth ? "as set" : "by default",
                   result.rows.empty() ? 0 : result.rows.front().pairs, result.sizeDiagonal);
     const std::string block = std::string(header) + correspondenceTable(result);
     std::cout << block;

@@ -153,6 +153,7 @@ CorrespondencePopulation makePopulation(const TriangleMesh& base, const Populati
     std::snprintf(id, sizeof id, "specimen_%02d", k + 1);
     population.specimens.push_back(makeSpecimen(id, population.base, deformation, population.landmarkVertices,
                                                 options.remesh ? edge * (1.0 + jitter) : 0.0));
+    population.specimens.back().deformation = deformation;
     population.sizeDiagonal += boundingBox(population.specimens.back().dense).diagonal() / options.specimens;
   }
   return population;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,7 @@ struct PopulationSpecimen {
   std::vector<Vec3> landmarks;  // phi_k(base landmark vertex), all of the population's landmarks
   std::shared_ptr<const TriangleBvh> denseTree;    // closest points on `dense` (the truth's lookup)
   std::shared_ptr<const TriangleBvh> surfaceTree;  // closest points on `surface`
+  std::optional<SmoothDeformation> deformation;    // phi_k, when made by makePopulation
 
   // The true base point of a point on (or within remeshing tolerance of) this specimen's surface.
   SurfacePoint basePoint(const Vec3& pointOnSurface) const;

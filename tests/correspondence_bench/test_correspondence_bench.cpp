@@ -3,6 +3,7 @@
 // and the measurement of `run` and of the TPS baseline on a small real-data population.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -93,7 +94,7 @@ TEST(CorrespondenceTruth, FollowsTheBaseThroughAnIndependentRemesh) {
 TEST(CorrespondenceGenerator, IsADiffeomorphismThatKeepsTheSurfaceEmbeddedAndGenusZero) {
   const TriangleMesh base = smallBase();
   PopulationOptions options;
-  options.specimens = 3;
+  options.specimens = 2;
   options.baseVertices = 0;
   options.landmarks = 12;
   const CorrespondencePopulation population = makePopulation(base, options);
@@ -110,9 +111,12 @@ TEST(CorrespondenceGenerator, IsADiffeomorphismThatKeepsTheSurfaceEmbeddedAndGen
       EXPECT_EQ(findSelfIntersections(*mesh).intersectingPairs, 0);
     }
     EXPECT_GT(signedVolume(specimen.dense), 0.0);  // orientation kept
-    // Each factor's bound is the one stated, and the Jacobian of the whole map is positive
-    // (central differences at points throughout the box).
-    const SmoothDeformation deformation = randomDeformation(box, options.deformation, 0);
+    // The dense mesh is the deformation of the base, each factor's bound is the one stated, and
+    // the Jacobian of the whole map (central differences at points throughout the box) is positive.
+    ASSERT_TRUE(specimen.deformation.has_value());
+    const SmoothDeformation& deformation = *specimen.deformation;
+    for (int v = 0; v < base.vertexCount(); v += 13)
+      EXPECT_EQ(specimen.dense.vertices[static_cast<std::size_t>(v)], deformation(base.vertices[static_cast<std::size_t>(v)]));
     for (const GaussianBumpField& field : deformation.bumps)
       EXPECT_NEAR(field.lipschitzBound(), options.deformation.lipschitzPerScale, 1e-12);
     SplitMix64 random(99);
@@ -123,7 +127,10 @@ TEST(CorrespondenceGenerator, IsADiffeomorphismThatKeepsTheSurfaceEmbeddedAndGen
       Eigen::Matrix3d jacobian;
       for (int a = 0; a < 3; ++a)
         jacobian.col(a) = (deformation(x + h * Vec3::Unit(a)) - deformation(x - h * Vec3::Unit(a))) / (2.0 * h);
-      EXPECT_GT(jacobian.determinant(), 0.0);
+      // det(I + Du) >= (1 - Lip(u))^3 for every factor: a bound the map must respect.
+      const double lowest = deformation.linear.determinant() *
+                            std::pow(1.0 - options.deformation.lipschitzPerScale, 3.0 * double(deformation.bumps.size()));
+      EXPECT_GE(jacobian.determinant(), lowest * (1.0 - 1e-6));
     }
   }
   // The specimens differ from each other and from the base, and are not one triangulation.
@@ -131,7 +138,7 @@ TEST(CorrespondenceGenerator, IsADiffeomorphismThatKeepsTheSurfaceEmbeddedAndGen
   EXPECT_GT((population.specimens[0].dense.vertices[0] - population.specimens[1].dense.vertices[0]).norm(), 0.1);
   // Deterministic: the same options give the same bits.
   const CorrespondencePopulation again = makePopulation(base, options);
-  EXPECT_EQ(again.specimens[2].surface.vertices, population.specimens[2].surface.vertices);
+  EXPECT_EQ(again.specimens[1].surface.vertices, population.specimens[1].surface.vertices);
 }
 
 TEST(CorrespondenceGenerator, PutsTheLandmarksAtFarthestPointSampledBaseVertices) {
