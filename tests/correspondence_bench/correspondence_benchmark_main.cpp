@@ -56,7 +56,7 @@ void writeTableIntoDoc(const fs::path& doc, const std::string& block) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  fs::path basePath = fs::path(MORPHOSPHERE_SOURCE_DIR) / ".." / "shared" / "data" / "conformal-benchmark" / "brain.ply";
+  fs::path basePath = sharedDataFile("conformal-benchmark/brain.ply", MORPHOSPHERE_SOURCE_DIR);
   PopulationOptions population;
   CorrespondenceMeasureOptions measure;
   fs::path doc;
@@ -92,6 +92,11 @@ int main(int argc, char** argv) {
   int largest = 0;
   for (const int n : measure.landmarkCounts) largest = std::max(largest, n);
   population.landmarks = largest;
+  if (basePath.empty()) {
+    std::cerr << "correspondence-benchmark: no base surface: ../shared/data/conformal-benchmark/brain.ply is absent "
+                 "(set MORPHOSPHERE_SHARED_DATA or pass --base MESH)\n";
+    return 2;
+  }
   try {
     const auto start = std::chrono::steady_clock::now();
     const TriangleMesh base = readMesh(basePath);

@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <unistd.h>
 
 #include "core/analysis/thin_plate_spline.h"
 #include "core/common/errors.h"
+#include "core/common/parallel_for.h"
 #include "core/io/mesh_io.h"
 #include "core/landmarks/landmark_io.h"
 
@@ -25,6 +27,15 @@ void forEachPair(const std::vector<const TriangleMesh*>& remeshes, Body&& body) 
   for (std::size_t k = 0; k < remeshes.size(); ++k)
     for (std::size_t l = 0; l < remeshes.size(); ++l)
       if (k != l && remeshes[k] != nullptr && remeshes[l] != nullptr) body(static_cast<int>(k), static_cast<int>(l));
+}
+
+// body(j) for j in [0, count) on the hardware's threads; each j writes only its own slot, so the
+// result does not depend on the thread count.
+template <class Body>
+void forEachPoint(std::size_t count, Body&& body) {
+  parallelForChunks(static_cast<std::int64_t>(count), hardwareThreadCount(), [&](std::int64_t begin, std::int64_t end, std::int64_t) {
+    for (std::int64_t j = begin; j < end; ++j) body(static_cast<std::size_t>(j));
+  }, 1024);
 }
 
 }  // namespace
@@ -60,8 +71,11 @@ std::vector<double> runCorrespondenceErrors(const CorrespondencePopulation& popu
   forEachPair(remeshes, [&](int k, int l) {
     const TriangleMesh& from = *remeshes[static_cast<std::size_t>(k)];
     const TriangleMesh& to = *remeshes[static_cast<std::size_t>(l)];
-    for (std::size_t j = 0; j < from.vertices.size(); ++j)
-      errors.push_back((population.trueCorrespondentOnSurface(k, from.vertices[j], l) - to.vertices[j]).norm());
+    const std::size_t offset = errors.size();
+    errors.resize(offset + from.vertices.size());
+    forEachPoint(from.vertices.size(), [&](std::size_t j) {
+      errors[offset + j] = (population.trueCorrespondentOnSurface(k, from.vertices[j], l) - to.vertices[j]).norm();
+    });
   });
   return errors;
 }
@@ -77,11 +91,15 @@ BaselineErrors thinPlateSplineErrors(const CorrespondencePopulation& population,
     const ThinPlateSpline spline = fitThinPlateSpline(firstLandmarks(k), firstLandmarks(l));
     const TriangleMesh& from = *remeshes[static_cast<std::size_t>(k)];
     const TriangleBvh& target = *population.specimens[static_cast<std::size_t>(l)].surfaceTree;
-    for (const Vec3& p : from.vertices) {
+    const std::size_t offset = errors.floor.size();
+    errors.thinPlateSpline.resize(offset + from.vertices.size());
+    errors.floor.resize(offset + from.vertices.size());
+    forEachPoint(from.vertices.size(), [&](std::size_t j) {
+      const Vec3& p = from.vertices[j];
       const TriangleHit truth = target.closest(population.trueCorrespondent(k, p, l));
-      errors.thinPlateSpline.push_back((target.closest(spline(p)).point - truth.point).norm());
-      errors.floor.push_back(truth.distance());
-    }
+      errors.thinPlateSpline[offset + j] = (target.closest(spline(p)).point - truth.point).norm();
+      errors.floor[offset + j] = truth.distance();
+    });
   });
   return errors;
 }
@@ -160,6 +178,25 @@ CorrespondenceBenchmarkResult measureCorrespondence(const CorrespondencePopulati
     result.rows.push_back(std::move(row));
   }
   return result;
+}
+
+BenchmarkCase smallestBenchmarkCase() {
+  BenchmarkCase smallest;
+  smallest.population.specimens = 3;
+  smallest.population.baseVertices = 2000;
+  smallest.population.landmarks = 30;
+  smallest.measure.landmarkCounts = {6, 30};
+  smallest.measure.settings.samplingLevel = 3;
+  return smallest;
+}
+
+fs::path sharedDataFile(const fs::path& relative, const fs::path& sourceDir) {
+  std::vector<fs::path> roots;
+  if (const char* shared = std::getenv("MORPHOSPHERE_SHARED_DATA")) roots.emplace_back(shared);
+  roots.push_back(sourceDir / ".." / "shared" / "data");
+  for (const fs::path& root : roots)
+    if (fs::exists(root / relative)) return root / relative;
+  return {};
 }
 
 std::string correspondenceTable(const CorrespondenceBenchmarkResult& result) {

@@ -100,6 +100,19 @@ CorrespondenceBenchmarkResult measureCorrespondence(const CorrespondencePopulati
                                                     const CorrespondenceMeasureOptions& options = {},
                                                     const Progress& progress = {});
 
+// The benchmark's smallest case, for tests: 3 specimens of the base simplified to 2,000 vertices,
+// 30 landmarks, `run` at sampling level 3 with 6 and 30 of them.
+struct BenchmarkCase {
+  PopulationOptions population;
+  CorrespondenceMeasureOptions measure;
+};
+BenchmarkCase smallestBenchmarkCase();
+
+// A file of the shared real data (e.g. "conformal-benchmark/brain.ply"): looked for in
+// $MORPHOSPHERE_SHARED_DATA, then in ../shared/data beside `sourceDir` (the project root); empty
+// when neither has it (tests then skip).
+std::filesystem::path sharedDataFile(const std::filesystem::path& relative, const std::filesystem::path& sourceDir);
+
 // The markdown table of docs/correspondence.md.
 std::string correspondenceTable(const CorrespondenceBenchmarkResult& result);
 

@@ -19,16 +19,6 @@ namespace ms::bench {
 namespace {
 namespace fs = std::filesystem;
 
-// brain.ply from ../shared/data beside the project (or $MORPHOSPHERE_SHARED_DATA, for worktrees
-// elsewhere); empty when neither has it.
-fs::path brainSurface() {
-  std::vector<fs::path> roots{fs::path(MORPHOSPHERE_SOURCE_DIR) / ".." / "shared" / "data"};
-  if (const char* shared = std::getenv("MORPHOSPHERE_SHARED_DATA")) roots.insert(roots.begin(), shared);
-  for (const fs::path& root : roots)
-    if (fs::exists(root / "conformal-benchmark" / "brain.ply")) return root / "conformal-benchmark" / "brain.ply";
-  return {};
-}
-
 bool underAddressSanitizer() {
 #if defined(__SANITIZE_ADDRESS__)
   return true;
@@ -172,18 +162,12 @@ TEST(CorrespondenceGenerator, PutsTheLandmarksAtFarthestPointSampledBaseVertices
 
 // The smallest real case: brain.ply simplified, a few specimens, low sampling level.
 TEST(CorrespondenceBenchmark, MeasuresRunAndTheThinPlateSplineOnTheBrain) {
-  const fs::path brain = brainSurface();
+  const fs::path brain = sharedDataFile("conformal-benchmark/brain.ply", MORPHOSPHERE_SOURCE_DIR);
   if (brain.empty()) GTEST_SKIP() << "../shared/data/conformal-benchmark/brain.ply is absent";
   if (underAddressSanitizer()) GTEST_SKIP() << "a whole `run` of 3 specimens is too slow under ASan";
-  PopulationOptions options;
-  options.specimens = 3;
-  options.baseVertices = 2000;
-  options.landmarks = 30;
-  const CorrespondencePopulation population = makePopulation(readMesh(brain), options);
-  CorrespondenceMeasureOptions measure;
-  measure.landmarkCounts = {6, 30};
-  measure.settings.samplingLevel = 3;
-  const CorrespondenceBenchmarkResult result = measureCorrespondence(population, measure);
+  const BenchmarkCase smallest = smallestBenchmarkCase();
+  const CorrespondencePopulation population = makePopulation(readMesh(brain), smallest.population);
+  const CorrespondenceBenchmarkResult result = measureCorrespondence(population, smallest.measure);
   ASSERT_EQ(result.rows.size(), 2u);
   EXPECT_EQ(result.samplingVertices, 642);
   for (const LandmarkCountResult& row : result.rows) {
