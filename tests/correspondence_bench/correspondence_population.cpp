@@ -8,6 +8,7 @@
 #include "core/prepare/remesh_surface.h"
 #include "core/prepare/simplify_surface.h"
 #include "core/sample/braincase_shape.h"
+#include "core/topology/self_intersections.h"
 
 namespace ms::bench {
 
@@ -110,6 +111,22 @@ double meanEdgeLength(const TriangleMesh& mesh) {
   return mesh.triangles.empty() ? 0.0 : sum / (3.0 * mesh.triangleCount());
 }
 
+namespace {
+
+constexpr int kRemeshAttempts = 6;
+constexpr double kRemeshRetryFactor = 0.85;
+
+// The diffeomorphism keeps the continuous surface embedded; this checks the meshes themselves (a
+// remesh or a simplification could still cross a narrow fold).
+void requireEmbedded(const TriangleMesh& mesh, const std::string& what) {
+  const SelfIntersectionResult crossings = findSelfIntersections(mesh);
+  if (crossings.intersectingPairs > 0)
+    throw NumericalError(what + " intersects itself (" + std::to_string(crossings.intersectingPairs) +
+                         " triangle pairs); use a finer base or a smaller deformation.");
+}
+
+}  // namespace
+
 PopulationSpecimen makeSpecimen(const std::string& id, const TriangleMesh& base,
                                 const std::function<Vec3(const Vec3&)>& deformation,
                                 const std::vector<int>& landmarkVertices, double targetEdgeLength) {
@@ -118,12 +135,18 @@ PopulationSpecimen makeSpecimen(const std::string& id, const TriangleMesh& base,
   specimen.dense = base;
   for (Vec3& v : specimen.dense.vertices) v = deformation(v);
   specimen.denseTree = std::make_shared<TriangleBvh>(specimen.dense);
+  requireEmbedded(specimen.dense, "The deformed base of " + id);
+  specimen.surface = specimen.dense;
   if (targetEdgeLength > 0.0) {
+    // A coarse remesh can cut across a narrow fold: then it is redone at a shorter edge length.
     RemeshOptions remesh;
     remesh.targetEdgeLength = targetEdgeLength;
-    specimen.surface = remeshSurface(specimen.dense, remesh).mesh;
-  } else {
-    specimen.surface = specimen.dense;
+    for (int attempt = 0;; ++attempt, remesh.targetEdgeLength *= kRemeshRetryFactor) {
+      specimen.surface = remeshSurface(specimen.dense, remesh).mesh;
+      if (findSelfIntersections(specimen.surface).intersectingPairs == 0) break;
+      if (attempt + 1 == kRemeshAttempts) requireEmbedded(specimen.surface, "The remeshed surface of " + id);
+    }
+    specimen.remeshEdgeLength = remesh.targetEdgeLength;
   }
   specimen.surfaceTree = std::make_shared<TriangleBvh>(specimen.surface);
   specimen.surfaceVertexBasePoint.reserve(specimen.surface.vertices.size());
@@ -142,6 +165,7 @@ CorrespondencePopulation makePopulation(const TriangleMesh& base, const Populati
   } else {
     population.base = base;
   }
+  requireEmbedded(population.base, "The base surface");
   population.landmarkVertices = farthestPointVertices(population.base, options.landmarks);
   const BoundingBox box = boundingBox(population.base);
   const double edge = meanEdgeLength(population.base);

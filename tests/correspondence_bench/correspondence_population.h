@@ -65,6 +65,7 @@ struct PopulationSpecimen {
   std::shared_ptr<const TriangleBvh> denseTree;    // closest points on `dense` (the truth's lookup)
   std::shared_ptr<const TriangleBvh> surfaceTree;  // closest points on `surface`
   std::optional<SmoothDeformation> deformation;    // phi_k, when made by makePopulation
+  double remeshEdgeLength = 0.0;                   // the edge length `surface` was remeshed at (0: not)
 
   // The true base point of a point on (or within remeshing tolerance of) this specimen's surface.
   SurfacePoint basePoint(const Vec3& pointOnSurface) const;
@@ -106,13 +107,16 @@ std::vector<int> farthestPointVertices(const TriangleMesh& mesh, int count);
 
 // A specimen made from `base` by `deformation` (its dense mesh), remeshed at `targetEdgeLength`
 // (<= 0: not remeshed), with the true base point of every surface vertex and the landmarks at
-// deformation(base vertex).
+// deformation(base vertex). A remesh that intersects itself (it can cut across a narrow fold) is
+// redone at 0.85 x the edge length, up to 6 times. NumericalError when the dense mesh or the last
+// remesh intersects itself.
 PopulationSpecimen makeSpecimen(const std::string& id, const TriangleMesh& base,
                                 const std::function<Vec3(const Vec3&)>& deformation,
                                 const std::vector<int>& landmarkVertices, double targetEdgeLength);
 
 // The population: `base` simplified to options.baseVertices, options.specimens random deformations
-// (seeded by options.seed and the specimen's index), each remeshed independently.
+// (seeded by options.seed and the specimen's index), each remeshed independently. NumericalError
+// when the (simplified) base or a specimen's mesh intersects itself.
 CorrespondencePopulation makePopulation(const TriangleMesh& base, const PopulationOptions& options);
 
 double meanEdgeLength(const TriangleMesh& mesh);

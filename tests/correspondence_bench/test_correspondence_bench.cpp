@@ -30,6 +30,15 @@ bool underAddressSanitizer() {
 // A braincase of the bundled sample (642 vertices): smooth, closed, genus 0, mm-sized.
 TriangleMesh smallBase() { return makeBraincase(BraincaseParameters{}, 3); }
 
+// Two specimens of the small base (not simplified), with `landmarks` landmarks.
+PopulationOptions smallPopulationOptions(int landmarks) {
+  PopulationOptions options;
+  options.specimens = 2;
+  options.baseVertices = 0;
+  options.landmarks = landmarks;
+  return options;
+}
+
 Eigen::Isometry3d rigidMotion() {
   return Eigen::Translation3d(12.0, -4.0, 7.5) * Eigen::AngleAxisd(0.7, Vec3(1.0, -2.0, 0.5).normalized());
 }
@@ -83,10 +92,7 @@ TEST(CorrespondenceTruth, FollowsTheBaseThroughAnIndependentRemesh) {
 
 TEST(CorrespondenceGenerator, IsADiffeomorphismThatKeepsTheSurfaceEmbeddedAndGenusZero) {
   const TriangleMesh base = smallBase();
-  PopulationOptions options;
-  options.specimens = 2;
-  options.baseVertices = 0;
-  options.landmarks = 12;
+  const PopulationOptions options = smallPopulationOptions(12);
   const CorrespondencePopulation population = makePopulation(base, options);
   const BoundingBox box = boundingBox(base);
   for (int k = 0; k < options.specimens; ++k) {
@@ -133,10 +139,7 @@ TEST(CorrespondenceGenerator, IsADiffeomorphismThatKeepsTheSurfaceEmbeddedAndGen
 
 TEST(CorrespondenceGenerator, PutsTheLandmarksAtFarthestPointSampledBaseVertices) {
   const TriangleMesh base = smallBase();
-  PopulationOptions options;
-  options.specimens = 2;
-  options.baseVertices = 0;
-  options.landmarks = 30;
+  const PopulationOptions options = smallPopulationOptions(30);
   const CorrespondencePopulation population = makePopulation(base, options);
   ASSERT_EQ(population.landmarkVertices.size(), 30u);
   // Farthest-point order: each landmark is at least as far from the earlier ones as any later one.
@@ -167,6 +170,10 @@ TEST(CorrespondenceBenchmark, MeasuresRunAndTheThinPlateSplineOnTheBrain) {
   if (underAddressSanitizer()) GTEST_SKIP() << "a whole `run` of 3 specimens is too slow under ASan";
   const BenchmarkCase smallest = smallestBenchmarkCase();
   const CorrespondencePopulation population = makePopulation(readMesh(brain), smallest.population);
+  for (const PopulationSpecimen& specimen : population.specimens) {
+    EXPECT_EQ(findSelfIntersections(specimen.surface).intersectingPairs, 0) << specimen.id;
+    EXPECT_EQ(checkTopology(specimen.surface).genus, std::optional<int>(0)) << specimen.id;
+  }
   const CorrespondenceBenchmarkResult result = measureCorrespondence(population, smallest.measure);
   ASSERT_EQ(result.rows.size(), 2u);
   EXPECT_EQ(result.samplingVertices, 642);
