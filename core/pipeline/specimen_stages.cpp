@@ -11,6 +11,7 @@
 #include "core/correspondence/sphere_resampling.h"
 #include "core/correspondence/spherical_procrustes.h"
 #include "core/landmarks/landmark_projection.h"
+#include "core/pipeline/sphere_flow_within_reach.h"
 #include "core/project/specimen_landmarks.h"
 #include "core/topology/topology_check.h"
 
@@ -288,7 +289,8 @@ void flowSpecimen(const SpecimenResults& specimen, SpecimenFlow& flow, const std
   std::vector<Vec3> rotated(sphere.size());
   for (size_t v = 0; v < rotated.size(); ++v) rotated[v] = (flow.rotation * sphere[v]).normalized();
   flow.mapped = rotated;
-  flowOnSphere(flow.lddmm.flow, flow.mapped, progress.sub(0.15, 0.9));
+  // Bit for bit flowOnSphere, each vertex summing only the landmarks whose support it can reach.
+  flowOnSphereWithinReach(flow.lddmm.flow, flow.mapped, progress.sub(0.15, 0.9));
   flow.lddmm.flow = {};  // the recorded field is no longer needed
   for (size_t v = 0; v < flow.mapped.size(); ++v)
     if (!flow.mapped[v].allFinite())

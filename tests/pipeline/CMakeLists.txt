@@ -18,7 +18,7 @@ add_dependencies(test_run_cli morphosphere-cli)
 
 # The analysis object (incremental updates) and the conformal-map cache.
 morphosphere_test(test_project_analysis
-  SOURCES test_project_analysis.cpp test_conformal_map_cache.cpp
+  SOURCES test_project_analysis.cpp test_conformal_map_cache.cpp test_sphere_flow_within_reach.cpp
   LIBS ms_core_pipeline ms_core_analysis ms_core_sample ms_core_correspondence ms_core_conformal ms_core_project
        ms_core_landmarks ms_core_topology ms_core_io ms_core_mesh ms_core_common
   LABELS "core;pipeline")
