@@ -1,1 +1,1 @@
-morphosphere_core_module(analysis DEPENDS ms_core_mesh ms_core_io ms_core_common nlohmann_json::nlohmann_json)
+morphosphere_core_module(analysis DEPENDS ms_core_topology ms_core_mesh ms_core_io ms_core_common nlohmann_json::nlohmann_json)

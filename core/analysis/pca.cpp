@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <mutex>
 #include <string>
 
 #include <Eigen/Eigenvalues>
 
 #include "core/analysis/procrustes.h"
 #include "core/common/errors.h"
+#include "core/common/parallel_for.h"
 
 namespace ms {
 namespace {
@@ -15,6 +18,9 @@ namespace {
 // Rows of the coordinate matrix are processed in blocks so that the centred data never exists as a
 // whole (a 200 × 491,526 copy would be 786 MB).
 constexpr Eigen::Index kBlockRows = 6144;
+// The Gram matrix is the sum of this many slabs of consecutive blocks, each accumulated on one thread
+// in block order and then added in slab order: the same bits on any number of threads.
+constexpr Eigen::Index kGramSlabs = 8;
 
 // Fills block (rows × n) with the centred coordinates [first, first + rows) of every shape.
 void centredBlock(const std::vector<std::vector<Vec3>>& shapes, const Eigen::VectorXd& mean, Eigen::Index first,
@@ -42,19 +48,32 @@ PcaResult shapePca(const std::vector<std::vector<Vec3>>& shapes, const PcaOption
   const Eigen::Index variables = 3 * static_cast<Eigen::Index>(points);
 
   PcaResult result;
-  result.mean = meanConfiguration(shapes);
+  result.mean = meanConfiguration(shapes, options.threads);
   const Eigen::Map<const Eigen::VectorXd> mean(result.mean.front().data(), variables);
   const Eigen::VectorXd meanVector = mean;
 
-  // Gram matrix G = Σ_blocks Bᵀ B (lower triangle, symmetric rank-k updates).
+  // Gram matrix G = Σ_blocks Bᵀ B (lower triangle, symmetric rank-k updates), slab by slab.
+  const Eigen::Index blocks = (variables + kBlockRows - 1) / kBlockRows;
+  const Eigen::Index slabs = std::min(kGramSlabs, blocks);
+  std::vector<Eigen::MatrixXd> slabGrams(static_cast<std::size_t>(slabs));
+  std::mutex progressMutex;
+  Eigen::Index blocksDone = 0;
+  parallelFor(slabs, options.threads, [&](std::int64_t slab) {
+    Eigen::MatrixXd& part = slabGrams[static_cast<std::size_t>(slab)];
+    part = Eigen::MatrixXd::Zero(n, n);
+    Eigen::MatrixXd block;
+    for (Eigen::Index b = slab * blocks / slabs; b < (slab + 1) * blocks / slabs; ++b) {
+      progress.throwIfCancelled();
+      const Eigen::Index first = b * kBlockRows, rows = std::min(kBlockRows, variables - first);
+      centredBlock(shapes, meanVector, first, rows, block);
+      part.selfadjointView<Eigen::Lower>().rankUpdate(block.transpose());
+      const std::lock_guard<std::mutex> lock(progressMutex);
+      ++blocksDone;
+      progress.report(0.8 * static_cast<double>(blocksDone) / static_cast<double>(blocks), "PCA: Gram matrix");
+    }
+  }, 1);
   Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(n, n);
-  Eigen::MatrixXd block;
-  for (Eigen::Index first = 0; first < variables; first += kBlockRows) {
-    const Eigen::Index rows = std::min(kBlockRows, variables - first);
-    centredBlock(shapes, meanVector, first, rows, block);
-    gram.selfadjointView<Eigen::Lower>().rankUpdate(block.transpose());
-    progress.step(0.8 * static_cast<double>(first + rows) / static_cast<double>(variables), "PCA: Gram matrix");
-  }
+  for (const Eigen::MatrixXd& part : slabGrams) gram.triangularView<Eigen::Lower>() += part;
   gram.triangularView<Eigen::StrictlyUpper>() = gram.transpose();
 
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram);
@@ -93,12 +112,17 @@ PcaResult shapePca(const std::vector<std::vector<Vec3>>& shapes, const PcaOption
   const Eigen::Index directionCount = std::min<Eigen::Index>(std::max(0, options.directionCount), m);
   std::vector<Eigen::VectorXd> directions(directionCount, Eigen::VectorXd(variables));
   if (directionCount > 0) {
-    for (Eigen::Index first = 0; first < variables; first += kBlockRows) {
-      const Eigen::Index rows = std::min(kBlockRows, variables - first);
+    blocksDone = 0;
+    parallelFor(blocks, options.threads, [&](std::int64_t b) {
+      progress.throwIfCancelled();
+      const Eigen::Index first = b * kBlockRows, rows = std::min(kBlockRows, variables - first);
+      Eigen::MatrixXd block;
       centredBlock(shapes, meanVector, first, rows, block);
       for (Eigen::Index c = 0; c < directionCount; ++c) directions[c].segment(first, rows).noalias() = block * gramVectors[c];
-      progress.step(0.8 + 0.2 * static_cast<double>(first + rows) / static_cast<double>(variables), "PCA: directions");
-    }
+      const std::lock_guard<std::mutex> lock(progressMutex);
+      ++blocksDone;
+      progress.report(0.8 + 0.2 * static_cast<double>(blocksDone) / static_cast<double>(blocks), "PCA: directions");
+    }, 1);
   }
   for (const Eigen::VectorXd& v : directions) {
     std::vector<Vec3> direction(points);

@@ -21,6 +21,7 @@ struct PcaOptions {
   // most n − 1 components ever remain because centring removes one dimension).
   double relativeEigenvalueTolerance = 1e-12;
   int directionCount = 3;  // unit directions v_j computed for the first this-many components
+  int threads = 1;         // share the Gram matrix's slabs and the directions' blocks; same bits on any number
 };
 
 struct PcaResult {

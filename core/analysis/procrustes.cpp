@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "core/common/errors.h"
+#include "core/common/parallel_for.h"
 
 namespace ms {
 namespace {
@@ -15,9 +17,14 @@ double sumOfSquaredDistances(const std::vector<Vec3>& a, const std::vector<Vec3>
   return sum;
 }
 
-double procrustesSumOfSquares(const std::vector<std::vector<Vec3>>& configurations, const std::vector<Vec3>& mean) {
+// Per configuration in parallel, summed in configuration order: the bits of the serial sum.
+double procrustesSumOfSquares(const std::vector<std::vector<Vec3>>& configurations, const std::vector<Vec3>& mean,
+                              int threads) {
+  std::vector<double> parts(configurations.size());
+  parallelFor(static_cast<std::int64_t>(configurations.size()), threads,
+              [&](std::int64_t i) { parts[i] = sumOfSquaredDistances(configurations[i], mean); }, 1);
   double total = 0.0;
-  for (const auto& c : configurations) total += sumOfSquaredDistances(c, mean);
+  for (const double part : parts) total += part;
   return total;
 }
 
@@ -32,14 +39,15 @@ double alignTo(std::vector<Vec3>& configuration, const std::vector<Vec3>& target
 
 }  // namespace
 
-std::vector<Vec3> meanConfiguration(const std::vector<std::vector<Vec3>>& configurations) {
+std::vector<Vec3> meanConfiguration(const std::vector<std::vector<Vec3>>& configurations, int threads) {
   if (configurations.empty()) return {};
   std::vector<Vec3> mean(configurations.front().size(), Vec3::Zero());
-  for (const auto& c : configurations) {
-    for (std::size_t k = 0; k < mean.size(); ++k) mean[k] += c[k];
-  }
   const double inverse = 1.0 / static_cast<double>(configurations.size());
-  for (Vec3& m : mean) m *= inverse;
+  parallelForChunks(static_cast<std::int64_t>(mean.size()), threads, [&](std::int64_t begin, std::int64_t end, std::int64_t) {
+    for (const auto& c : configurations)
+      for (std::int64_t k = begin; k < end; ++k) mean[k] += c[k];
+    for (std::int64_t k = begin; k < end; ++k) mean[k] *= inverse;
+  });
   return mean;
 }
 
@@ -67,9 +75,11 @@ ProcrustesResult generalizedProcrustes(std::vector<std::vector<Vec3>> configurat
     for (Vec3& p : configurations[i]) p -= centroid;
     result.transforms[i].translation = -centroid;
   }
-  for (std::size_t i = 1; i < n; ++i) alignTo(configurations[i], configurations[0], result.transforms[i]);
-  std::vector<Vec3> mean = meanConfiguration(configurations);
-  result.sumOfSquaresPerIteration.push_back(procrustesSumOfSquares(configurations, mean));
+  const int threads = options.threads;
+  parallelFor(static_cast<std::int64_t>(n) - 1, threads,
+              [&](std::int64_t k) { alignTo(configurations[k + 1], configurations[0], result.transforms[k + 1]); }, 1);
+  std::vector<Vec3> mean = meanConfiguration(configurations, threads);
+  result.sumOfSquaresPerIteration.push_back(procrustesSumOfSquares(configurations, mean, threads));
 
   bool converged = n == 1;
   while (!converged) {
@@ -80,21 +90,22 @@ ProcrustesResult generalizedProcrustes(std::vector<std::vector<Vec3>> configurat
                            std::to_string(options.rotationTolerance) + ").");
     }
     progress.step(std::min(1.0, static_cast<double>(result.iterations) / 10.0), "Procrustes alignment");
+    std::vector<double> updates(n);
+    parallelFor(static_cast<std::int64_t>(n), threads,
+                [&](std::int64_t i) { updates[i] = alignTo(configurations[i], mean, result.transforms[i]); }, 1);
     double largestUpdate = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      largestUpdate = std::max(largestUpdate, alignTo(configurations[i], mean, result.transforms[i]));
-    }
-    mean = meanConfiguration(configurations);
+    for (const double update : updates) largestUpdate = std::max(largestUpdate, update);
+    mean = meanConfiguration(configurations, threads);
     ++result.iterations;
     result.finalRotationUpdate = largestUpdate;
-    result.sumOfSquaresPerIteration.push_back(procrustesSumOfSquares(configurations, mean));
+    result.sumOfSquaresPerIteration.push_back(procrustesSumOfSquares(configurations, mean, threads));
     converged = largestUpdate <= options.rotationTolerance;
   }
 
   result.rmsResidual.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  parallelFor(static_cast<std::int64_t>(n), threads, [&](std::int64_t i) {
     result.rmsResidual[i] = std::sqrt(sumOfSquaredDistances(configurations[i], mean) / static_cast<double>(points));
-  }
+  }, 1);
   result.mean = std::move(mean);
   result.aligned = std::move(configurations);
   progress.step(1.0, "Procrustes alignment");

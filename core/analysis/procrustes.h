@@ -15,6 +15,7 @@ struct ProcrustesOptions {
   // Converged when the largest rotation update of a round satisfies ‖R − I‖_F ≤ this.
   double rotationTolerance = 1e-10;
   int maxIterations = 100;  // rounds of "align all to the mean"; NumericalError when exceeded
+  int threads = 1;          // specimens (and points of the mean) shared out; the same bits on any number
 };
 
 struct ProcrustesResult {
@@ -34,7 +35,8 @@ struct ProcrustesResult {
 ProcrustesResult generalizedProcrustes(std::vector<std::vector<Vec3>> configurations,
                                        const ProcrustesOptions& options = {}, const Progress& progress = {});
 
-// Mean of equally sized point sets, summed in index order (deterministic).
-std::vector<Vec3> meanConfiguration(const std::vector<std::vector<Vec3>>& configurations);
+// Mean of equally sized point sets, summed in index order (deterministic; the points are shared out
+// over `threads`, each summed in configuration order, so the bits do not depend on it).
+std::vector<Vec3> meanConfiguration(const std::vector<std::vector<Vec3>>& configurations, int threads = 1);
 
 }  // namespace ms

@@ -1,6 +1,7 @@
 #include "core/analysis/shape_analysis.h"
 
 #include <chrono>
+#include <cstdint>
 #include <string>
 
 #include "core/analysis/group_means.h"
@@ -10,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "core/common/errors.h"
+#include "core/common/parallel_for.h"
 #include "core/mesh/triangle_bvh.h"
 
 namespace ms {
@@ -112,9 +114,9 @@ GroupComparison compareGroups(const ComparePair& pair, const ShapeAnalysisResult
   // One tree over the to-mean serves both distance passes.
   const TriangleBvh targetTree(to.positions, result.triangles);
   const std::vector<int> hints = firstIncidentTriangles(result.triangles, static_cast<int>(to.positions.size()));
-  comparison.tpsToTarget = summarizeDistances(distancesToSurface(comparison.tpsWarped, targetTree, hints, progress.sub(0.2, 0.9)));
+  comparison.tpsToTarget = summarizeDistances(distancesToSurface(comparison.tpsWarped, targetTree, hints, progress.sub(0.2, 0.9), options.threads));
   const std::vector<Vec3> morphEnd = morphPositions(from.positions, to.positions, 1.0);
-  comparison.morphToTarget = summarizeDistances(distancesToSurface(morphEnd, targetTree, hints, progress.sub(0.9, 1.0)));
+  comparison.morphToTarget = summarizeDistances(distancesToSurface(morphEnd, targetTree, hints, progress.sub(0.9, 1.0), options.threads));
   return comparison;
 }
 
@@ -138,17 +140,21 @@ ShapeAnalysisResult analyzeShapes(const ShapeAnalysisInput& input, const ShapeAn
   // 1. Unit volume.
   stageStart = Clock::now();
   std::vector<std::vector<Vec3>> configurations(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    progress.step(0.05 * static_cast<double>(i) / static_cast<double>(n), "Shape analysis: unit volume");
+  result.scaling.resize(n);
+  progress.step(0.0, "Shape analysis: unit volume");
+  parallelFor(static_cast<std::int64_t>(n), options.threads, [&](std::int64_t i) {
+    progress.throwIfCancelled();
     const UnitVolumeScaling s = unitVolumeScaling(input.remeshes[i].vertices, result.triangles, specimenLabel(input, i));
-    result.scaling.push_back({s.volume, s.scale});
+    result.scaling[i] = {s.volume, s.scale};
     configurations[i] = scaled(input.remeshes[i].vertices, s.scale);
-  }
+  }, 1);
   result.timings.scaling = secondsSince(stageStart);
 
   // 2. Rigid GPA; landmarks follow each specimen's scale and rigid transform.
   stageStart = Clock::now();
-  result.procrustes = generalizedProcrustes(std::move(configurations), options.procrustes, progress.sub(0.05, 0.3));
+  ProcrustesOptions procrustesOptions = options.procrustes;
+  procrustesOptions.threads = options.threads;
+  result.procrustes = generalizedProcrustes(std::move(configurations), procrustesOptions, progress.sub(0.05, 0.3));
   if (!input.landmarks.empty()) {
     result.alignedLandmarks.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -166,6 +172,7 @@ ShapeAnalysisResult analyzeShapes(const ShapeAnalysisInput& input, const ShapeAn
   PcaOptions pcaOptions;
   pcaOptions.relativeEigenvalueTolerance = options.pcaRelativeEigenvalueTolerance;
   pcaOptions.directionCount = options.pcShapeCount;
+  pcaOptions.threads = options.threads;
   result.pca = shapePca(result.procrustes.aligned, pcaOptions, progress.sub(0.3, 0.6));
   for (int c = 0; c < static_cast<int>(result.pca.directions.size()); ++c) {
     result.pcShapes.push_back({c, principalComponentShape(result.pca, c, options.pcShapeStandardDeviations),

@@ -51,6 +51,7 @@ struct ShapeAnalysisOptions {
   ProcrustesOptions procrustes;
   double pcaRelativeEigenvalueTolerance = 1e-12;  // see PcaOptions
   ThinPlateSplineOptions thinPlateSpline;
+  int threads = 2;  // for the closest-point distances of the comparison; results do not depend on it
 };
 
 struct SpecimenScaling {
@@ -118,8 +119,9 @@ ShapeAnalysisResult analyzeShapes(const ShapeAnalysisInput& input, const ShapeAn
 //   semilandmarks.csv, landmarks_aligned.csv.
 // Group names become file names with every character outside [A-Za-z0-9._-] replaced by '_';
 // InvalidInputError (before anything is written) when two groups, or a group and "all", collide.
+// The files are independent and written on `threads` (the same bytes on any number).
 void writeShapeAnalysisOutputs(const std::filesystem::path& dir, const ShapeAnalysisInput& input,
-                               const ShapeAnalysisResult& result);
+                               const ShapeAnalysisResult& result, int threads = 2);
 
 // Every number of the analysis, for report.json (see docs/analysis.md for the layout).
 nlohmann::json shapeAnalysisReport(const ShapeAnalysisResult& result);

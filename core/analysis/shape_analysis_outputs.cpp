@@ -1,11 +1,14 @@
 // writeShapeAnalysisOutputs: CSV and PLY files of the shape analysis, each written atomically.
 #include <charconv>
+#include <cstdint>
+#include <functional>
 #include <set>
 #include <string>
 
 #include "core/analysis/shape_analysis.h"
 #include "core/common/atomic_file.h"
 #include "core/common/errors.h"
+#include "core/common/parallel_for.h"
 #include "core/io/mesh_io.h"
 
 namespace ms {
@@ -157,7 +160,7 @@ std::string groupFileStem(const std::string& group) {
 }
 
 void writeShapeAnalysisOutputs(const std::filesystem::path& dir, const ShapeAnalysisInput& input,
-                               const ShapeAnalysisResult& result) {
+                               const ShapeAnalysisResult& result, int threads) {
   if (result.ids.size() != input.remeshes.size() || result.procrustes.aligned.size() != result.ids.size()) {
     throw InvalidInputError("writeShapeAnalysisOutputs: the result does not belong to this input (" +
                             std::to_string(result.ids.size()) + " analysed specimens, " +
@@ -173,24 +176,33 @@ void writeShapeAnalysisOutputs(const std::filesystem::path& dir, const ShapeAnal
   }
   createFolder(dir / "pca");
   createFolder(dir / "means");
-  writeVariance(dir / "pca" / "variance.csv", result.pca);
-  writeScores(dir / "pca" / "scores.csv", result);
+  if (result.comparison) createFolder(dir / "compare");
+  // Independent files, written on `threads` (the biggest, semilandmarks.csv, first): same bytes.
+  std::vector<std::function<void()>> files;
+  files.emplace_back([&] { writeSemilandmarks(dir / "semilandmarks.csv", result); });
+  files.emplace_back([&] {
+    writeVariance(dir / "pca" / "variance.csv", result.pca);
+    writeScores(dir / "pca" / "scores.csv", result);
+    writeAlignedLandmarks(dir / "landmarks_aligned.csv", result);
+  });
   for (const PcShape& shape : result.pcShapes) {
     const std::string name = "PC" + std::to_string(shape.component + 1);
-    writePly(dir / "pca" / (name + "_plus.ply"), surface(shape.plus, result.triangles));
-    writePly(dir / "pca" / (name + "_minus.ply"), surface(shape.minus, result.triangles));
+    files.emplace_back([&, name] { writePly(dir / "pca" / (name + "_plus.ply"), surface(shape.plus, result.triangles)); });
+    files.emplace_back([&, name] { writePly(dir / "pca" / (name + "_minus.ply"), surface(shape.minus, result.triangles)); });
   }
   for (const MeanShape& mean : result.groupMeans) {
-    writePly(dir / "means" / (groupFileStem(mean.group) + ".ply"), surface(mean.positions, result.triangles));
+    files.emplace_back([&] {
+      writePly(dir / "means" / (groupFileStem(mean.group) + ".ply"), surface(mean.positions, result.triangles));
+    });
   }
-  writePly(dir / "means" / "all.ply", surface(result.grandMean.positions, result.triangles));
+  files.emplace_back([&] { writePly(dir / "means" / "all.ply", surface(result.grandMean.positions, result.triangles)); });
   if (result.comparison) {
-    createFolder(dir / "compare");
-    writeComparison(dir / "compare", result, *result.comparison, groupFileStem(result.comparison->from),
-                    groupFileStem(result.comparison->to));
+    files.emplace_back([&] {
+      writeComparison(dir / "compare", result, *result.comparison, groupFileStem(result.comparison->from),
+                      groupFileStem(result.comparison->to));
+    });
   }
-  writeSemilandmarks(dir / "semilandmarks.csv", result);
-  writeAlignedLandmarks(dir / "landmarks_aligned.csv", result);
+  parallelFor(static_cast<std::int64_t>(files.size()), threads, [&](std::int64_t k) { files[k](); }, 1);
 }
 
 }  // namespace ms

@@ -180,6 +180,37 @@ TEST(ShapeAnalysis, RefusesInconsistentInput) {
   EXPECT_THROW(analyzeShapes(bad), InvalidInputError);
 }
 
+TEST(ShapeAnalysis, GivesTheSameBitsOnOneOrSeveralThreads) {
+  // Level-3 ellipsoids (642 vertices, 1,926 coordinates) span one PCA block; the PCA's slabs and
+  // blocks are split over threads only when there are several, so use a level-5 sample as well.
+  for (const int level : {3, 5}) {
+    ShapeAnalysisInput input = twoGroupSample(3, 11);
+    if (level == 5) {
+      for (size_t i = 0; i < input.remeshes.size(); ++i) {
+        TriangleMesh fine = test::ellipsoid(5, 1.0 + 0.05 * static_cast<double>(i), 1.2, 0.9);
+        if (i > 0) fine.triangles.clear();
+        input.remeshes[i] = std::move(fine);
+        for (size_t l = 0; l < kLandmarkVertices.size(); ++l)
+          if (input.landmarks[i][l]) input.landmarks[i][l] = input.remeshes[i].vertices[kLandmarkVertices[l]];
+      }
+    }
+    ShapeAnalysisOptions one, three;
+    one.threads = 1;
+    three.threads = 3;
+    const ShapeAnalysisResult a = analyzeShapes(input, one);
+    const ShapeAnalysisResult b = analyzeShapes(input, three);
+    EXPECT_EQ(a.procrustes.aligned, b.procrustes.aligned) << "level " << level;
+    EXPECT_EQ(a.procrustes.sumOfSquaresPerIteration, b.procrustes.sumOfSquaresPerIteration);
+    EXPECT_EQ(a.pca.eigenvalues, b.pca.eigenvalues);
+    EXPECT_TRUE(a.pca.scores == b.pca.scores);
+    EXPECT_EQ(a.pca.directions, b.pca.directions);
+    EXPECT_EQ(a.grandMean.positions, b.grandMean.positions);
+    ASSERT_TRUE(a.comparison && b.comparison);
+    EXPECT_EQ(a.comparison->tpsToTarget.mean, b.comparison->tpsToTarget.mean);
+    EXPECT_EQ(a.comparison->tpsToTarget.max, b.comparison->tpsToTarget.max);
+  }
+}
+
 TEST(ShapeAnalysis, CancellationIsHonoured) {
   const ShapeAnalysisInput input = twoGroupSample(2, 9);
   std::atomic<bool> cancel{true};
