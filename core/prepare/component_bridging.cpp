@@ -10,11 +10,12 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
-#include <unordered_map>
 
 #include "core/common/errors.h"
 #include "core/prepare/mesh_components.h"
+#include "core/topology/mesh_edges.h"
 
 namespace ms {
 namespace {
@@ -42,18 +43,10 @@ using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, FacePrimitive>>;
 Point toPoint(const Vec3& p) { return Point(p.x(), p.y(), p.z()); }
 
 void requireClosedOriented(const TriangleMesh& mesh) {
-  std::unordered_map<std::int64_t, int> directed;
-  const std::int64_t n = mesh.vertexCount();
-  for (const Triangle& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) ++directed[t[k] * n + t[(k + 1) % 3]];
-  for (const Triangle& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      auto reverse = directed.find(b * n + a);
-      if (directed[a * n + b] != 1 || reverse == directed.end() || reverse->second != 1)
-        throw InvalidInputError("Cannot bridge components: the edge " + std::to_string(a) + "-" + std::to_string(b) +
-                                " is not shared by exactly two consistently oriented faces.");
-    }
+  const std::optional<UnpairedEdge> problem = firstUnpairedEdge(mesh, buildMeshEdges(mesh));
+  if (problem)
+    throw InvalidInputError("Cannot bridge components: the edge " + std::to_string(problem->from) + "-" +
+                            std::to_string(problem->to) + " is not shared by exactly two consistently oriented faces.");
 }
 
 Vec3 centreOf(const TriangleMesh& mesh, int face) {

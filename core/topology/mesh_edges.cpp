@@ -53,4 +53,20 @@ MeshEdges buildMeshEdges(const TriangleMesh& mesh) {
   return result;
 }
 
+std::optional<UnpairedEdge> firstUnpairedEdge(const TriangleMesh& mesh, const MeshEdges& edges) {
+  for (int e = 0; e < edges.edgeCount(); ++e) {
+    const int first = edges.sides[edges.sideBegin[e]];
+    const Triangle& t = mesh.triangles[first / 3];
+    UnpairedEdge problem{t[first % 3], t[(first % 3 + 1) % 3], edges.faceCount(e), false};
+    int forward = 0;
+    for (int s = edges.sideBegin[e]; s < edges.sideBegin[e + 1]; ++s) forward += edges.runsForward(mesh, edges.sides[s]) ? 1 : 0;
+    const int backward = problem.sideCount - forward;
+    if (forward == 1 && backward == 1) continue;
+    problem.sameDirection = forward > 1 || backward > 1;
+    if (problem.sameDirection && (forward > 1) != (problem.from < problem.to)) std::swap(problem.from, problem.to);
+    return problem;
+  }
+  return std::nullopt;
+}
+
 }  // namespace ms

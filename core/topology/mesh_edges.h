@@ -3,6 +3,7 @@
 // face sides on their smaller vertex. Faces with a repeated vertex index have no proper sides and
 // are left out (they are reported as degenerate by the topology check).
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "core/mesh/triangle_mesh.h"
@@ -35,5 +36,17 @@ struct MeshEdges {
 
 // Indices must be valid (checkTopology validates them first).
 MeshEdges buildMeshEdges(const TriangleMesh& mesh);
+
+// An edge that a closed, consistently oriented surface cannot have: not exactly two face sides on
+// it, or two sides running it the same way.
+struct UnpairedEdge {
+  int from = 0, to = 0;        // the direction of the edge's first side
+  int sideCount = 0;           // face sides on the edge
+  bool sameDirection = false;  // two of them run from `from` to `to` (non-manifold or misoriented)
+};
+
+// The first such edge in edge order, or nullopt when every edge has one side each way (the surface
+// is closed and consistently oriented; faces repeating a vertex are not looked at).
+std::optional<UnpairedEdge> firstUnpairedEdge(const TriangleMesh& mesh, const MeshEdges& edges);
 
 }  // namespace ms

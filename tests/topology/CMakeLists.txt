@@ -1,5 +1,6 @@
 morphosphere_test(test_topology
   SOURCES topology_check_test.cpp mesh_repair_test.cpp self_intersections_test.cpp bad_input_corpus_test.cpp
+          mesh_edges_test.cpp
   LIBS ms_core_topology ms_core_io
   LABELS "core;topology")
 
