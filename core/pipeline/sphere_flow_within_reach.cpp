@@ -14,10 +14,12 @@ constexpr double kReachMargin = 1e-9;
 
 // fieldSum (landmark_hamiltonian.h) over the listed landmarks only, same order and arithmetic:
 // equal bits when every other landmark's kernel value is 0.
-Vec3 velocityWithin(const WendlandKernel& kernel, const Vec3& y, const std::vector<Vec3>& x,
-                    const std::vector<Vec3>& a, const std::vector<int>& landmarks) {
+inline __attribute__((always_inline)) Vec3 velocityWithin(const WendlandKernel& kernel, const Vec3& y,
+                                                          const std::vector<Vec3>& x, const std::vector<Vec3>& a,
+                                                          const int* landmarks, int count) {
   Vec3 s = Vec3::Zero();
-  for (const int l : landmarks) {
+  for (int m = 0; m < count; ++m) {
+    const int l = landmarks[m];
     const double phi = kernel.value((y - x[l]).squaredNorm());
     if (phi != 0.0) s += phi * a[l];
   }
@@ -89,13 +91,23 @@ SphereFlowReach flowOnSphereWithinReach(const SphereLandmarkFlow& flow, std::vec
         continue;
       }
       reach.landmarkVisits += static_cast<long>(near.size());
+      const int* list = near.data();
+      const int count = static_cast<int>(near.size());
       for (int step = 0; step < flow.steps; ++step) {
         const auto* x = &flow.stagePositions[4 * step];
         const auto* a = &flow.stageMomenta[4 * step];
-        const Vec3 k1 = velocityWithin(kernel, y, x[0], a[0], near);
-        const Vec3 k2 = velocityWithin(kernel, y + (h / 2.0) * k1, x[1], a[1], near);
-        const Vec3 k3 = velocityWithin(kernel, y + (h / 2.0) * k2, x[2], a[2], near);
-        const Vec3 k4 = velocityWithin(kernel, y + h * k3, x[3], a[3], near);
+        Vec3 k1, k2, k3, k4;
+        if (count == static_cast<int>(landmarks)) {  // every landmark: flowOnSphere's own loop
+          k1 = landmark_hamiltonian::velocityAt(kernel, y, x[0], a[0]);
+          k2 = landmark_hamiltonian::velocityAt(kernel, y + (h / 2.0) * k1, x[1], a[1]);
+          k3 = landmark_hamiltonian::velocityAt(kernel, y + (h / 2.0) * k2, x[2], a[2]);
+          k4 = landmark_hamiltonian::velocityAt(kernel, y + h * k3, x[3], a[3]);
+        } else {
+          k1 = velocityWithin(kernel, y, x[0], a[0], list, count);
+          k2 = velocityWithin(kernel, y + (h / 2.0) * k1, x[1], a[1], list, count);
+          k3 = velocityWithin(kernel, y + (h / 2.0) * k2, x[2], a[2], list, count);
+          k4 = velocityWithin(kernel, y + h * k3, x[3], a[3], list, count);
+        }
         y = rk4Step(y, h, k1, k2, k3, k4);
       }
       points[i] = y;

@@ -7,12 +7,20 @@
 //                                (8 x 10,242 vertices, level 7) with an empty conformal-map cache
 //   BM_RunAfterLandmarkMove      the same run after one landmark file changed, cache warm;
 //                                target <= 0.3 x BM_RunFirst
+//   BM_FourBrainRunFirst         `run` of four posed, smoothly deformed copies of brain.ply (the
+//                                conformal benchmark's, simplified to 32,000 vertices as `prepare
+//                                --target-vertices 32000` does; 7 landmarks at extreme vertices;
+//                                level 7), empty cache (skipped without ../shared/data)
+//   BM_FourBrainRunAfterLandmarkMove  the same after one landmark file changed, cache warm;
+//                                target <= 0.3 x BM_FourBrainRunFirst. Both report report.json's
+//                                stage wall times (load_and_check_s, conformal_maps_s, ...).
 // Run with --benchmark_repetitions=3 --benchmark_report_aggregates_only=true for medians. The
 // counter process_cpu_s is the CPU time of every thread of the process per iteration: on a shared
 // machine it tells the work apart from the waiting (a quiet 2-core machine needs at least half of it).
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -20,7 +28,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "core/io/mesh_io.h"
 #include "core/pipeline/correspondence_pipeline.h"
+#include "core/prepare/prepare_surface.h"
 #include "core/pipeline/project_analysis.h"
 #include "core/pipeline/shape_analysis_stage.h"
 #include "core/project/project.h"
@@ -154,6 +164,109 @@ void BM_RunAfterLandmarkMove(benchmark::State& state) {
   cpu.report(state);
 }
 BENCHMARK(BM_RunAfterLandmarkMove)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+// Four posed copies of brain.ply at 32k vertices: scaled, bulged and rotated differently, with 7
+// landmarks at the same vertices (extremes along the axes and two diagonals). Empty path: no data.
+fs::path fourBrainProject() {
+  // ../shared/data beside the checkout (or beside the worktrees' folder).
+  fs::path brainFile = MORPHOSPHERE_SOURCE_DIR "/../shared/data/conformal-benchmark/brain.ply";
+  if (!fs::exists(brainFile)) brainFile = MORPHOSPHERE_SOURCE_DIR "/../../shared/data/conformal-benchmark/brain.ply";
+  if (!fs::exists(brainFile)) return {};
+  const fs::path dir = scratch("four_brains");
+  fs::create_directories(dir / "meshes");
+  fs::create_directories(dir / "landmarks");
+  ms::PreparationOptions prepare;
+  prepare.targetVertices = 32000;
+  const ms::TriangleMesh brain = ms::prepareSurface(ms::readMesh(brainFile), prepare).mesh;
+  ms::Vec3 centre = ms::Vec3::Zero();
+  for (const ms::Vec3& v : brain.vertices) centre += v;
+  centre /= static_cast<double>(brain.vertexCount());
+  const std::vector<ms::Vec3> directions = {{1, 0, 0}, {-1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {0, -1, 0}, {1, 0, -1}, {-1, 1, -1}};
+  std::vector<int> landmarkVertices;
+  for (const ms::Vec3& d : directions) {
+    int best = 0;
+    for (int v = 1; v < brain.vertexCount(); ++v)
+      if (d.dot(brain.vertices[v]) > d.dot(brain.vertices[best])) best = v;
+    landmarkVertices.push_back(best);
+  }
+  std::ostringstream specimens;
+  for (int s = 0; s < 4; ++s) {
+    ms::TriangleMesh posed = brain;
+    const double angle = 0.15 * s, bump = 0.06 * (s - 1.5);
+    for (ms::Vec3& v : posed.vertices) {
+      ms::Vec3 p = v - centre;
+      const double r = p.norm() + 1e-12;
+      p *= 1.0 + bump * std::sin(3 * p.x() / r) * std::cos(2 * p.z() / r);
+      p = ms::Vec3((1.0 + 0.05 * s) * p.x(), p.y(), (1.0 - 0.04 * s) * p.z());
+      v = ms::Vec3(std::cos(angle) * p.x() - std::sin(angle) * p.y(), std::sin(angle) * p.x() + std::cos(angle) * p.y(),
+                   p.z()) + ms::Vec3(10.0 * s, 0, 0);
+    }
+    const std::string id = "S" + std::to_string(s);
+    ms::writePly(dir / "meshes" / (id + ".ply"), posed);
+    std::ofstream csv(dir / "landmarks" / (id + ".csv"));
+    csv.precision(17);
+    csv << "name,x,y,z\n";
+    for (size_t l = 0; l < landmarkVertices.size(); ++l) {
+      const ms::Vec3& p = posed.vertices[landmarkVertices[l]];
+      csv << 'L' << l << ',' << p.x() << ',' << p.y() << ',' << p.z() << '\n';
+    }
+    specimens << (s ? "," : "") << R"({"id": ")" << id << R"(", "mesh": "meshes/)" << id << R"(.ply", "group": ")"
+              << (s < 2 ? 'A' : 'B') << R"(", "landmarks": "landmarks/)" << id << R"(.csv"})";
+  }
+  std::ofstream(dir / "project.json")
+      << R"({"format": "morphosphere-project", "version": 1, "landmarks": [{"name": "L0"}, {"name": "L1"},)"
+      << R"( {"name": "L2"}, {"name": "L3"}, {"name": "L4"}, {"name": "L5"}, {"name": "L6"}], "specimens": [)"
+      << specimens.str() << R"(], "settings": {"sampling_level": 7}})";
+  return dir / "project.json";
+}
+
+// report.json's stage wall times of the last run, as counters.
+void reportStages(benchmark::State& state, const ms::CorrespondenceRun& run) {
+  for (const auto& [stage, seconds] : run.report["totals"]["seconds"].items())
+    state.counters[stage + "_s"] = seconds.get<double>();
+}
+
+void BM_FourBrainRunFirst(benchmark::State& state) {
+  const fs::path projectFile = fourBrainProject();
+  if (projectFile.empty()) return state.SkipWithError("missing ../shared/data/conformal-benchmark/brain.ply");
+  const ms::Project project = ms::loadProject(projectFile);
+  const fs::path out = scratch("four_brains_first_out");
+  CpuClock cpu;
+  ms::CorrespondenceRun run;
+  for (auto _ : state) {
+    const fs::path cache = scratch("four_brains_first_cache");  // empty every time
+    cpu.start();
+    run = ms::runCorrespondencePipeline(project, out / "R", runOptions(project, cache));
+    cpu.stop();
+  }
+  cpu.report(state);
+  reportStages(state, run);
+}
+BENCHMARK(BM_FourBrainRunFirst)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+void BM_FourBrainRunAfterLandmarkMove(benchmark::State& state) {
+  const fs::path projectFile = fourBrainProject();
+  if (projectFile.empty()) return state.SkipWithError("missing ../shared/data/conformal-benchmark/brain.ply");
+  const ms::Project project = ms::loadProject(projectFile);
+  const fs::path out = scratch("four_brains_moved_out");
+  const fs::path cache = scratch("four_brains_moved_cache");
+  ms::runCorrespondencePipeline(project, out / "R", runOptions(project, cache));  // fills the cache
+  double delta = 1.0;  // mm along x, then projected back onto the surface
+  CpuClock cpu;
+  ms::CorrespondenceRun run;
+  for (auto _ : state) {
+    state.PauseTiming();
+    moveLandmarkInFile(project.specimens[1].landmarks, 2, delta);
+    delta = -delta;
+    state.ResumeTiming();
+    cpu.start();
+    run = ms::runCorrespondencePipeline(ms::loadProject(project.file), out / "R", runOptions(project, cache));
+    cpu.stop();
+  }
+  cpu.report(state);
+  reportStages(state, run);
+}
+BENCHMARK(BM_FourBrainRunAfterLandmarkMove)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

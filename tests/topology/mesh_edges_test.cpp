@@ -14,7 +14,9 @@ TEST(MeshEdges, EveryEdgeOfAClosedSurfaceOnceWithOneSideEachWay) {
   EXPECT_EQ(edges.edgeCount(), 480);  // V - E + F = 2
   for (int e = 0; e < edges.edgeCount(); ++e) {
     EXPECT_LT(edges.vertices[e][0], edges.vertices[e][1]);
-    if (e > 0) EXPECT_LT(edges.vertices[e - 1], edges.vertices[e]);
+    if (e > 0) {
+      EXPECT_LT(edges.vertices[e - 1], edges.vertices[e]);
+    }
     ASSERT_EQ(edges.faceCount(e), 2);
     EXPECT_NE(edges.runsForward(sphere, edges.sides[edges.sideBegin[e]]),
               edges.runsForward(sphere, edges.sides[edges.sideBegin[e] + 1]));
