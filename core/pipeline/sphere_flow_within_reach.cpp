@@ -13,14 +13,19 @@ using landmark_hamiltonian::rk4Step;
 constexpr double kReachMargin = 1e-9;
 
 // fieldSum (landmark_hamiltonian.h) over the listed landmarks only, same order and arithmetic:
-// equal bits when every other landmark's kernel value is 0.
-inline __attribute__((always_inline)) Vec3 velocityWithin(const WendlandKernel& kernel, const Vec3& y,
-                                                          const std::vector<Vec3>& x, const std::vector<Vec3>& a,
-                                                          const int* landmarks, int count) {
+// equal bits when every other landmark's kernel value is 0. A landmark with d2 >= outside (width^2
+// and a relative 1e-12 above) is skipped before the kernel's division: there d2 / width^2 rounds
+// to >= 1, so WendlandKernel::value returns exactly 0 and fieldSum adds nothing either.
+inline __attribute__((always_inline)) Vec3 velocityWithin(const WendlandKernel& kernel, double outside,
+                                                          const Vec3& y, const std::vector<Vec3>& x,
+                                                          const std::vector<Vec3>& a, const int* landmarks,
+                                                          int count) {
   Vec3 s = Vec3::Zero();
   for (int m = 0; m < count; ++m) {
     const int l = landmarks[m];
-    const double phi = kernel.value((y - x[l]).squaredNorm());
+    const double d2 = (y - x[l]).squaredNorm();
+    if (d2 >= outside) continue;
+    const double phi = kernel.value(d2);
     if (phi != 0.0) s += phi * a[l];
   }
   return projectTangent(y, s);
@@ -75,6 +80,7 @@ SphereFlowReach flowOnSphereWithinReach(const SphereLandmarkFlow& flow, std::vec
 
   const double h = 1.0 / flow.steps;
   const WendlandKernel& kernel = flow.kernel;
+  const double outside = kernel.width * kernel.width * (1.0 + 1e-12);
   std::vector<int> near;
   near.reserve(landmarks);
   constexpr size_t kChunk = 4096;
@@ -96,18 +102,10 @@ SphereFlowReach flowOnSphereWithinReach(const SphereLandmarkFlow& flow, std::vec
       for (int step = 0; step < flow.steps; ++step) {
         const auto* x = &flow.stagePositions[4 * step];
         const auto* a = &flow.stageMomenta[4 * step];
-        Vec3 k1, k2, k3, k4;
-        if (count == static_cast<int>(landmarks)) {  // every landmark: flowOnSphere's own loop
-          k1 = landmark_hamiltonian::velocityAt(kernel, y, x[0], a[0]);
-          k2 = landmark_hamiltonian::velocityAt(kernel, y + (h / 2.0) * k1, x[1], a[1]);
-          k3 = landmark_hamiltonian::velocityAt(kernel, y + (h / 2.0) * k2, x[2], a[2]);
-          k4 = landmark_hamiltonian::velocityAt(kernel, y + h * k3, x[3], a[3]);
-        } else {
-          k1 = velocityWithin(kernel, y, x[0], a[0], list, count);
-          k2 = velocityWithin(kernel, y + (h / 2.0) * k1, x[1], a[1], list, count);
-          k3 = velocityWithin(kernel, y + (h / 2.0) * k2, x[2], a[2], list, count);
-          k4 = velocityWithin(kernel, y + h * k3, x[3], a[3], list, count);
-        }
+        const Vec3 k1 = velocityWithin(kernel, outside, y, x[0], a[0], list, count);
+        const Vec3 k2 = velocityWithin(kernel, outside, y + (h / 2.0) * k1, x[1], a[1], list, count);
+        const Vec3 k3 = velocityWithin(kernel, outside, y + (h / 2.0) * k2, x[2], a[2], list, count);
+        const Vec3 k4 = velocityWithin(kernel, outside, y + h * k3, x[3], a[3], list, count);
         y = rk4Step(y, h, k1, k2, k3, k4);
       }
       points[i] = y;
