@@ -131,37 +131,49 @@ ms::CorrespondencePipelineOptions runOptions(const ms::Project& project, const f
   return options;
 }
 
-void BM_RunFirst(benchmark::State& state) {
-  const ms::Project project = sampleProject("run_first", 5);
-  const fs::path out = scratch("run_first_out");
+// `run` of `project` with an empty cache every iteration; returns the last run.
+ms::CorrespondenceRun timeFirstRuns(benchmark::State& state, const ms::Project& project, const std::string& name) {
+  const fs::path out = scratch(name + "_out");
   CpuClock cpu;
+  ms::CorrespondenceRun run;
   for (auto _ : state) {
-    const fs::path cache = scratch("run_first_cache");  // empty every time
+    const fs::path cache = scratch(name + "_cache");  // empty every time
     cpu.start();
-    ms::runCorrespondencePipeline(project, out / "R", runOptions(project, cache));
+    run = ms::runCorrespondencePipeline(project, out / "R", runOptions(project, cache));
     cpu.stop();
   }
   cpu.report(state);
+  return run;
 }
-BENCHMARK(BM_RunFirst)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
-void BM_RunAfterLandmarkMove(benchmark::State& state) {
-  const ms::Project project = sampleProject("run_moved", 5);
-  const fs::path out = scratch("run_moved_out");
-  const fs::path cache = scratch("run_moved_cache");
+// `run` of `project` after landmark 2 of specimen `moved` changed in its file (+1 mm along x, then
+// back), the cache warmed by one run first; returns the last run.
+ms::CorrespondenceRun timeRunsAfterLandmarkMove(benchmark::State& state, const ms::Project& project, int moved,
+                                                const std::string& name) {
+  const fs::path out = scratch(name + "_out");
+  const fs::path cache = scratch(name + "_cache");
   ms::runCorrespondencePipeline(project, out / "R", runOptions(project, cache));  // fills the cache
   double delta = 1.0;  // mm along x, then projected back onto the surface
   CpuClock cpu;
+  ms::CorrespondenceRun run;
   for (auto _ : state) {
     state.PauseTiming();
-    moveLandmarkInFile(project.specimens[3].landmarks, 2, delta);
+    moveLandmarkInFile(project.specimens[moved].landmarks, 2, delta);
     delta = -delta;
     state.ResumeTiming();
     cpu.start();
-    ms::runCorrespondencePipeline(ms::loadProject(project.file), out / "R", runOptions(project, cache));
+    run = ms::runCorrespondencePipeline(ms::loadProject(project.file), out / "R", runOptions(project, cache));
     cpu.stop();
   }
   cpu.report(state);
+  return run;
+}
+
+void BM_RunFirst(benchmark::State& state) { timeFirstRuns(state, sampleProject("run_first", 5), "run_first"); }
+BENCHMARK(BM_RunFirst)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+void BM_RunAfterLandmarkMove(benchmark::State& state) {
+  timeRunsAfterLandmarkMove(state, sampleProject("run_moved", 5), 3, "run_moved");
 }
 BENCHMARK(BM_RunAfterLandmarkMove)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
@@ -229,42 +241,14 @@ void reportStages(benchmark::State& state, const ms::CorrespondenceRun& run) {
 void BM_FourBrainRunFirst(benchmark::State& state) {
   const fs::path projectFile = fourBrainProject();
   if (projectFile.empty()) return state.SkipWithError("missing ../shared/data/conformal-benchmark/brain.ply");
-  const ms::Project project = ms::loadProject(projectFile);
-  const fs::path out = scratch("four_brains_first_out");
-  CpuClock cpu;
-  ms::CorrespondenceRun run;
-  for (auto _ : state) {
-    const fs::path cache = scratch("four_brains_first_cache");  // empty every time
-    cpu.start();
-    run = ms::runCorrespondencePipeline(project, out / "R", runOptions(project, cache));
-    cpu.stop();
-  }
-  cpu.report(state);
-  reportStages(state, run);
+  reportStages(state, timeFirstRuns(state, ms::loadProject(projectFile), "four_brains_first"));
 }
 BENCHMARK(BM_FourBrainRunFirst)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 void BM_FourBrainRunAfterLandmarkMove(benchmark::State& state) {
   const fs::path projectFile = fourBrainProject();
   if (projectFile.empty()) return state.SkipWithError("missing ../shared/data/conformal-benchmark/brain.ply");
-  const ms::Project project = ms::loadProject(projectFile);
-  const fs::path out = scratch("four_brains_moved_out");
-  const fs::path cache = scratch("four_brains_moved_cache");
-  ms::runCorrespondencePipeline(project, out / "R", runOptions(project, cache));  // fills the cache
-  double delta = 1.0;  // mm along x, then projected back onto the surface
-  CpuClock cpu;
-  ms::CorrespondenceRun run;
-  for (auto _ : state) {
-    state.PauseTiming();
-    moveLandmarkInFile(project.specimens[1].landmarks, 2, delta);
-    delta = -delta;
-    state.ResumeTiming();
-    cpu.start();
-    run = ms::runCorrespondencePipeline(ms::loadProject(project.file), out / "R", runOptions(project, cache));
-    cpu.stop();
-  }
-  cpu.report(state);
-  reportStages(state, run);
+  reportStages(state, timeRunsAfterLandmarkMove(state, ms::loadProject(projectFile), 1, "four_brains_moved"));
 }
 BENCHMARK(BM_FourBrainRunAfterLandmarkMove)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
