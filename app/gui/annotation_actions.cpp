@@ -6,6 +6,7 @@
 #include <QFileInfo>
 #include <memory>
 
+#include "app/gui/annotation/analysis_proposal.h"
 #include "app/gui/annotation/landmark_proposal.h"
 #include "app/gui/annotation_controller.h"
 #include "app/gui/annotation_selection.h"
@@ -19,11 +20,6 @@
 namespace ms::gui {
 namespace {
 
-bool hasCurrentSurface(const AppContext& context) {
-  const int row = context.selection.specimen();
-  return row >= 0 && row < context.document.specimens().count() && context.document.specimens().specimen(row).mesh;
-}
-
 QString joinNames(const std::vector<std::string>& names) {
   QStringList list;
   for (const std::string& n : names) list << QString::fromStdString(n);
@@ -32,18 +28,14 @@ QString joinNames(const std::vector<std::string>& names) {
 
 }  // namespace
 
-ContextAction::ContextAction(QAction* action, AppContext& context) : QObject(action), action_(action), context_(context) {
-  connect(action, &QAction::triggered, this, [this] { onTriggered(); });
-}
-
-StepSpecimenAction::StepSpecimenAction(QAction* action, AppContext& context, int step, std::function<void(int)> selectRow)
-    : ContextAction(action, context), step_(step), selectRow_(std::move(selectRow)) {}
+StepSpecimenAction::StepSpecimenAction(QAction* action, AppContext& context, int step)
+    : ContextAction(action, context), step_(step) {}
 
 void StepSpecimenAction::onTriggered() {
   const int count = context().document.specimens().count();
   if (count == 0) return;
   const int row = context().selection.specimen();
-  selectRow_(row < 0 ? 0 : std::clamp(row + step_, 0, count - 1));
+  context().selectSpecimen(row < 0 ? 0 : std::clamp(row + step_, 0, count - 1));
 }
 
 StepLandmarkAction::StepLandmarkAction(QAction* action, AppContext& context, int step)
@@ -72,7 +64,7 @@ ShowLabelsAction::ShowLabelsAction(QAction* action, AppContext& context, Annotat
 void ShowLabelsAction::onTriggered() { controller_.setLabelsVisible(action()->isChecked()); }
 
 void ImportLandmarksAction::onTriggered() {
-  if (!hasCurrentSurface(context())) return;
+  if (currentSurfaceRow() < 0) return;
   const QString file = QFileDialog::getOpenFileName(
       context().dialogParent, tr("Import Landmarks"), context().lastFolder(),
       tr("Landmark files (*.csv *.fcsv *.json *.pts *.nts *.stv);;All files (*)"));
@@ -80,7 +72,7 @@ void ImportLandmarksAction::onTriggered() {
 }
 
 void ImportLandmarksAction::importFile(const QString& file) {
-  if (!hasCurrentSurface(context())) return;
+  if (currentSurfaceRow() < 0) return;
   ProjectDocument& document = context().document;
   const int row = context().selection.specimen();
   const Specimen& specimen = document.specimens().specimen(row);
@@ -120,7 +112,7 @@ void ImportLandmarksAction::importFile(const QString& file) {
 }
 
 void SaveLandmarksAsAction::onTriggered() {
-  if (!hasCurrentSurface(context())) return;
+  if (currentSurfaceRow() < 0) return;
   const QString id = QString::fromStdString(context().document.specimens().specimen(context().selection.specimen()).id);
   const QString file = QFileDialog::getSaveFileName(
       context().dialogParent, tr("Save Landmarks As"), context().lastFolder() + QStringLiteral("/") + id + QStringLiteral(".csv"),
@@ -147,7 +139,7 @@ void SaveLandmarksAsAction::saveFile(const QString& file) {
 }
 
 void ProposeLandmarksAction::onTriggered() {
-  if (!hasCurrentSurface(context())) return;
+  if (currentSurfaceRow() < 0) return;
   ProjectDocument& document = context().document;
   const int row = context().selection.specimen();
   // The source: the other specimen with the most placed landmarks (first in the list on ties).
@@ -172,11 +164,33 @@ void ProposeLandmarksAction::onTriggered() {
     if (p.state != PointState::Placed) p = AnnotatedPoint{};  // carry placed points only
   const QString sourceId = QString::fromStdString(document.specimens().specimen(source).id);
   const QString targetId = QString::fromStdString(document.specimens().specimen(row).id);
+  // After a run: refined through the consistent parameterization (the run's consensus pulled back
+  // through this specimen's conformal map); the alignment gives the initial guesses.
+  const std::shared_ptr<const ProjectAnalysis> analysis = document.analysis();
+  const std::vector<std::string> names = document.landmarkTemplate().names;
+  const std::string targetKey = targetId.toStdString();
   context().tasks.submit(tr("Proposing landmarks for %1 from %2").arg(targetId, sourceId),
-                         [this, sourceMesh, targetMesh, sourcePoints, row, sourceId, targetId](const ms::Progress& progress) {
+                         [this, sourceMesh, targetMesh, sourcePoints, row, sourceId, targetId, analysis, names,
+                          targetKey](const ms::Progress& progress) {
                            auto result = std::make_shared<ProposalResult>(
-                               proposeByAlignment(*sourceMesh, sourcePoints, *targetMesh, {}, progress));
-                           return TaskRunner::Apply([this, result, row, targetMesh, sourceId, targetId] {
+                               proposeByAlignment(*sourceMesh, sourcePoints, *targetMesh, {}, progress.sub(0.0, 0.5)));
+                           QString how = tr("aligned to %1, surfaces %2 apart (RMS)").arg(sourceId).arg(result->rmsDistance, 0, 'g', 3);
+                           const std::optional<SphereProposalInputs> sphere =
+                               analysis ? sphereProposalInputs(*analysis, targetKey, *targetMesh, names, progress.sub(0.5, 0.95))
+                                        : std::nullopt;
+                           if (sphere) {
+                             const SphereProposalResult refined =
+                                 proposeThroughSphere(*targetMesh, sphere->surfaceOnSphere, sphere->consensus, result->points);
+                             result->points = refined.points;
+                             how = tr("through the run's consistent parameterization (rotation fitted to the alignment to %1: "
+                                      "mean misfit %2°; %3 from the alignment's guesses on average)")
+                                       .arg(sourceId)
+                                       .arg(refined.guessResidualRad * 180.0 / 3.14159265358979323846, 0, 'f', 1)
+                                       .arg(refined.meanShift, 0, 'g', 3);
+                           } else if (analysis) {
+                             how += tr("; the last run's landmarks differ from the template, so it was not used");
+                           }
+                           return TaskRunner::Apply([this, result, row, targetMesh, targetId, how] {
                              ProjectDocument& doc = context().document;
                              if (row >= doc.specimens().count() || doc.specimens().specimen(row).mesh != targetMesh) return;
                              SpecimenPoints after = doc.points(row);
@@ -188,11 +202,10 @@ void ProposeLandmarksAction::onTriggered() {
                                }
                              doc.undoStack().push(new SetSpecimenLandmarksCommand(
                                  doc, row, after, tr("Propose %1 landmarks for %2").arg(proposed).arg(targetId)));
-                             context().showStatus(tr("%1 landmarks proposed from %2 (surfaces %3 apart, RMS): accept each "
-                                                     "with Enter or drag it where it belongs.")
+                             context().showStatus(tr("%1 landmarks proposed %2: accept each with Enter or drag it where "
+                                                     "it belongs.")
                                                       .arg(proposed)
-                                                      .arg(sourceId)
-                                                      .arg(result->rmsDistance, 0, 'g', 3));
+                                                      .arg(how));
                              const int first = nextMissing(after, -1);
                              for (size_t k = 0; k < after.size(); ++k)
                                if (after[k].state == PointState::Proposed) {

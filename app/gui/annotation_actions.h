@@ -1,42 +1,24 @@
 #pragma once
 // The annotation's menu actions: one small object per action, working on the AppContext
 // (document, selection, view), never on the main window.
-#include <QObject>
+#include <functional>
 
-#include "app/gui/app_context.h"
-
-class QAction;
+#include "app/gui/context_action.h"
 
 namespace ms::gui {
 
 class AnnotationController;
 
-class ContextAction : public QObject {
-  Q_OBJECT
-public:
-  ContextAction(QAction* action, AppContext& context);
-
-protected:
-  virtual void onTriggered() = 0;
-  QAction* action() const { return action_; }
-  AppContext& context() const { return context_; }
-
-private:
-  QAction* action_;
-  AppContext& context_;
-};
-
 // Landmarks > Next / Previous Specimen (step = +1 / -1); the landmark to place there becomes current.
 class StepSpecimenAction : public ContextAction {
 public:
-  StepSpecimenAction(QAction* action, AppContext& context, int step, std::function<void(int)> selectRow);
+  StepSpecimenAction(QAction* action, AppContext& context, int step);
 
 protected:
   void onTriggered() override;
 
 private:
   int step_;
-  std::function<void(int)> selectRow_;
 };
 
 // Landmarks > Next / Previous Landmark.
@@ -106,8 +88,10 @@ protected:
   void onTriggered() override;
 };
 
-// Landmarks > Propose from Annotated Specimen: aligns the most completely annotated other
-// specimen to the current one (worker thread) and proposes its landmarks where the current lacks them.
+// Landmarks > Propose Landmarks: aligns the most completely annotated other specimen to the
+// current one (worker thread) and proposes its landmarks where the current lacks them; after a
+// finished run, those guesses are refined through the run's consistent parameterization (the
+// consensus pulled back through the current specimen's conformal map, landmark_proposal.h).
 class ProposeLandmarksAction : public ContextAction {
 public:
   using ContextAction::ContextAction;

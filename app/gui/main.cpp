@@ -17,6 +17,7 @@
 #include <cstdio>
 
 #include "app/gui/main_window.h"
+#include "app/gui/results/analysis_panel.h"
 #include "core/common/version.h"
 #include "app/gui/results/desktop_platform.h"
 #include "app/gui/results/results_controller.h"
@@ -115,6 +116,7 @@ int main(int argc, char** argv) {
   ms::gui::ResultsController resultsUi(window);
   resultsUi.setBatch(batch);
   QObject::connect(&window, &ms::gui::MainWindow::projectOpened, &resultsUi, &ms::gui::ResultsController::setProjectFile);
+  resultsUi.analysis().setDocument(&window.document());  // runs analyse the window's current state
   window.show();
   if (!batch) window.offerRecovery();
   window.openFiles(parser.positionalArguments());

@@ -11,16 +11,16 @@
 #include "app/gui/annotation_panel.h"
 #include "app/gui/annotation_selection.h"
 #include "app/gui/app_context.h"
+#include "app/gui/project_actions.h"
 #include "app/gui/project_document.h"
 #include "app/gui/recovery.h"
 #include "app/gui/scene_widget.h"
 #include "app/gui/specimen_model.h"
+#include "app/gui/specimen_view.h"
 #include "app/gui/task_runner.h"
 #include "app/gui/template_panel.h"
 
-class QActionGroup;
 class QLabel;
-class QMenu;
 class QProgressBar;
 class QPushButton;
 class QTableView;
@@ -36,9 +36,6 @@ public:
   explicit MainWindow(bool batch = false, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Projects (".json") replace the document (asking first when it has unsaved changes); meshes are
-  // added to it. Loaded in the background; errors reported when they happen.
-  void openFiles(const QStringList& paths);
   void reportError(const QString& title, const QString& message);
   int errorCount() const { return errorCount_; }
 
@@ -49,32 +46,27 @@ public:
   AnnotationPanel& annotationPanel() { return *annotationPanel_; }
   TemplatePanel& templatePanel() { return *templatePanel_; }
   AutosaveController& autosave() { return *autosave_; }
+  ProjectSession& session() { return *session_; }
+  SpecimenView& specimenView() { return *specimenView_; }
   SceneWidget& scene() { return *scene_; }
   SpecimenModel& specimens() { return document_.specimens(); }
   QUndoStack& undoStack() { return document_.undoStack(); }
   TaskRunner& tasks() { return tasks_; }
   QTableView& specimenTable() { return *specimenTable_; }
   int currentRow() const { return selection_.specimen(); }
-  QString lastFolder() const { return lastFolder_; }
-  void setShowEdges(bool show);
-  // Colours the shown surface by the named vertex field when the specimen has it ("" = solid).
-  void setColorBy(const std::string& field);
   // The 3D view's rectangle in window coordinates (device-independent pixels).
   QRect sceneRectInWindow() const;
-  // Shows a surface that is not (yet) in the list, e.g. a prepared one, with its report.
-  void showPreview(const QString& reportHtml, const TriangleMesh& mesh, const viz::ScalarColoring& coloring);
   void selectRow(int row);
 
-  // Project actions (also reached through the menus).
-  bool saveTo(const QString& file);  // false (reported) when it failed
-  bool save();                       // Save As when untitled
-  bool saveAs();
-  void newProject();
-  // False when the user cancelled; true when the document is saved, discarded or unchanged.
-  bool maybeKeepChanges();
-  // Offers each pending recovery file (message box); recover() restores one without asking.
-  void offerRecovery();
-  void recover(const Recovery& recovery);
+  // The project session's work (also reached through the menus; project_actions.h).
+  void openFiles(const QStringList& paths) { session_->openFiles(paths); }
+  bool saveTo(const QString& file) { return session_->saveTo(file); }
+  bool save() { return session_->save(); }
+  void newProject() { session_->newProject(); }
+  bool maybeKeepChanges() { return session_->maybeKeepChanges(); }
+  void offerRecovery() { session_->offerRecovery(); }
+  void recover(const Recovery& recovery) { session_->recover(recovery); }
+  void setColorBy(const std::string& field);
 
   // A sensible first size on this screen, or the remembered geometry.
   void restoreWindowGeometry();
@@ -93,34 +85,27 @@ private:
   void buildMenus();
   void buildDocks();
   void buildStatusBar();
-  void showCurrentSpecimen(bool fitCamera = true);
-  void rebuildColorMenu();
-  void rebuildRecentMenu();
-  void rememberRecent(const QString& file);
+  void connectDocument();
   void updateTitle();
   void handleTaskError(const QString& title, std::exception_ptr error);
 
   bool batch_;
   bool docksSized_ = false;
   int errorCount_ = 0;
-  bool showEdges_ = false;
-  std::string colorBy_;
-  QMenu* colorMenu_ = nullptr;
-  QMenu* recentMenu_ = nullptr;
-  QActionGroup* colorGroup_ = nullptr;
-  QString lastFolder_;
   ProjectDocument document_;
   AnnotationSelection selection_;
   TaskRunner tasks_;
   SceneWidget* scene_ = nullptr;
+  QTextBrowser* reportView_ = nullptr;
+  QLabel* meshInfo_ = nullptr;
+  std::unique_ptr<SpecimenView> specimenView_;
   std::unique_ptr<AppContext> context_;
   std::unique_ptr<AnnotationController> annotation_;
   std::unique_ptr<AutosaveController> autosave_;
+  std::unique_ptr<ProjectSession> session_;
   AnnotationPanel* annotationPanel_ = nullptr;
   TemplatePanel* templatePanel_ = nullptr;
   QTableView* specimenTable_ = nullptr;
-  QTextBrowser* reportView_ = nullptr;
-  QLabel* meshInfo_ = nullptr;
   QProgressBar* progressBar_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
 };

@@ -3,13 +3,15 @@
 #include <QAction>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QStatusBar>
 #include <QUndoStack>
 #include <algorithm>
 #include <filesystem>
 #include <system_error>
 
-#include "app/gui/main_window.h"
+#include "app/gui/annotation_selection.h"
+#include "app/gui/project_document.h"
+#include "app/gui/specimen_view.h"
+#include "app/gui/task_runner.h"
 #include "app/gui/specimen_commands.h"
 #include "core/common/errors.h"
 #include "core/io/mesh_io.h"
@@ -59,28 +61,29 @@ void PreparationSession::clear() {
   emit changed();
 }
 
-PrepareReaction::PrepareReaction(QAction* action, MainWindow& window, PreparationSession& session)
-    : Reaction(action, window), session_(session) {
+PrepareReaction::PrepareReaction(QAction* action, AppContext& context, PreparationSession& session)
+    : ContextAction(action, context), session_(session) {
   action->setEnabled(false);
-  connect(&window, &MainWindow::currentSpecimenChanged, this, [this](int) {
+  connect(&context.specimenView, &SpecimenView::shown, this, [this](int) {
     session_.clear();  // the preview is gone with the selection
     updateEnabled();
   });
+  connect(&context.specimenView, &SpecimenView::reportShown, this, [this](int) { updateEnabled(); });
 }
 
 void PrepareReaction::updateEnabled() {
-  const int row = window().currentRow();
-  action()->setEnabled(row >= 0 && row < window().specimens().count() && needsPreparation(window().specimens().specimen(row)));
+  const int row = context().selection.specimen();
+  action()->setEnabled(row >= 0 && row < context().document.specimens().count() && needsPreparation(context().document.specimens().specimen(row)));
 }
 
 void PrepareReaction::onTriggered() {
-  const int row = window().currentRow();
-  if (row < 0 || row >= window().specimens().count()) return;
-  const Specimen& s = window().specimens().specimen(row);
+  const int row = context().selection.specimen();
+  if (row < 0 || row >= context().document.specimens().count()) return;
+  const Specimen& s = context().document.specimens().specimen(row);
   if (!needsPreparation(s)) return;
   const std::shared_ptr<const TriangleMesh> source = s.mesh;
   const QString id = QString::fromStdString(s.id);
-  window().tasks().submit(tr("Preparing %1").arg(id), [this, source, row, id](const ms::Progress& progress) {
+  context().tasks.submit(tr("Preparing %1").arg(id), [this, source, row, id](const ms::Progress& progress) {
     auto result = std::make_shared<PreparationResult>(prepareSurface(*source, {}, progress.sub(0.0, 0.9)));
     // Per vertex of the prepared surface: distance to the closest point of the original one.
     std::vector<double> distances(static_cast<std::size_t>(result->mesh.vertexCount()));
@@ -92,15 +95,15 @@ void PrepareReaction::onTriggered() {
     }
     return TaskRunner::Apply([this, result, source, row, id, distances = std::move(distances)]() mutable {
       // The specimen may have been removed or replaced meanwhile: then the result is stale.
-      if (row >= window().specimens().count() || window().specimens().specimen(row).mesh != source ||
-          window().currentRow() != row) {
-        window().statusBar()->showMessage(tr("Preparation of %1 discarded: the selection changed meanwhile.").arg(id), 8000);
+      if (row >= context().document.specimens().count() || context().document.specimens().specimen(row).mesh != source ||
+          context().selection.specimen() != row) {
+        context().showStatus(tr("Preparation of %1 discarded: the selection changed meanwhile.").arg(id));
         return;
       }
       auto pending = std::make_unique<PreparationSession::Pending>();
       pending->row = row;
       pending->source = source;
-      pending->prepared = window().specimens().specimen(row);
+      pending->prepared = context().document.specimens().specimen(row);
       pending->prepared.mesh = std::make_shared<const TriangleMesh>(std::move(result->mesh));
       pending->prepared.report = result->resultReport;
       pending->prepared.scalars = {ScalarField{kDistanceToOriginal, std::move(distances)}};
@@ -108,13 +111,13 @@ void PrepareReaction::onTriggered() {
       const QString html = preparationHtml(id, *result);
       const TriangleMesh& mesh = *pending->prepared.mesh;
       session_.set(std::move(pending));
-      window().showPreview(html, mesh, coloringFor(field));
+      context().specimenView.showPreview(html, mesh, coloringFor(field));
     });
   });
 }
 
-KeepPreparedReaction::KeepPreparedReaction(QAction* action, MainWindow& window, PreparationSession& session)
-    : Reaction(action, window), session_(session) {
+KeepPreparedReaction::KeepPreparedReaction(QAction* action, AppContext& context, PreparationSession& session)
+    : ContextAction(action, context), session_(session) {
   action->setEnabled(false);
   connect(&session_, &PreparationSession::changed, this, [this] { this->action()->setEnabled(session_.pending() != nullptr); });
 }
@@ -122,7 +125,7 @@ KeepPreparedReaction::KeepPreparedReaction(QAction* action, MainWindow& window, 
 void KeepPreparedReaction::onTriggered() {
   const PreparationSession::Pending* pending = session_.pending();
   if (pending == nullptr) return;
-  SpecimenModel& model = window().specimens();
+  SpecimenModel& model = context().document.specimens();
   if (pending->row >= model.count() || model.specimen(pending->row).mesh != pending->source) {
     session_.clear();
     return;
@@ -142,22 +145,22 @@ void KeepPreparedReaction::onTriggered() {
     prepared.landmarksModified = true;
   }
   session_.clear();
-  window().undoStack().push(new ReplaceSpecimenCommand(model, row, std::move(prepared), text));
-  window().setColorBy(kDistanceToOriginal);
+  context().document.undoStack().push(new ReplaceSpecimenCommand(model, row, std::move(prepared), text));
+  context().specimenView.setColorBy(kDistanceToOriginal);
 }
 
-SavePreparedReaction::SavePreparedReaction(QAction* action, MainWindow& window, PreparationSession& session)
-    : Reaction(action, window), session_(session) {
+SavePreparedReaction::SavePreparedReaction(QAction* action, AppContext& context, PreparationSession& session)
+    : ContextAction(action, context), session_(session) {
   action->setEnabled(false);
   connect(&session_, &PreparationSession::changed, this, [this] { updateEnabled(); });
-  connect(&window, &MainWindow::currentSpecimenChanged, this, [this](int) { updateEnabled(); });
+  connect(&context.specimenView, &SpecimenView::shown, this, [this](int) { updateEnabled(); });
 }
 
 const Specimen* SavePreparedReaction::target() const {
   if (session_.pending() != nullptr) return &session_.pending()->prepared;
-  const int row = window().currentRow();
-  if (row < 0 || row >= window().specimens().count()) return nullptr;
-  const Specimen& s = window().specimens().specimen(row);
+  const int row = context().selection.specimen();
+  if (row < 0 || row >= context().document.specimens().count()) return nullptr;
+  const Specimen& s = context().document.specimens().specimen(row);
   return s.mesh && distanceField(s) != nullptr ? &s : nullptr;
 }
 
@@ -171,13 +174,13 @@ void SavePreparedReaction::onTriggered() {
   const std::filesystem::path original = s->meshPath;
   const QString suggested = QFileInfo(QString::fromStdString(original.string())).absolutePath() + QStringLiteral("/") +
                             QString::fromStdString(s->id) + QStringLiteral("_prepared.ply");
-  QString file = QFileDialog::getSaveFileName(&window(), tr("Save Prepared Surface As"), suggested, tr("PLY meshes (*.ply)"));
+  QString file = QFileDialog::getSaveFileName(context().dialogParent, tr("Save Prepared Surface As"), suggested, tr("PLY meshes (*.ply)"));
   if (file.isEmpty()) return;
   if (!file.endsWith(QStringLiteral(".ply"), Qt::CaseInsensitive)) file += QStringLiteral(".ply");
   const std::filesystem::path target = file.toStdString();
   std::error_code ec;
   if (!original.empty() && std::filesystem::exists(original, ec) && std::filesystem::equivalent(target, original, ec)) {
-    window().reportError(tr("Save Prepared Surface"),
+    context().reportError(tr("Save Prepared Surface"),
                          tr("%1 is the specimen's original mesh file; choose another name.").arg(file));
     return;
   }
@@ -185,9 +188,9 @@ void SavePreparedReaction::onTriggered() {
     VertexAttributes attributes;
     attributes.scalars.push_back(field);
     writePly(target, *mesh, attributes);
-    window().statusBar()->showMessage(tr("Prepared surface written: %1").arg(file), 8000);
+    context().showStatus(tr("Prepared surface written: %1").arg(file));
   } catch (const ms::Error& e) {
-    window().reportError(tr("Save Prepared Surface"), QString::fromStdString(e.what()));
+    context().reportError(tr("Save Prepared Surface"), QString::fromStdString(e.what()));
   }
 }
 

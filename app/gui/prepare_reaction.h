@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "app/gui/reactions.h"
+#include "app/gui/context_action.h"
 #include "app/gui/specimen.h"
 
 namespace ms::gui {
@@ -36,9 +36,9 @@ private:
 // The name of the per-vertex field with the distance of a prepared surface to the original.
 inline constexpr const char* kDistanceToOriginal = "distance_to_original";
 
-class PrepareReaction : public Reaction {
+class PrepareReaction : public ContextAction {
 public:
-  PrepareReaction(QAction* action, MainWindow& window, PreparationSession& session);
+  PrepareReaction(QAction* action, AppContext& context, PreparationSession& session);
 
 protected:
   void onTriggered() override;
@@ -48,9 +48,9 @@ private:
   PreparationSession& session_;
 };
 
-class KeepPreparedReaction : public Reaction {
+class KeepPreparedReaction : public ContextAction {
 public:
-  KeepPreparedReaction(QAction* action, MainWindow& window, PreparationSession& session);
+  KeepPreparedReaction(QAction* action, AppContext& context, PreparationSession& session);
 
 protected:
   void onTriggered() override;
@@ -61,9 +61,9 @@ private:
 
 // Writes the prepared surface (pending, or the current specimen once kept) as PLY with the
 // distance as a vertex property; refuses the specimen's own mesh file.
-class SavePreparedReaction : public Reaction {
+class SavePreparedReaction : public ContextAction {
 public:
-  SavePreparedReaction(QAction* action, MainWindow& window, PreparationSession& session);
+  SavePreparedReaction(QAction* action, AppContext& context, PreparationSession& session);
 
 protected:
   void onTriggered() override;

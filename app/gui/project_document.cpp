@@ -41,6 +41,7 @@ QString ProjectDocument::displayName() const {
 void ProjectDocument::reset(Project project, std::vector<Specimen> specimens, bool modified) {
   undoStack_.clear();
   model_.take(0, model_.count());
+  setAnalysis(nullptr);
   project_ = std::move(project);
   project_.specimens.clear();
   project_.landmarks.padDetails();
@@ -51,6 +52,12 @@ void ProjectDocument::reset(Project project, std::vector<Specimen> specimens, bo
   else undoStack_.setClean();
   emit fileChanged();
   emit contentChanged();
+}
+
+void ProjectDocument::setAnalysis(std::shared_ptr<const ProjectAnalysis> analysis) {
+  if (analysis == analysis_) return;
+  analysis_ = std::move(analysis);
+  emit analysisChanged();
 }
 
 Project ProjectDocument::project() const {

@@ -1,15 +1,20 @@
 #pragma once
 // The document: one project (file, landmark template, settings) and its specimens, each with its
 // landmarks as exact surface points with a state (missing / proposed / placed). Every edit goes
-// through the undo stack; changes are signalled per landmark. The analysis results are added by
-// the results half (app/gui/results) next to this.
+// through the undo stack; changes are signalled per landmark. The last finished analysis run
+// (ProjectAnalysis: surfaces, conformal maps, consensus, shape analysis) is kept beside them.
 #include <QObject>
 #include <QUndoStack>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "app/gui/specimen_model.h"
 #include "core/project/project.h"
+
+namespace ms {
+class ProjectAnalysis;
+}
 
 namespace ms::gui {
 
@@ -46,6 +51,11 @@ public:
   void editPoint(int specimen, int index, const AnnotatedPoint& before, const AnnotatedPoint& after, const QString& text);
   void editTemplate(const LandmarkTemplate& after, const std::vector<SpecimenPoints>& pointsAfter, const QString& text);
 
+  // The last finished analysis of this document (null: none since it was opened). It describes the
+  // document as it was when the run started; later edits do not change it.
+  const std::shared_ptr<const ProjectAnalysis>& analysis() const { return analysis_; }
+  void setAnalysis(std::shared_ptr<const ProjectAnalysis> analysis);
+
   // Writes every changed or new landmark file (the project's format; new ones as
   // <project folder>/landmarks/<id>.csv) and then the project file, each atomically. The undo stack
   // becomes clean. Throws ms::Error; nothing is marked saved when it throws.
@@ -57,6 +67,7 @@ signals:
   void templateChanged();
   void fileChanged();
   void contentChanged();  // anything that autosave must capture
+  void analysisChanged();
 
 private:
   bool editSpecimenText(int row, SpecimenModel::Column column, const std::string& text);
@@ -64,6 +75,7 @@ private:
   Project project_;  // file, template, settings (the specimens live in model_)
   SpecimenModel model_;
   QUndoStack undoStack_;
+  std::shared_ptr<const ProjectAnalysis> analysis_;
 };
 
 }  // namespace ms::gui

@@ -1,83 +1,117 @@
 #include "app/gui/reactions.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QFileDialog>
-#include <QStatusBar>
+#include <QMenu>
 
-#include "app/gui/main_window.h"
+#include "app/gui/annotation_selection.h"
+#include "app/gui/project_document.h"
+#include "app/gui/scene_widget.h"
 #include "app/gui/specimen_commands.h"
+#include "app/gui/specimen_view.h"
 #include "core/common/errors.h"
 
 namespace ms::gui {
 
-Reaction::Reaction(QAction* action, MainWindow& window) : QObject(action), action_(action), window_(window) {
-  connect(action, &QAction::triggered, this, [this] { onTriggered(); });
-}
-
 void OpenMeshReaction::onTriggered() {
   const QStringList files = QFileDialog::getOpenFileNames(
-      &window(), tr("Add Meshes"), window().lastFolder(),
+      context().dialogParent, tr("Add Meshes"), context().lastFolder(),
       tr("Surface meshes (*.ply *.obj *.stl *.off *.vtp *.vtk);;All files (*)"));
-  if (!files.isEmpty()) window().openFiles(files);
+  if (!files.isEmpty()) context().openFiles(files);
 }
 
 void OpenProjectReaction::onTriggered() {
   const QStringList files = QFileDialog::getOpenFileNames(
-      &window(), tr("Open"), window().lastFolder(),
+      context().dialogParent, tr("Open"), context().lastFolder(),
       tr("Projects and meshes (*.json *.ply *.obj *.stl *.off *.vtp *.vtk);;MorphoSphere projects (*.json);;"
          "Surface meshes (*.ply *.obj *.stl *.off *.vtp *.vtk);;All files (*)"));
-  if (!files.isEmpty()) window().openFiles(files);
+  if (!files.isEmpty()) context().openFiles(files);
 }
 
 void ExportFigureReaction::onTriggered() {
-  QString file = QFileDialog::getSaveFileName(&window(), tr("Export Figure"), window().lastFolder(),
+  QString file = QFileDialog::getSaveFileName(context().dialogParent, tr("Export Figure"), context().lastFolder(),
                                               tr("PNG images (*.png)"));
   if (file.isEmpty()) return;
   if (!file.endsWith(QStringLiteral(".png"), Qt::CaseInsensitive)) file += QStringLiteral(".png");
-  const QSize size = window().scene().size() * window().scene().devicePixelRatioF() * 2;
+  SceneWidget& scene = context().scene;
+  const QSize size = scene.size() * scene.devicePixelRatioF() * 2;
   try {
-    window().scene().view().exportPng(file.toStdString(), size.width(), size.height());
-    window().statusBar()->showMessage(
-        tr("Figure written: %1 (%2 × %3 pixels)").arg(file).arg(size.width()).arg(size.height()), 8000);
+    scene.view().exportPng(file.toStdString(), size.width(), size.height());
+    context().showStatus(tr("Figure written: %1 (%2 × %3 pixels)").arg(file).arg(size.width()).arg(size.height()));
   } catch (const ms::Error& e) {
-    window().reportError(tr("Export Figure"), QString::fromStdString(e.what()));
+    context().reportError(tr("Export Figure"), QString::fromStdString(e.what()));
   }
 }
 
 void ResetCameraReaction::onTriggered() {
-  window().scene().view().resetCamera();
-  window().scene().refresh();
+  context().specimenView.fitCamera();
+  context().scene.refresh();
 }
 
-StandardViewReaction::StandardViewReaction(QAction* action, MainWindow& window, viz::StandardView view)
-    : Reaction(action, window), view_(view) {}
+StandardViewReaction::StandardViewReaction(QAction* action, AppContext& context, viz::StandardView view)
+    : ContextAction(action, context), view_(view) {}
 
 void StandardViewReaction::onTriggered() {
-  window().scene().view().setStandardView(view_);
-  window().scene().refresh();
+  context().scene.view().setStandardView(view_);
+  context().scene.refresh();
 }
 
-void ShowEdgesReaction::onTriggered() { window().setShowEdges(action()->isChecked()); }
+ShowEdgesReaction::ShowEdgesReaction(QAction* action, AppContext& context) : ContextAction(action, context) {
+  action->setCheckable(true);
+  action->setChecked(context.specimenView.showEdges());
+}
+
+void ShowEdgesReaction::onTriggered() { context().specimenView.setShowEdges(action()->isChecked()); }
 
 void OrientationAxesReaction::onTriggered() {
-  window().scene().view().setOrientationAxesVisible(action()->isChecked());
-  window().scene().refresh();
+  context().scene.view().setOrientationAxesVisible(action()->isChecked());
+  context().scene.refresh();
 }
 
-ColorByReaction::ColorByReaction(QAction* action, MainWindow& window, std::string field)
-    : Reaction(action, window), field_(std::move(field)) {}
+ColorByReaction::ColorByReaction(QAction* action, AppContext& context, std::string field)
+    : ContextAction(action, context), field_(std::move(field)) {}
 
-void ColorByReaction::onTriggered() { window().setColorBy(field_); }
+void ColorByReaction::onTriggered() { context().specimenView.setColorBy(field_); }
 
-RemoveSpecimenReaction::RemoveSpecimenReaction(QAction* action, MainWindow& window) : Reaction(action, window) {
+ColorByMenu::ColorByMenu(QMenu* menu, AppContext& context) : QObject(menu), menu_(menu), context_(context) {
+  connect(&context.specimenView, &SpecimenView::shown, this, [this](int) { rebuild(); });
+  rebuild();
+}
+
+void ColorByMenu::rebuild() {
+  // Deferred deletion: this runs from inside the triggered() of one of these actions.
+  for (QAction* old : menu_->actions()) {
+    menu_->removeAction(old);
+    old->deleteLater();
+  }
+  if (group_ != nullptr) group_->deleteLater();
+  group_ = new QActionGroup(this);
+  const auto addEntry = [this](const QString& label, const std::string& field) {
+    auto* action = new QAction(label, menu_);
+    menu_->addAction(action);
+    action->setCheckable(true);
+    action->setChecked(field == context_.specimenView.colorBy());
+    group_->addAction(action);
+    new ColorByReaction(action, context_, field);
+  };
+  addEntry(tr("Solid Colour"), "");
+  const int row = context_.selection.specimen();
+  if (row < 0 || row >= context_.document.specimens().count()) return;
+  const Specimen& s = context_.document.specimens().specimen(row);
+  if (!s.scalars.empty()) menu_->addSeparator();
+  for (const ScalarField& field : s.scalars) addEntry(QString::fromStdString(field.name), field.name);
+}
+
+RemoveSpecimenReaction::RemoveSpecimenReaction(QAction* action, AppContext& context) : ContextAction(action, context) {
   action->setEnabled(false);
-  connect(&window, &MainWindow::currentSpecimenChanged, this, [this](int row) { this->action()->setEnabled(row >= 0); });
+  connect(&context.specimenView, &SpecimenView::shown, this, [this](int row) { this->action()->setEnabled(row >= 0); });
 }
 
 void RemoveSpecimenReaction::onTriggered() {
-  const int row = window().currentRow();
+  const int row = context().selection.specimen();
   if (row < 0) return;
-  window().undoStack().push(new RemoveSpecimenCommand(window().specimens(), row));
+  context().document.undoStack().push(new RemoveSpecimenCommand(context().document.specimens(), row));
 }
 
 }  // namespace ms::gui

@@ -1,72 +1,55 @@
 #pragma once
-// Menu actions, ParaView style: each action owns one small reaction object that does its work.
-#include <QObject>
+// The File, Edit and View menus' actions: one small object per action (context_action.h).
 #include <string>
 
+#include "app/gui/context_action.h"
 #include "viz/render/scene_view.h"
 
-class QAction;
+class QActionGroup;
+class QMenu;
 
 namespace ms::gui {
 
-class MainWindow;
-
-// Base: connects the action's triggered() to onTriggered().
-class Reaction : public QObject {
-  Q_OBJECT
-public:
-  Reaction(QAction* action, MainWindow& window);
-
-protected:
-  virtual void onTriggered() = 0;
-  QAction* action() const { return action_; }
-  MainWindow& window() const { return window_; }
-
-private:
-  QAction* action_;
-  MainWindow& window_;
-};
-
 // File > Add Meshes...: any supported surface format, several files at once, added to the project.
-class OpenMeshReaction : public Reaction {
+class OpenMeshReaction : public ContextAction {
 public:
-  using Reaction::Reaction;
+  using ContextAction::ContextAction;
 
 protected:
   void onTriggered() override;
 };
 
 // File > Open...: a MorphoSphere project (.json) replaces the document; meshes are added to it.
-class OpenProjectReaction : public Reaction {
+class OpenProjectReaction : public ContextAction {
 public:
-  using Reaction::Reaction;
+  using ContextAction::ContextAction;
 
 protected:
   void onTriggered() override;
 };
 
 // File > Export Figure...: the 3D view offscreen at twice its on-screen size, as PNG.
-class ExportFigureReaction : public Reaction {
+class ExportFigureReaction : public ContextAction {
 public:
-  using Reaction::Reaction;
+  using ContextAction::ContextAction;
 
 protected:
   void onTriggered() override;
 };
 
-// View > Reset Camera.
-class ResetCameraReaction : public Reaction {
+// View > Reset Camera: the current specimen's canonical lateral view.
+class ResetCameraReaction : public ContextAction {
 public:
-  using Reaction::Reaction;
+  using ContextAction::ContextAction;
 
 protected:
   void onTriggered() override;
 };
 
 // View > Standard Views > ...
-class StandardViewReaction : public Reaction {
+class StandardViewReaction : public ContextAction {
 public:
-  StandardViewReaction(QAction* action, MainWindow& window, viz::StandardView view);
+  StandardViewReaction(QAction* action, AppContext& context, viz::StandardView view);
 
 protected:
   void onTriggered() override;
@@ -76,27 +59,27 @@ private:
 };
 
 // View > Show Triangle Edges (checkable).
-class ShowEdgesReaction : public Reaction {
+class ShowEdgesReaction : public ContextAction {
 public:
-  using Reaction::Reaction;
+  ShowEdgesReaction(QAction* action, AppContext& context);
 
 protected:
   void onTriggered() override;
 };
 
 // View > Show Orientation Axes (checkable).
-class OrientationAxesReaction : public Reaction {
+class OrientationAxesReaction : public ContextAction {
 public:
-  using Reaction::Reaction;
+  using ContextAction::ContextAction;
 
 protected:
   void onTriggered() override;
 };
 
-// View > Colour By > (solid colour | one entry per vertex field of the current specimen).
-class ColorByReaction : public Reaction {
+// One entry of View > Colour By (solid colour or one vertex field).
+class ColorByReaction : public ContextAction {
 public:
-  ColorByReaction(QAction* action, MainWindow& window, std::string field);  // "" = solid colour
+  ColorByReaction(QAction* action, AppContext& context, std::string field);  // "" = solid colour
 
 protected:
   void onTriggered() override;
@@ -105,10 +88,22 @@ private:
   std::string field_;
 };
 
-// Edit > Remove Specimen: undoable; enabled while a specimen is selected.
-class RemoveSpecimenReaction : public Reaction {
+// View > Colour By: rebuilt, whenever a specimen is shown, with one entry per vertex field it has.
+class ColorByMenu : public QObject {
 public:
-  RemoveSpecimenReaction(QAction* action, MainWindow& window);
+  ColorByMenu(QMenu* menu, AppContext& context);
+
+private:
+  void rebuild();
+  QMenu* menu_;
+  AppContext& context_;
+  QActionGroup* group_ = nullptr;
+};
+
+// Edit > Remove Specimen: undoable; enabled while a specimen is selected.
+class RemoveSpecimenReaction : public ContextAction {
+public:
+  RemoveSpecimenReaction(QAction* action, AppContext& context);
 
 protected:
   void onTriggered() override;

@@ -36,7 +36,7 @@ void dropShownProperties(std::vector<std::string>& notes, const std::vector<Scal
 }
 
 // Reads and checks one mesh; read errors land in specimen.loadError, cancellation propagates.
-void readAndCheck(Specimen& specimen, const Progress& progress, std::vector<std::string>& failures) {
+void readAndCheck(Specimen& specimen, const Progress& progress, std::vector<std::string>& failures, bool check = true) {
   try {
     progress.step(0.0, "Reading " + specimen.meshPath.filename().string());
     MeshReadInfo info;
@@ -54,8 +54,10 @@ void readAndCheck(Specimen& specimen, const Progress& progress, std::vector<std:
       }
     }
     specimen.readInfo = std::move(info);
-    progress.step(0.4, "Checking " + specimen.meshPath.filename().string());
-    specimen.report = checkTopology(*mesh, {}, progress.sub(0.4, 1.0));
+    if (check) {
+      progress.step(0.4, "Checking " + specimen.meshPath.filename().string());
+      specimen.report = checkTopology(*mesh, {}, progress.sub(0.4, 1.0));
+    }
     specimen.mesh = std::move(mesh);
   } catch (const CancelledError&) {
     throw;
@@ -74,14 +76,15 @@ bool isProjectFile(const std::filesystem::path& path) {
   return extension == ".json";
 }
 
-SpecimenLoadResult loadMeshSpecimens(const std::vector<std::filesystem::path>& files, const Progress& progress) {
+SpecimenLoadResult loadMeshSpecimens(const std::vector<std::filesystem::path>& files, const Progress& progress,
+                                     bool checkTopology) {
   SpecimenLoadResult result;
   const double n = static_cast<double>(std::max<std::size_t>(files.size(), 1));
   for (std::size_t i = 0; i < files.size(); ++i) {
     Specimen specimen;
     specimen.id = files[i].stem().string();
     specimen.meshPath = files[i];
-    readAndCheck(specimen, progress.sub(i / n, (i + 1) / n), result.failures);
+    readAndCheck(specimen, progress.sub(i / n, (i + 1) / n), result.failures, checkTopology);
     if (specimen.mesh) result.specimens.push_back(std::move(specimen));
   }
   progress.step(1.0, "Done");

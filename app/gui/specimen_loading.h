@@ -20,8 +20,10 @@ struct SpecimenLoadResult {
 // True for project files (".json"); everything else is opened as a mesh.
 bool isProjectFile(const std::filesystem::path& path);
 
-// Meshes given one by one: the specimen id is the file name without extension.
-SpecimenLoadResult loadMeshSpecimens(const std::vector<std::filesystem::path>& files, const Progress& progress);
+// Meshes given one by one: the specimen id is the file name without extension. checkTopology
+// false: the report is left empty for a later check (the surface can be shown before it ends).
+SpecimenLoadResult loadMeshSpecimens(const std::vector<std::filesystem::path>& files, const Progress& progress,
+                                     bool checkTopology = true);
 
 // A landmark file's positions put onto the specimen's surface (exact closest points), in template
 // order; names not in the template throw InvalidInputError naming them. Far moves become notes.

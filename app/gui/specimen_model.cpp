@@ -24,7 +24,7 @@ QString toolTipFor(const Specimen& s) {
 
 std::string checkSummary(const Specimen& s) {
   if (!s.mesh) return "unreadable";
-  if (!s.report) return "not checked";
+  if (!s.report) return "not checked yet";
   const TopologyReport& r = *s.report;
   if (r.validGenus0) return s.loadError.empty() ? "valid, genus 0" : "valid, landmarks unreadable";
   if (r.components > 1) return std::to_string(r.components) + " components";
@@ -138,6 +138,11 @@ void SpecimenModel::setLandmarkFile(int row, const std::filesystem::path& path, 
   Specimen& s = specimens_.at(static_cast<std::size_t>(row));
   s.landmarkPath = path;
   s.landmarksModified = modified;
+}
+
+void SpecimenModel::setReport(int row, TopologyReport report) {
+  specimens_.at(static_cast<std::size_t>(row)).report = std::move(report);
+  emit dataChanged(index(row, CheckColumn), index(row, CheckColumn));
 }
 
 void SpecimenModel::insert(int row, std::vector<Specimen> specimens) {

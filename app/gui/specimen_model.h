@@ -38,6 +38,9 @@ public:
   void setLandmarks(int row, SpecimenPoints points);
   void setText(int row, Column column, const std::string& text);  // IdColumn or GroupColumn
   void setLandmarkFile(int row, const std::filesystem::path& path, bool modified);
+  // The topology check's report, when it finishes after the specimen was added (no undo: it is
+  // derived from the mesh, which does not change).
+  void setReport(int row, TopologyReport report);
 
 private:
   std::vector<Specimen> specimens_;

@@ -4,7 +4,7 @@ if(TARGET ms_gui_annotation)
   # The Qt-free landmark placement model: no display.
   morphosphere_test(test_landmark_interaction
     SOURCES test_landmark_interaction.cpp test_landmark_proposal.cpp
-    LIBS ms_gui_annotation ms_core_sample ms_core_project ms_core_io
+    LIBS ms_gui_annotation ms_core_sample ms_core_project ms_core_io ms_core_conformal ms_core_correspondence
     LABELS "app;gui")
 endif()
 if(NOT TARGET morphosphere)

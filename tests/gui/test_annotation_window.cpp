@@ -15,12 +15,23 @@
 #include <QTableView>
 #include <QTextStream>
 #include <QThread>
+#include <QTimer>
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <sstream>
 
 #include "app/gui/main_window.h"
+#include "app/gui/annotation/landmark_proposal.h"
+#include "app/gui/results/analysis_panel.h"
+#include "core/io/mesh_io.h"
+#include "core/landmarks/landmark_io.h"
+#include "core/mesh/icosphere.h"
+#include "core/topology/topology_check.h"
+#include "viz/io/mesh_loader.h"
+#include "core/pipeline/project_analysis.h"
 #include "core/common/atomic_file.h"
 #include "core/project/project.h"
 #include "core/sample/sample_project.h"
@@ -47,6 +58,7 @@ QApplication* application(const fs::path& home) {
       fs::create_directories(home);
       qputenv("XDG_CONFIG_HOME", QByteArray::fromStdString((home / "config").string()));
       qputenv("XDG_DATA_HOME", QByteArray::fromStdString((home / "data").string()));
+      qputenv("XDG_CACHE_HOME", QByteArray::fromStdString((home / "cache").string()));  // conformal maps
     }
     static int argc = 1;
     app = new QApplication(argc, arguments);
@@ -103,18 +115,20 @@ struct OpenWindow {
   std::unique_ptr<MainWindow> window;
 };
 
-OpenWindow openSample(const fs::path& folder) {
+OpenWindow openSample(const fs::path& folder, int specimensPerGroup = 1) {
   OpenWindow w;
   w.folder = folder;
   ms::SampleOptions options;
-  options.specimensPerGroup = 1;
+  options.specimensPerGroup = specimensPerGroup;
   options.meshLevel = 4;
   ms::writeSampleProject(folder / "sample", options);
   w.window = std::make_unique<MainWindow>(/*batch=*/true);
   w.window->resize(1280, 760);
   w.window->show();
   w.window->openFiles({QString::fromStdString((folder / "sample" / "project.json").string())});
-  EXPECT_TRUE(waitFor([&] { return !w.window->tasks().busy() && w.window->document().specimens().count() == 2; }));
+  EXPECT_TRUE(waitFor([&] {
+    return !w.window->tasks().busy() && w.window->document().specimens().count() == 2 * specimensPerGroup;
+  }));
   EXPECT_TRUE(waitFor([&] { return w.window->scene().view().isAttached(); }));
   w.window->scene().refresh();
   return w;
@@ -289,6 +303,152 @@ TEST(AnnotationWindow, KilledMidEditIsRecovered) {
   EXPECT_TRUE(window->document().isModified());  // recovered work still needs saving
   EXPECT_EQ(window->document().file(), (folder / "sample" / "project.json").lexically_normal());
   EXPECT_TRUE(ms::gui::pendingRecoveries().empty());  // taken over by this process
+}
+
+// Runs the analysis of the window's document (levels 3: seconds) and waits for its end.
+std::shared_ptr<const ms::ProjectAnalysis> runFromWindow(ms::gui::AnalysisPanel& panel, MainWindow& window,
+                                                         const fs::path& out) {
+  const auto before = window.document().analysis();
+  panel.setOutputFolder(QString::fromStdString(out.string()));
+  panel.setSamplingLevel(3);
+  panel.startRun();
+  EXPECT_TRUE(waitFor([&] { return !panel.run().running(); }, 120000));
+  QApplication::processEvents();
+  std::printf("[ timing ] largest event-loop gap during the run: %.0f ms\n", panel.largestEventLoopGapMs());
+  EXPECT_NE(window.document().analysis(), before) << "the run did not finish";
+  return window.document().analysis();
+}
+
+// Run from the window: a landmark placed but not saved is the run's landmark. Then, with one
+// specimen's landmarks removed (and so left out of the run), Propose puts its landmarks through
+// the run's consistent parameterization near where they were.
+TEST(AnnotationWindow, RunUsesUnsavedEditsAndProposesThroughTheSphere) {
+  REQUIRE_DISPLAY();
+  const fs::path folder = scratch("run");
+  application(folder / "home");
+  OpenWindow w = openSample(folder, 2);
+  MainWindow& window = *w.window;
+  ms::gui::AnalysisPanel panel;
+  panel.setDocument(&window.document());
+  const ms::Project onDisk = ms::loadProject(folder / "sample" / "project.json");
+  const auto fileLandmarks = ms::alignToTemplate(ms::readLandmarks(onDisk.specimens[0].landmarks), onDisk.landmarks, "file");
+
+  // 1. Place specimen 0's vertex landmark elsewhere by a click, unsaved, and run.
+  Target target;
+  const AnnotatedPoint placed = deleteAndPlaceByClick(window, target);
+  ASSERT_EQ(placed.state, PointState::Placed);
+  ASSERT_TRUE(window.document().isModified());
+  ASSERT_GT((placed.position - *fileLandmarks[kVertex]).norm(), 1.0);  // mm: not where the file has it
+  auto analysis = runFromWindow(panel, window, folder / "results_edit");
+  ASSERT_TRUE(analysis);
+  const ms::SpecimenResults& first = analysis->results().specimens[0];
+  ASSERT_TRUE(first.corresponded());
+  ASSERT_TRUE(first.input.landmarkPoints[kVertex]);
+  EXPECT_EQ(first.input.landmarkPoints[kVertex]->triangle, placed.surface.triangle);
+  EXPECT_LT((*first.input.landmarkPositions[kVertex] - placed.position).norm(), 1e-12);
+  EXPECT_TRUE(fs::exists(folder / "results_edit" / "report.json"));
+  EXPECT_TRUE(window.document().isModified());  // running saves nothing
+
+  // 2. Back to the file's landmarks; specimen 3 loses all of its; run; propose for it.
+  window.undoStack().undo();
+  window.undoStack().undo();
+  constexpr int kHeldOut = 3;
+  const ms::gui::SpecimenPoints truth = window.document().points(kHeldOut);
+  window.document().setPoints(kHeldOut, ms::gui::SpecimenPoints(truth.size()));
+  analysis = runFromWindow(panel, window, folder / "results_held_out");
+  ASSERT_TRUE(analysis);
+  EXPECT_EQ(analysis->results().specimens.size(), 3u);  // the unannotated one left out
+  window.selectRow(kHeldOut);
+  QAction* propose = window.findChild<QAction*>(QStringLiteral("actionPropose"));
+  ASSERT_NE(propose, nullptr);
+  propose->trigger();
+  ASSERT_TRUE(waitFor([&] { return !window.tasks().busy(); }, 60000));
+  const ms::gui::SpecimenPoints proposed = window.document().points(kHeldOut);
+  const ms::TriangleMesh& mesh = *window.document().specimens().specimen(kHeldOut).mesh;
+  const double diagonal = ms::boundingBox(mesh).diagonal();
+  // The rigid alignment alone (what Propose gives before any run), for comparison.
+  const ms::gui::ProposalResult rigid =
+      ms::gui::proposeByAlignment(*window.document().specimens().specimen(0).mesh, window.document().points(0), mesh);
+  double worst = 0.0, sum = 0.0, rigidWorst = 0.0, rigidSum = 0.0;
+  for (size_t j = 0; j < truth.size(); ++j) {
+    ASSERT_EQ(proposed[j].state, PointState::Proposed) << j;
+    EXPECT_TRUE(ms::isValidSurfacePoint(mesh, proposed[j].surface, 1e-9));
+    const double error = (proposed[j].position - truth[j].position).norm() / diagonal;
+    const double rigidError = (rigid.points[j].position - truth[j].position).norm() / diagonal;
+    worst = std::max(worst, error);
+    sum += error;
+    rigidWorst = std::max(rigidWorst, rigidError);
+    rigidSum += rigidError;
+  }
+  std::printf("[ proposal ] held-out specimen, error / bounding-box diagonal (%.1f mm): through the sphere mean %.4f "
+              "max %.4f; rigid alignment alone mean %.4f max %.4f\n",
+              diagonal, sum / truth.size(), worst, rigidSum / truth.size(), rigidWorst);
+  EXPECT_LT(worst, 0.08);
+  saveScreenshot(window, "annotation_proposed_after_run.png");
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+// Not a timing assertion: a 1,310,720-triangle surface (icosphere level 8) from File > Open to the
+// surface on screen and to its topology check's report, and the largest gap of the event loop
+// meanwhile (a 10 ms heartbeat); then the phases alone (read, check, upload + first render).
+// Medians of three.
+TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
+  REQUIRE_DISPLAY();
+  const fs::path folder = scratch("big");
+  application(folder / "home");
+  const fs::path file = folder / "level8.ply";
+  ms::writePly(file, ms::makeIcosphere(8));
+  auto window = std::make_unique<MainWindow>(true);
+  window->resize(1256, 668);
+  window->show();
+  ASSERT_TRUE(waitFor([&] { return window->scene().view().isAttached(); }));
+  std::vector<double> shown, checked, gaps, reading, checking, uploading;
+  for (int run = 0; run < 3; ++run) {
+    window->newProject();
+    QApplication::processEvents();
+    QElapsedTimer clock, beat;
+    double gap = 0.0;
+    QTimer heartbeat;
+    heartbeat.setInterval(10);
+    QObject::connect(&heartbeat, &QTimer::timeout, [&] {
+      gap = std::max(gap, beat.nsecsElapsed() * 1e-6);
+      beat.restart();
+    });
+    clock.start();
+    beat.start();
+    heartbeat.start();
+    window->openFiles({QString::fromStdString(file.string())});
+    ASSERT_TRUE(waitFor([&] { return window->scene().view().surfaceCount() > 0; }, 60000));
+    shown.push_back(clock.nsecsElapsed() * 1e-9);
+    ASSERT_TRUE(waitFor([&] { return window->specimens().count() == 1 && window->specimens().specimen(0).report.has_value(); }, 60000));
+    checked.push_back(clock.nsecsElapsed() * 1e-9);
+    heartbeat.stop();
+    gaps.push_back(gap);
+    EXPECT_TRUE(window->specimens().specimen(0).report->validGenus0);
+    EXPECT_EQ(window->specimens().specimen(0).mesh->triangleCount(), 1310720);
+    ASSERT_TRUE(waitFor([&] { return !window->tasks().busy(); }));
+
+    clock.restart();
+    const ms::TriangleMesh read = ms::viz::loadMesh(file);
+    reading.push_back(clock.nsecsElapsed() * 1e-9);
+    clock.restart();
+    const ms::TopologyReport report = ms::checkTopology(read);
+    checking.push_back(clock.nsecsElapsed() * 1e-9);
+    ms::viz::SceneView& view = window->scene().view();
+    view.clear();
+    clock.restart();
+    view.addSurface(read);
+    window->scene().refresh();
+    uploading.push_back(clock.nsecsElapsed() * 1e-9);
+  }
+  std::printf("[ timing ] 1,310,720 triangles, medians of 3: open to shown %.2f s, to checked %.2f s, largest "
+              "event-loop gap %.0f ms; alone: read %.2f s, topology check %.2f s, upload + first render %.2f s\n",
+              median(shown), median(checked), median(gaps), median(reading), median(checking), median(uploading));
+  saveScreenshot(*window, "open_level8.png");
 }
 
 }  // namespace

@@ -129,4 +129,59 @@ ProposalResult proposeByAlignment(const TriangleMesh& source, const SpecimenPoin
   return result;
 }
 
+SphereProposalResult proposeThroughSphere(const TriangleMesh& surface, const std::vector<Vec3>& surfaceOnSphere,
+                                          const std::vector<std::optional<Vec3>>& consensus,
+                                          const SpecimenPoints& guesses) {
+  if (surfaceOnSphere.size() != surface.vertices.size() || surface.triangles.empty())
+    throw InvalidInputError("Proposing through the sphere needs the surface's spherical map (one point per vertex).");
+  if (consensus.size() != guesses.size())
+    throw InvalidInputError("The analysis' consensus has " + std::to_string(consensus.size()) +
+                            " landmarks, the specimen's template " + std::to_string(guesses.size()) + ".");
+  const auto onSphere = [&](const SurfacePoint& p) {
+    const Triangle& t = surface.triangles[static_cast<size_t>(p.triangle)];
+    const Vec3 v = p.barycentric[0] * surfaceOnSphere[static_cast<size_t>(t[0])] +
+                   p.barycentric[1] * surfaceOnSphere[static_cast<size_t>(t[1])] +
+                   p.barycentric[2] * surfaceOnSphere[static_cast<size_t>(t[2])];
+    return Vec3(v.normalized());
+  };
+  // Kabsch: the rotation g minimizing sum |g a_j - c_j|^2 over the landmarks with a guess and a c_j.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  std::vector<std::pair<Vec3, Vec3>> pairs;
+  for (size_t j = 0; j < guesses.size(); ++j) {
+    if (!guesses[j].present() || !consensus[j]) continue;
+    const Vec3 a = onSphere(guesses[j].surface);
+    pairs.emplace_back(a, *consensus[j]);
+    covariance += *consensus[j] * a.transpose();
+  }
+  if (pairs.size() < 2) throw InvalidInputError("Proposing through the sphere needs at least two initial guesses.");
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if (svd.singularValues()[1] < 1e-9 * std::max(svd.singularValues()[0], 1e-300))
+    throw InvalidInputError("The initial guesses' sphere images are (anti)parallel: no rotation can be fitted.");
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) d(2, 2) = -1.0;
+  SphereProposalResult result;
+  result.rotation = svd.matrixU() * d * svd.matrixV().transpose();
+  for (const auto& [a, c] : pairs) result.guessResidualRad += std::acos(std::clamp((result.rotation * a).dot(c), -1.0, 1.0));
+  result.guessResidualRad /= static_cast<double>(pairs.size());
+
+  // f^-1: the closest point of the sphere mesh f(M) (its flat triangles) to g^T c_j.
+  TriangleMesh sphereMesh;
+  sphereMesh.vertices = surfaceOnSphere;
+  sphereMesh.triangles = surface.triangles;
+  const TriangleBvh tree(sphereMesh);
+  result.points.resize(guesses.size());
+  int shifted = 0;
+  for (size_t j = 0; j < guesses.size(); ++j) {
+    if (!consensus[j]) continue;
+    const TriangleHit hit = tree.closest(result.rotation.transpose() * *consensus[j]);
+    result.points[j] = pointOnSurface(surface, {hit.triangle, hit.barycentric}, PointState::Proposed);
+    if (guesses[j].present()) {
+      result.meanShift += (result.points[j].position - guesses[j].position).norm();
+      ++shifted;
+    }
+  }
+  if (shifted > 0) result.meanShift /= shifted;
+  return result;
+}
+
 }  // namespace ms::gui

@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 #include <fstream>
 
+#include "app/gui/project_document.h"
 #include "app/gui/results/run_report_rows.h"
 #include "core/common/errors.h"
 
@@ -93,6 +94,7 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
   });
   connect(&run_, &AnalysisRun::finished, this, [this](const QString& dir, bool partial, const QString& summary) {
     setRunning(false);
+    if (document_ != nullptr) document_->setAnalysis(run_.analysis());
     progress_->setValue(1000);
     stageLabel_->setText((partial ? tr("Finished with failures: ") : tr("Finished: ")) + summary +
                          tr(". Largest event-loop gap %1 ms.").arg(largestGapMs_, 0, 'f', 0));
@@ -117,9 +119,35 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
 
 void AnalysisPanel::setProjectFile(const QString& path) {
   projectFile_ = path;
-  projectLabel_->setText(path.isEmpty() ? tr("No project open: open one with File > Open Project.") : path);
   if (!path.isEmpty() && outputEdit_->text().isEmpty())
     outputEdit_->setText(QFileInfo(path).absolutePath() + QStringLiteral("/results"));
+  showSource();
+}
+
+void AnalysisPanel::setDocument(ProjectDocument* document) {
+  document_ = document;
+  if (document_ == nullptr) return;
+  const auto update = [this] {
+    const std::filesystem::path file = document_->file();
+    if (!file.empty()) setProjectFile(QString::fromStdString(file.string()));
+    else showSource();
+  };
+  connect(document_, &ProjectDocument::fileChanged, this, update);
+  connect(&document_->undoStack(), &QUndoStack::cleanChanged, this, [this] { showSource(); });
+  update();
+}
+
+void AnalysisPanel::showSource() {
+  if (document_ != nullptr) {
+    const int count = document_->specimens().count();
+    projectLabel_->setText(count == 0 ? tr("No specimens yet: open a project or add meshes.")
+                                      : tr("%1 as it is in the window (%2 specimens%3)")
+                                            .arg(document_->displayName())
+                                            .arg(count)
+                                            .arg(document_->isModified() ? tr(", unsaved edits included") : QString()));
+    return;
+  }
+  projectLabel_->setText(projectFile_.isEmpty() ? tr("No project open: open one with File > Open Project.") : projectFile_);
 }
 
 void AnalysisPanel::setOutputFolder(const QString& path) { outputEdit_->setText(path); }
@@ -127,7 +155,8 @@ void AnalysisPanel::setSamplingLevel(int level) { levelSpin_->setValue(level); }
 
 void AnalysisPanel::startRun() {
   if (run_.running()) return;
-  if (projectFile_.isEmpty()) {
+  const bool fromDocument = document_ != nullptr && document_->specimens().count() > 0;
+  if (!fromDocument && projectFile_.isEmpty()) {
     stageLabel_->setText(tr("Open a project first (File > Open Project)."));
     return;
   }
@@ -136,7 +165,8 @@ void AnalysisPanel::startRun() {
     return;
   }
   AnalysisRunRequest request;
-  request.projectFile = projectFile_.toStdString();
+  if (fromDocument) request = analysisRequestFromDocument(*document_);
+  else request.projectFile = projectFile_.toStdString();
   request.outputDir = outputEdit_->text().trimmed().toStdString();
   request.samplingLevel = levelSpin_->value();
   request.overwrite = overwriteBox_->isChecked();

@@ -19,12 +19,17 @@ class QTableWidget;
 
 namespace ms::gui {
 
+class ProjectDocument;
+
 class AnalysisPanel : public QWidget {
   Q_OBJECT
 public:
   explicit AnalysisPanel(QWidget* parent = nullptr);
 
   void setProjectFile(const QString& path);  // also proposes "<project folder>/results" as the output
+  // Runs analyse this document as it is in memory (unsaved landmarks and template edits included)
+  // instead of a project file, and the finished analysis is handed back to it.
+  void setDocument(ProjectDocument* document);
   QString projectFile() const { return projectFile_; }
   void setOutputFolder(const QString& path);
   void setSamplingLevel(int level);
@@ -50,7 +55,10 @@ private:
   void setRunning(bool running);
   void onHeartbeat();
 
+  void showSource();
+
   QString projectFile_;
+  ProjectDocument* document_ = nullptr;
   AnalysisRun run_;
   QLabel* projectLabel_ = nullptr;
   QLineEdit* outputEdit_ = nullptr;

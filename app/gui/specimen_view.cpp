@@ -1,0 +1,115 @@
+#include "app/gui/specimen_view.h"
+
+#include <QLabel>
+#include <QLocale>
+#include <QTextBrowser>
+
+#include "app/gui/annotation_selection.h"
+#include "app/gui/check_report_html.h"
+#include "app/gui/project_document.h"
+#include "app/gui/scene_widget.h"
+#include "core/common/errors.h"
+#include "viz/views/view_pose.h"
+
+namespace ms::gui {
+
+SpecimenView::SpecimenView(ProjectDocument& document, AnnotationSelection& selection, SceneWidget& scene,
+                           QTextBrowser& report, QLabel& meshInfo, QObject* parent)
+    : QObject(parent), document_(document), selection_(selection), scene_(scene), report_(report), meshInfo_(meshInfo) {}
+
+namespace {
+
+const Specimen* currentSpecimen(const ProjectDocument& document, const AnnotationSelection& selection) {
+  const int row = selection.specimen();
+  return row >= 0 && row < document.specimens().count() ? &document.specimens().specimen(row) : nullptr;
+}
+
+}  // namespace
+
+void SpecimenView::show(bool fitCamera) {
+  viz::SceneView& view = scene_.view();
+  view.clear();
+  const Specimen* s = currentSpecimen(document_, selection_);
+  if (s == nullptr) {
+    report_.clear();
+    meshInfo_.clear();
+  } else {
+    report_.setHtml(checkReportHtml(*s));
+    if (s->mesh) {
+      viz::SurfaceStyle style;
+      style.showEdges = showEdges_;
+      const auto surface = view.addSurface(*s->mesh, style);
+      for (const ScalarField& field : s->scalars)
+        if (field.name == colorBy_) view.setScalars(surface, coloringFor(field));
+      if (fitCamera) this->fitCamera();
+      meshInfo_.setText(tr("%1: %2 vertices, %3 triangles")
+                            .arg(QString::fromStdString(s->id))
+                            .arg(QLocale().toString(s->mesh->vertexCount()))
+                            .arg(QLocale().toString(s->mesh->triangleCount())));
+    } else {
+      meshInfo_.clear();
+    }
+  }
+  emit sceneRebuilt();  // the landmarks go on top and render
+  emit shown(s != nullptr ? selection_.specimen() : -1);
+}
+
+void SpecimenView::fitCamera() {
+  const Specimen* s = currentSpecimen(document_, selection_);
+  if (s == nullptr || !s->mesh || s->mesh->vertices.empty()) {
+    scene_.view().resetCamera();
+    return;
+  }
+  // The pose from the template's midplane landmarks where this specimen has three placed, else
+  // the principal axes; the camera on the left side (the figures' default), superior up.
+  const LandmarkTemplate& t = document_.landmarkTemplate();
+  viz::PoseOptions options;
+  std::vector<LabelledPoint> landmarks;
+  for (int j = 0; j < t.size() && j < static_cast<int>(s->landmarks.size()); ++j) {
+    const std::string& name = t.names[static_cast<size_t>(j)];
+    if (j < static_cast<int>(t.midplane.size()) && t.midplane[static_cast<size_t>(j)]) options.midplaneLandmarks.push_back(name);
+    if (s->landmarks[static_cast<size_t>(j)].present()) landmarks.push_back({name, s->landmarks[static_cast<size_t>(j)].position});
+  }
+  if (const auto it = t.directions.find("anterior"); it != t.directions.end()) options.anteriorLandmark = it->second;
+  if (const auto it = t.directions.find("superior"); it != t.directions.end()) options.superiorLandmark = it->second;
+  try {
+    const viz::Pose pose = viz::canonicalPose(s->mesh->vertices, landmarks, options);
+    const viz::CameraDirection camera = viz::cameraDirection(viz::CameraPreset::Left);
+    // posed = R (p - c): a posed-frame direction d is R^T d in the world.
+    scene_.view().setCameraFitting(pose.rotation.transpose() * camera.direction, pose.rotation.transpose() * camera.up);
+  } catch (const ms::Error&) {
+    scene_.view().resetCamera();  // a degenerate surface (e.g. all points on a line): the default view
+  }
+}
+
+void SpecimenView::showReport() {
+  if (const Specimen* s = currentSpecimen(document_, selection_)) {
+    report_.setHtml(checkReportHtml(*s));
+    emit reportShown(selection_.specimen());
+  }
+}
+
+void SpecimenView::showPreview(const QString& reportHtml, const TriangleMesh& mesh, const viz::ScalarColoring& coloring) {
+  viz::SceneView& view = scene_.view();
+  view.clear();
+  viz::SurfaceStyle style;
+  style.showEdges = showEdges_;
+  view.setScalars(view.addSurface(mesh, style), coloring);
+  report_.setHtml(reportHtml);
+  meshInfo_.setText(tr("prepared: %1 vertices, %2 triangles")
+                        .arg(QLocale().toString(mesh.vertexCount()))
+                        .arg(QLocale().toString(mesh.triangleCount())));
+  scene_.refresh();
+}
+
+void SpecimenView::setShowEdges(bool show) {
+  showEdges_ = show;
+  this->show(/*fitCamera=*/false);
+}
+
+void SpecimenView::setColorBy(const std::string& field) {
+  colorBy_ = field;
+  show(/*fitCamera=*/false);
+}
+
+}  // namespace ms::gui

@@ -1,0 +1,57 @@
+#pragma once
+// What the window shows of the current specimen: its surface in the 3D view (edges, colour field),
+// its check report and the status bar's mesh line, redrawn when the selection or the specimen
+// changes. A new specimen starts in the lateral view of its canonical pose (viz/views/view_pose.h:
+// the template's midplane landmarks where it has three, else the principal axes), as the figures do.
+#include <QObject>
+#include <string>
+
+#include "core/mesh/triangle_mesh.h"
+#include "viz/render/scene_view.h"
+
+class QLabel;
+class QTextBrowser;
+
+namespace ms::gui {
+
+class AnnotationSelection;
+class ProjectDocument;
+class SceneWidget;
+
+class SpecimenView : public QObject {
+  Q_OBJECT
+public:
+  SpecimenView(ProjectDocument& document, AnnotationSelection& selection, SceneWidget& scene, QTextBrowser& report,
+               QLabel& meshInfo, QObject* parent = nullptr);
+
+  // Rebuilds the scene for the current specimen; fitCamera: the canonical lateral view.
+  void show(bool fitCamera = true);
+  // Only the check report (landmark, id and group edits, a finished topology check).
+  void showReport();
+  // A surface that is not (yet) in the list, e.g. a prepared one, with its report.
+  void showPreview(const QString& reportHtml, const TriangleMesh& mesh, const viz::ScalarColoring& coloring);
+  // The current specimen's canonical lateral view (View > Reset Camera).
+  void fitCamera();
+
+  bool showEdges() const { return showEdges_; }
+  void setShowEdges(bool show);
+  // Colours the surface by the named vertex field where the specimen has it ("" = solid).
+  const std::string& colorBy() const { return colorBy_; }
+  void setColorBy(const std::string& field);
+
+signals:
+  void sceneRebuilt();     // the scene was cleared and the surface added: overlays go on top now
+  void shown(int row);     // the current specimen (-1: none) was shown anew
+  void reportShown(int row);  // its check report was shown anew (e.g. the topology check ended)
+
+private:
+  ProjectDocument& document_;
+  AnnotationSelection& selection_;
+  SceneWidget& scene_;
+  QTextBrowser& report_;
+  QLabel& meshInfo_;
+  bool showEdges_ = false;
+  std::string colorBy_;
+};
+
+}  // namespace ms::gui
