@@ -182,11 +182,9 @@ void ProposeLandmarksAction::onTriggered() {
                              const SphereProposalResult refined =
                                  proposeThroughSphere(*targetMesh, sphere->surfaceOnSphere, sphere->consensus, result->points);
                              result->points = refined.points;
-                             how = tr("through the run's consistent parameterization (rotation fitted to the alignment to %1: "
-                                      "mean misfit %2°; %3 from the alignment's guesses on average)")
+                             how = tr("through the run's parameterization (rotation fitted to the alignment to %1, %2° mean misfit)")
                                        .arg(sourceId)
-                                       .arg(refined.guessResidualRad * 180.0 / 3.14159265358979323846, 0, 'f', 1)
-                                       .arg(refined.meanShift, 0, 'g', 3);
+                                       .arg(refined.guessResidualRad * 180.0 / 3.14159265358979323846, 0, 'f', 1);
                            } else if (analysis) {
                              how += tr("; the last run's landmarks differ from the template, so it was not used");
                            }
@@ -202,8 +200,7 @@ void ProposeLandmarksAction::onTriggered() {
                                }
                              doc.undoStack().push(new SetSpecimenLandmarksCommand(
                                  doc, row, after, tr("Propose %1 landmarks for %2").arg(proposed).arg(targetId)));
-                             context().showStatus(tr("%1 landmarks proposed %2: accept each with Enter or drag it where "
-                                                     "it belongs.")
+                             context().showStatus(tr("%1 landmarks proposed %2. Enter accepts, a drag corrects.")
                                                       .arg(proposed)
                                                       .arg(how));
                              const int first = nextMissing(after, -1);

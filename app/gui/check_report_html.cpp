@@ -49,7 +49,7 @@ QString checkReportHtml(const Specimen& s) {
   html += row(QObject::tr("Area"), locale.toString(r.area, 'g', 6));
   html += row(QObject::tr("Enclosed volume"), locale.toString(r.signedVolume, 'g', 6));
   html += row(QObject::tr("Bounding-box diagonal"), locale.toString(r.bounds.diagonal(), 'g', 6));
-  html += row(QObject::tr("Landmarks placed"), QStringLiteral("%1 / %2").arg(placedCount(s.landmarks)).arg(s.landmarks.size()));
+  html += row(QObject::tr("Landmarks placed"), QString::fromStdString(landmarkCountText(s.landmarks)));
   if (!s.scalars.empty()) {
     QStringList names;
     for (const ScalarField& field : s.scalars) names << QString::fromStdString(field.name);

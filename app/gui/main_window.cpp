@@ -53,7 +53,10 @@ MainWindow::MainWindow(bool batch, QWidget* parent) : QMainWindow(parent), batch
   context_ = std::make_unique<AppContext>(AppContext{
       document_, selection_, *scene_, tasks_, this,
       [this](const QString& title, const QString& message) { reportError(title, message); },
-      [this](const QString& message) { statusBar()->showMessage(message, 10000); },
+      [this](const QString& message) {
+        statusBar()->showMessage(message, 15000);
+        statusMessageIsResult_ = true;
+      },
       [this](const QStringList& files) { session_->openFiles(files); }, [this] { return session_->lastFolder(); },
       *specimenView_, [this](int row) { selectRow(row); }});
   annotation_ = std::make_unique<AnnotationController>(*context_);
@@ -81,7 +84,7 @@ void MainWindow::connectDocument() {
   SpecimenModel& model = document_.specimens();
   // Rows inserted or removed (open, remove, undo, redo): keep a sensible current specimen.
   connect(&model, &QAbstractItemModel::rowsInserted, this, [this](const QModelIndex&, int first, int) {
-    for (int column = 0; column < SpecimenModel::CheckColumn; ++column) specimenTable_->resizeColumnToContents(column);
+    for (int column = 0; column < SpecimenModel::ColumnCount; ++column) specimenTable_->resizeColumnToContents(column);
     selectRow(first);
   });
   connect(&model, &QAbstractItemModel::rowsRemoved, this, [this](const QModelIndex&, int first, int) {
@@ -131,8 +134,7 @@ void MainWindow::buildDocks() {
   specimenTable_->setWordWrap(false);
   specimenTable_->verticalHeader()->hide();
   specimenTable_->verticalHeader()->setDefaultSectionSize(specimenTable_->fontMetrics().height() + 6);
-  specimenTable_->horizontalHeader()->setStretchLastSection(false);
-  specimenTable_->horizontalHeader()->setSectionResizeMode(SpecimenModel::CheckColumn, QHeaderView::Stretch);
+  specimenTable_->horizontalHeader()->setStretchLastSection(true);
   specimenTable_->horizontalHeader()->setHighlightSections(false);
   specimenTable_->horizontalHeader()->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter);
   connect(specimenTable_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
@@ -277,6 +279,7 @@ void MainWindow::buildStatusBar() {
   statusBar()->addPermanentWidget(cancelButton_);
   connect(cancelButton_, &QPushButton::clicked, &tasks_, &TaskRunner::cancel);
   connect(&tasks_, &TaskRunner::started, this, [this](const QString& title) {
+    statusMessageIsResult_ = false;
     statusBar()->showMessage(title);
     progressBar_->setValue(0);
     progressBar_->show();
@@ -286,11 +289,15 @@ void MainWindow::buildStatusBar() {
     progressBar_->setValue(static_cast<int>(fraction * 1000));
     statusBar()->showMessage(stage);
   });
+  // A finished job clears its own progress text, not the message its result left (e.g. a proposal's fit).
+  connect(&tasks_, &TaskRunner::finished, this, [this] {
+    if (!statusMessageIsResult_) statusBar()->clearMessage();
+    statusMessageIsResult_ = false;
+  });
   connect(&tasks_, &TaskRunner::idle, this, [this] {
     progressBar_->hide();
     cancelButton_->hide();
   });
-  connect(&tasks_, &TaskRunner::finished, this, [this] { statusBar()->clearMessage(); });
   statusBar()->showMessage(tr("Ready. Open a project or meshes (Ctrl+O), or add meshes by dropping them here."));
 }
 

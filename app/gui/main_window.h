@@ -92,6 +92,7 @@ private:
   bool batch_;
   bool docksSized_ = false;
   int errorCount_ = 0;
+  bool statusMessageIsResult_ = false;  // a message was shown since the job started (its result): kept
   ProjectDocument document_;
   AnnotationSelection selection_;
   TaskRunner tasks_;

@@ -67,7 +67,9 @@ QVariant SpecimenModel::data(const QModelIndex& index, int role) const {
       case IdColumn: return QString::fromStdString(s.id);
       case GroupColumn: return QString::fromStdString(s.group);
       case LandmarksColumn:
-        return s.landmarks.empty() ? QString() : QStringLiteral("%1/%2").arg(placedCount(s.landmarks)).arg(s.landmarks.size());
+        // Placed of the template; proposals only colour it (the narrow column keeps the check in view).
+        return s.landmarks.empty() ? QString()
+                                   : QStringLiteral("%1/%2").arg(countInState(s.landmarks, PointState::Placed)).arg(s.landmarks.size());
       case VerticesColumn: return s.mesh ? locale.toString(s.mesh->vertexCount()) : QString();
       case TrianglesColumn: return s.mesh ? locale.toString(s.mesh->triangleCount()) : QString();
       case CheckColumn: return QString::fromStdString(checkSummary(s));
@@ -76,7 +78,11 @@ QVariant SpecimenModel::data(const QModelIndex& index, int role) const {
   }
   if (role == Qt::EditRole && (index.column() == IdColumn || index.column() == GroupColumn))
     return QString::fromStdString(index.column() == IdColumn ? s.id : s.group);
+  if (role == Qt::ToolTipRole && index.column() == LandmarksColumn)
+    return tr("Landmarks placed: %1").arg(QString::fromStdString(landmarkCountText(s.landmarks)));
   if (role == Qt::ToolTipRole) return toolTipFor(s);
+  if (role == Qt::ForegroundRole && index.column() == LandmarksColumn && countInState(s.landmarks, PointState::Proposed) > 0)
+    return QBrush(QColor(0x1f, 0x5f, 0xbf));  // proposals waiting to be accepted (drawn blue in the view)
   if (role == Qt::TextAlignmentRole && (index.column() == VerticesColumn || index.column() == TrianglesColumn ||
                                         index.column() == LandmarksColumn)) {
     return QVariant(Qt::AlignRight | Qt::AlignVCenter);

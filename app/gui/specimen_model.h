@@ -12,7 +12,8 @@ namespace ms::gui {
 class SpecimenModel : public QAbstractTableModel {
   Q_OBJECT
 public:
-  enum Column { IdColumn, GroupColumn, LandmarksColumn, VerticesColumn, TrianglesColumn, CheckColumn, ColumnCount };
+  // The check beside the landmarks, where a narrow panel still shows it; sizes last.
+  enum Column { IdColumn, GroupColumn, LandmarksColumn, CheckColumn, VerticesColumn, TrianglesColumn, ColumnCount };
   // Asked for an id or group edit from the table (row, column, new text); true when accepted.
   using EditHandler = std::function<bool(int, Column, const std::string&)>;
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QAction>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -26,6 +27,8 @@
 #include "app/gui/main_window.h"
 #include "app/gui/annotation/landmark_proposal.h"
 #include "app/gui/results/analysis_panel.h"
+#include "app/gui/results/results_controller.h"
+#include "app/gui/results/results_window.h"
 #include "core/io/mesh_io.h"
 #include "core/landmarks/landmark_io.h"
 #include "core/mesh/icosphere.h"
@@ -328,8 +331,6 @@ TEST(AnnotationWindow, RunUsesUnsavedEditsAndProposesThroughTheSphere) {
   application(folder / "home");
   OpenWindow w = openSample(folder, 2);
   MainWindow& window = *w.window;
-  ms::gui::AnalysisPanel panel;
-  panel.setDocument(&window.document());
   const ms::Project onDisk = ms::loadProject(folder / "sample" / "project.json");
   const auto fileLandmarks = ms::alignToTemplate(ms::readLandmarks(onDisk.specimens[0].landmarks), onDisk.landmarks, "file");
 
@@ -339,6 +340,14 @@ TEST(AnnotationWindow, RunUsesUnsavedEditsAndProposesThroughTheSphere) {
   ASSERT_EQ(placed.state, PointState::Placed);
   ASSERT_TRUE(window.document().isModified());
   ASSERT_GT((placed.position - *fileLandmarks[kVertex]).norm(), 1.0);  // mm: not where the file has it
+  // The program's own analysis dock (as main.cpp wires it), shown, at the size a 1366 x 768
+  // screen gives the window on its first start.
+  ms::gui::ResultsController results(window);
+  results.setBatch(true);
+  ms::gui::AnalysisPanel& panel = results.analysis();
+  panel.setDocument(&window.document());
+  window.resize(1256, 668);
+  window.findChild<QAction*>(QStringLiteral("actionRunAnalysis"))->trigger();  // shows the dock
   auto analysis = runFromWindow(panel, window, folder / "results_edit");
   ASSERT_TRUE(analysis);
   const ms::SpecimenResults& first = analysis->results().specimens[0];
@@ -384,7 +393,9 @@ TEST(AnnotationWindow, RunUsesUnsavedEditsAndProposesThroughTheSphere) {
               "max %.4f; rigid alignment alone mean %.4f max %.4f\n",
               diagonal, sum / truth.size(), worst, rigidSum / truth.size(), rigidWorst);
   EXPECT_LT(worst, 0.08);
-  saveScreenshot(window, "annotation_proposed_after_run.png");
+  results.results().hide();  // it opened by itself after the run, over the main window
+  waitFor([] { return false; }, 200);
+  saveScreenshot(window, "annotation_proposed_after_run_1256x668.png");
 }
 
 double median(std::vector<double> values) {

@@ -167,11 +167,14 @@ TEST(GuiScreenshot, ColoursBySequentialVertexFieldWithAScalarBar) {
 TEST(GuiScreenshot, OpensAProjectAndShowsTheFirstSpecimensLandmarks) {
   REQUIRE_DISPLAY();
   const fs::path folder = scratchFolder("project");
-  ms::writePly(folder / "ball.ply", ms::makeIcosphere(3));
+  // An ellipsoid with distinct axes (x longest, z shortest): its principal axes are its pose.
+  ms::TriangleMesh ellipsoid = ms::makeIcosphere(3);
+  for (ms::Vec3& v : ellipsoid.vertices) v = v.cwiseProduct(ms::Vec3(2.0, 1.5, 1.0));
+  ms::writePly(folder / "ball.ply", ellipsoid);
   ms::writePly(folder / "coarse_ball.ply", ms::makeIcosphere(1));
   {
     std::ofstream landmarks(folder / "ball.csv");
-    landmarks << "name,x,y,z\npole,0,0,1\nequator,1,0,0\n";
+    landmarks << "name,x,y,z\npole,0,1.5,0\nequator,2,0,0\n";
     std::ofstream coarseLandmarks(folder / "coarse_ball.csv");
     coarseLandmarks << "name,x,y,z\npole,0,0,1\nequator,,,\n";  // one missing
     std::ofstream project(folder / "study.json");
@@ -185,8 +188,8 @@ TEST(GuiScreenshot, OpensAProjectAndShowsTheFirstSpecimensLandmarks) {
   ASSERT_TRUE(screenshot.problem.empty()) << screenshot.problem;
   const QImage& image = screenshot.image;
   const int x = screenshot.x, y = screenshot.y, w = screenshot.w, h = screenshot.h;
-  // The camera looks down -z at the first specimen: the "pole" landmark (red) sits at the centre,
-  // the surface (bone) right beside it.
+  // The first specimen in its lateral view (the camera on the +y side of its canonical pose, superior
+  // up): the landmark on +y (red) sits at the centre, the surface (bone) right beside it.
   const QColor centre = image.pixelColor(x + w / 2, y + h / 2);
   EXPECT_GT(centre.red(), centre.green() + 40) << "no landmark sphere at the view centre";
   EXPECT_GT(centre.red(), centre.blue() + 40);

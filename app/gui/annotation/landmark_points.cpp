@@ -20,6 +20,16 @@ int nextMissing(const SpecimenPoints& points, int after) {
   return -1;
 }
 
+int countInState(const SpecimenPoints& points, PointState state) {
+  return static_cast<int>(std::count_if(points.begin(), points.end(), [state](const AnnotatedPoint& p) { return p.state == state; }));
+}
+
+std::string landmarkCountText(const SpecimenPoints& points) {
+  const int proposed = countInState(points, PointState::Proposed);
+  return std::to_string(countInState(points, PointState::Placed)) + "/" + std::to_string(points.size()) +
+         (proposed > 0 ? " +" + std::to_string(proposed) + " proposed" : "");
+}
+
 int placedCount(const SpecimenPoints& points) {
   return static_cast<int>(std::count_if(points.begin(), points.end(), [](const AnnotatedPoint& p) { return p.present(); }));
 }

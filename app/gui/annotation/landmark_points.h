@@ -2,6 +2,7 @@
 // One specimen's landmarks as the annotation works on them: per template landmark an exact surface
 // point with an explicit state (3D Slicer markups style). Qt-free.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/landmarks/landmark_set.h"
@@ -29,7 +30,10 @@ using SpecimenPoints = std::vector<AnnotatedPoint>;
 
 // The first missing landmark after `after` (wrapping around; after = -1 starts at 0); -1 when none is missing.
 int nextMissing(const SpecimenPoints& points, int after);
-int placedCount(const SpecimenPoints& points);
+int placedCount(const SpecimenPoints& points);  // present: placed or proposed
+int countInState(const SpecimenPoints& points, PointState state);
+// "5/7" placed of the template, "+2 proposed" when there are proposals: "5/7 +2 proposed".
+std::string landmarkCountText(const SpecimenPoints& points);
 
 // A point on `mesh` at `surface` (its position evaluated), in `state`.
 AnnotatedPoint pointOnSurface(const TriangleMesh& mesh, const SurfacePoint& surface, PointState state = PointState::Placed);

@@ -45,16 +45,22 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
   levelSpin_->setRange(0, 8);
   levelSpin_->setValue(7);
   levelSpin_->setToolTip(tr("Icosphere level of the consistent remesh: 10·4^L + 2 vertices (7: 163,842)."));
-  overwriteBox_ = new QCheckBox(tr("Replace an existing results folder (only once the new run has finished)"));
+  overwriteBox_ = new QCheckBox(tr("Replace an existing results folder"));
+  overwriteBox_->setToolTip(tr("The old folder is replaced only once the new run has finished."));
   runButton_ = new QPushButton(tr("Run Analysis"));
   runButton_->setObjectName(QStringLiteral("runAnalysisButton"));
   cancelButton_ = new QPushButton(tr("Cancel"));
   cancelButton_->setObjectName(QStringLiteral("cancelAnalysisButton"));
   cancelButton_->setEnabled(false);
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(runButton_);
-  buttons->addWidget(cancelButton_);
-  buttons->addStretch(1);
+  // Level, replace and the buttons on one line, progress and stage on the next: the dock stays low
+  // enough for the 3D view on a 1366 x 768 screen.
+  auto* settingsRow = new QHBoxLayout;
+  settingsRow->addWidget(levelSpin_);
+  settingsRow->addSpacing(12);
+  settingsRow->addWidget(overwriteBox_);
+  settingsRow->addStretch(1);
+  settingsRow->addWidget(runButton_);
+  settingsRow->addWidget(cancelButton_);
   progress_ = new QProgressBar;
   progress_->setRange(0, 1000);
   progress_->setFormat(QStringLiteral("%p%"));
@@ -68,21 +74,25 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
                                      tr("Folds"), tr("Angle dist. (°)"), tr("Area dist."), tr("Time (s)")});
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->hide();
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
   table_->setAlternatingRowColors(true);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setWordWrap(false);
-  table_->setMinimumHeight(4 * table_->fontMetrics().height());
+  table_->setMinimumHeight(3 * table_->fontMetrics().height());
 
+  progress_->setMaximumWidth(260);
+  auto* progressRow = new QHBoxLayout;
+  progressRow->addWidget(progress_, 1);
+  progressRow->addWidget(stageLabel_, 3);
   auto* form = new QFormLayout;
+  form->setVerticalSpacing(4);
   form->addRow(tr("Project:"), projectLabel_);
   form->addRow(tr("Output folder:"), outputRow);
-  form->addRow(tr("Sampling level:"), levelSpin_);
-  form->addRow(QString(), overwriteBox_);
+  form->addRow(tr("Sampling level:"), settingsRow);
   auto* layout = new QVBoxLayout(this);
+  layout->setSpacing(4);
   layout->addLayout(form);
-  layout->addLayout(buttons);
-  layout->addWidget(progress_);
-  layout->addWidget(stageLabel_);
+  layout->addLayout(progressRow);
   layout->addWidget(table_, 1);
 
   connect(runButton_, &QPushButton::clicked, this, &AnalysisPanel::startRun);
