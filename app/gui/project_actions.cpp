@@ -30,7 +30,10 @@ QString joinSentences(const std::vector<std::string>& sentences) {
 ProjectSession::ProjectSession(AppContext& context, AutosaveController& autosave, bool batch, QObject* parent)
     : QObject(parent), context_(context), autosave_(autosave), batch_(batch) {
   // Added, undone-removed or redone specimens whose check has not run (or was not finished).
-  connect(&context.document.specimens(), &QAbstractItemModel::rowsInserted, this, [this] { checkUncheckedSurfaces(); });
+  // Queued: the check starts once the new surface is drawn, not beside its upload and first render
+  // (on two cores those compete; the surface on screen first is the point).
+  connect(&context.document.specimens(), &QAbstractItemModel::rowsInserted, this, [this] { checkUncheckedSurfaces(); },
+          Qt::QueuedConnection);
 }
 
 void ProjectSession::checkUncheckedSurfaces() {

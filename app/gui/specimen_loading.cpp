@@ -41,7 +41,11 @@ void readAndCheck(Specimen& specimen, const Progress& progress, std::vector<std:
     progress.step(0.0, "Reading " + specimen.meshPath.filename().string());
     MeshReadInfo info;
     auto mesh = std::make_shared<TriangleMesh>(viz::loadMesh(specimen.meshPath, &info));
-    if (meshFormatFromPath(specimen.meshPath) == MeshFormat::Ply) {
+    // The fields are a second pass over the file: only when the reader saw properties besides x, y, z.
+    const bool extraProperties = std::any_of(info.notes.begin(), info.notes.end(), [](const std::string& note) {
+      return note.rfind("Ignored vertex properties: ", 0) == 0;
+    });
+    if (meshFormatFromPath(specimen.meshPath) == MeshFormat::Ply && extraProperties) {
       std::vector<ScalarField> fields = readPlyVertexScalars(specimen.meshPath);
       dropShownProperties(info.notes, fields);
       for (ScalarField& field : fields) {

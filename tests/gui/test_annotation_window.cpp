@@ -417,7 +417,7 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
   window->resize(1256, 668);
   window->show();
   ASSERT_TRUE(waitFor([&] { return window->scene().view().isAttached(); }));
-  std::vector<double> shown, checked, gaps, reading, checking, uploading;
+  std::vector<double> shown, checked, gaps, reading, checking, uploading, readInWindow, applyInWindow;
   for (int run = 0; run < 3; ++run) {
     window->newProject();
     QApplication::processEvents();
@@ -429,6 +429,15 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
       gap = std::max(gap, beat.nsecsElapsed() * 1e-6);
       beat.restart();
     });
+    // In the window's own flow: the read job's result reaches the document (rows inserted), then
+    // the GUI thread adds, uploads and draws it; the job ends after that (finished).
+    double checkStarted = -1.0, readApplied = -1.0;
+    const auto onStarted = QObject::connect(&window->specimens(), &QAbstractItemModel::rowsAboutToBeInserted, [&] {
+      if (checkStarted < 0) checkStarted = clock.nsecsElapsed() * 1e-9;
+    });
+    const auto onFinished = QObject::connect(&window->tasks(), &ms::gui::TaskRunner::finished, [&] {
+      if (readApplied < 0) readApplied = clock.nsecsElapsed() * 1e-9;
+    });
     clock.start();
     beat.start();
     heartbeat.start();
@@ -438,7 +447,11 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
     ASSERT_TRUE(waitFor([&] { return window->specimens().count() == 1 && window->specimens().specimen(0).report.has_value(); }, 60000));
     checked.push_back(clock.nsecsElapsed() * 1e-9);
     heartbeat.stop();
+    QObject::disconnect(onStarted);
+    QObject::disconnect(onFinished);
     gaps.push_back(gap);
+    readInWindow.push_back(checkStarted);
+    applyInWindow.push_back(readApplied - checkStarted);
     EXPECT_TRUE(window->specimens().specimen(0).report->validGenus0);
     EXPECT_EQ(window->specimens().specimen(0).mesh->triangleCount(), 1310720);
     ASSERT_TRUE(waitFor([&] { return !window->tasks().busy(); }));
@@ -456,9 +469,11 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
     window->scene().refresh();
     uploading.push_back(clock.nsecsElapsed() * 1e-9);
   }
-  std::printf("[ timing ] 1,310,720 triangles, medians of 3: open to shown %.2f s, to checked %.2f s, largest "
-              "event-loop gap %.0f ms; alone: read %.2f s, topology check %.2f s, upload + first render %.2f s\n",
-              median(shown), median(checked), median(gaps), median(reading), median(checking), median(uploading));
+  std::printf("[ timing ] 1,310,720 triangles, medians of 3: open to shown %.2f s (read job %.2f s, then on the GUI "
+              "thread add + upload + first render %.2f s), to checked %.2f s, largest event-loop gap %.0f ms; alone: "
+              "read %.2f s, topology check %.2f s, upload + first render %.2f s\n",
+              median(shown), median(readInWindow), median(applyInWindow), median(checked), median(gaps), median(reading),
+              median(checking), median(uploading));
   saveScreenshot(*window, "open_level8.png");
 }
 
