@@ -17,8 +17,6 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QProgressBar>
-#include <QPushButton>
 #include <QStatusBar>
 #include <QTableView>
 #include <QTextBrowser>
@@ -30,6 +28,7 @@
 #include "app/gui/annotation_actions.h"
 #include "app/gui/prepare_reaction.h"
 #include "app/gui/reactions.h"
+#include "app/gui/task_status.h"
 #include "core/common/errors.h"
 
 namespace ms::gui {
@@ -53,10 +52,7 @@ MainWindow::MainWindow(bool batch, QWidget* parent) : QMainWindow(parent), batch
   context_ = std::make_unique<AppContext>(AppContext{
       document_, selection_, *scene_, tasks_, this,
       [this](const QString& title, const QString& message) { reportError(title, message); },
-      [this](const QString& message) {
-        statusBar()->showMessage(message, 15000);
-        statusMessageIsResult_ = true;
-      },
+      [this](const QString& message) { taskStatus_->showMessage(message); },
       [this](const QStringList& files) { session_->openFiles(files); }, [this] { return session_->lastFolder(); },
       *specimenView_, [this](int row) { selectRow(row); }});
   annotation_ = std::make_unique<AnnotationController>(*context_);
@@ -69,13 +65,14 @@ MainWindow::MainWindow(bool batch, QWidget* parent) : QMainWindow(parent), batch
     emit currentSpecimenChanged(row);
   });
   connect(autosave_.get(), &AutosaveController::failed, this,
-          [this](const QString& message) { statusBar()->showMessage(tr("Recovery file not written: %1").arg(message), 10000); });
+          [this](const QString& message) { taskStatus_->showMessage(tr("Recovery file not written: %1").arg(message)); });
   connect(scene_, &SceneWidget::renderFailed, this,
           [this](const QString& message) { reportError(tr("3D view unavailable"), message); });
   tasks_.setErrorHandler([this](const QString& title, std::exception_ptr error) { handleTaskError(title, error); });
   buildDocks();
   buildMenus();
-  buildStatusBar();
+  taskStatus_ = new TaskStatus(*statusBar(), tasks_, meshInfo_);
+  statusBar()->showMessage(tr("Ready. Open a project or meshes (Ctrl+O), or add meshes by dropping them here."));
   connectDocument();
   updateTitle();
 }
@@ -266,41 +263,6 @@ void MainWindow::buildMenus() {
   connect(about, &QAction::triggered, this, [this] { showAboutDialog(this); });
 }
 
-void MainWindow::buildStatusBar() {
-  progressBar_ = new QProgressBar;
-  progressBar_->setRange(0, 1000);
-  progressBar_->setMaximumWidth(220);
-  progressBar_->setTextVisible(false);
-  progressBar_->hide();
-  cancelButton_ = new QPushButton(tr("Cancel"));
-  cancelButton_->hide();
-  statusBar()->addPermanentWidget(meshInfo_);
-  statusBar()->addPermanentWidget(progressBar_);
-  statusBar()->addPermanentWidget(cancelButton_);
-  connect(cancelButton_, &QPushButton::clicked, &tasks_, &TaskRunner::cancel);
-  connect(&tasks_, &TaskRunner::started, this, [this](const QString& title) {
-    statusMessageIsResult_ = false;
-    statusBar()->showMessage(title);
-    progressBar_->setValue(0);
-    progressBar_->show();
-    cancelButton_->show();
-  });
-  connect(&tasks_, &TaskRunner::progressed, this, [this](double fraction, const QString& stage) {
-    progressBar_->setValue(static_cast<int>(fraction * 1000));
-    statusBar()->showMessage(stage);
-  });
-  // A finished job clears its own progress text, not the message its result left (e.g. a proposal's fit).
-  connect(&tasks_, &TaskRunner::finished, this, [this] {
-    if (!statusMessageIsResult_) statusBar()->clearMessage();
-    statusMessageIsResult_ = false;
-  });
-  connect(&tasks_, &TaskRunner::idle, this, [this] {
-    progressBar_->hide();
-    cancelButton_->hide();
-  });
-  statusBar()->showMessage(tr("Ready. Open a project or meshes (Ctrl+O), or add meshes by dropping them here."));
-}
-
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!maybeKeepChanges()) {
     event->ignore();
@@ -364,7 +326,7 @@ void MainWindow::handleTaskError(const QString& title, std::exception_ptr error)
   try {
     std::rethrow_exception(error);
   } catch (const ms::CancelledError&) {
-    statusBar()->showMessage(tr("%1: cancelled.").arg(title), 5000);
+    taskStatus_->showMessage(tr("%1: cancelled.").arg(title), 5000);
   } catch (const ms::Error& e) {
     reportError(title, QString::fromStdString(e.what()));
   } catch (const std::bad_alloc&) {

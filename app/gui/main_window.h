@@ -21,13 +21,13 @@
 #include "app/gui/template_panel.h"
 
 class QLabel;
-class QProgressBar;
-class QPushButton;
 class QTableView;
 class QTextBrowser;
 class QUndoStack;
 
 namespace ms::gui {
+
+class TaskStatus;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -84,7 +84,6 @@ protected:
 private:
   void buildMenus();
   void buildDocks();
-  void buildStatusBar();
   void connectDocument();
   void updateTitle();
   void handleTaskError(const QString& title, std::exception_ptr error);
@@ -92,7 +91,6 @@ private:
   bool batch_;
   bool docksSized_ = false;
   int errorCount_ = 0;
-  bool statusMessageIsResult_ = false;  // a message was shown since the job started (its result): kept
   ProjectDocument document_;
   AnnotationSelection selection_;
   TaskRunner tasks_;
@@ -107,8 +105,7 @@ private:
   AnnotationPanel* annotationPanel_ = nullptr;
   TemplatePanel* templatePanel_ = nullptr;
   QTableView* specimenTable_ = nullptr;
-  QProgressBar* progressBar_ = nullptr;
-  QPushButton* cancelButton_ = nullptr;
+  TaskStatus* taskStatus_ = nullptr;
 };
 
 }  // namespace ms::gui
