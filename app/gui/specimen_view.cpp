@@ -19,6 +19,10 @@ SpecimenView::SpecimenView(ProjectDocument& document, AnnotationSelection& selec
 
 namespace {
 
+// How far the first view turns from the pure lateral one (posed frame: +y left, +z superior, +x anterior).
+constexpr double kObliqueSuperior = 0.55;
+constexpr double kObliqueAnterior = 0.45;
+
 const Specimen* currentSpecimen(const ProjectDocument& document, const AnnotationSelection& selection) {
   const int row = selection.specimen();
   return row >= 0 && row < document.specimens().count() ? &document.specimens().specimen(row) : nullptr;
@@ -61,7 +65,9 @@ void SpecimenView::fitCamera() {
     return;
   }
   // The pose from the template's midplane landmarks where this specimen has three placed, else
-  // the principal axes; the camera on the left side (the figures' default), superior up.
+  // the principal axes; the camera on the left side (the figures' default) raised towards superior
+  // and anterior, superior up: the midplane landmarks then lie on the visible surface, not on its
+  // outline, and the left side's landmarks face the camera.
   const LandmarkTemplate& t = document_.landmarkTemplate();
   viz::PoseOptions options;
   std::vector<LabelledPoint> landmarks;
@@ -74,9 +80,12 @@ void SpecimenView::fitCamera() {
   if (const auto it = t.directions.find("superior"); it != t.directions.end()) options.superiorLandmark = it->second;
   try {
     const viz::Pose pose = viz::canonicalPose(s->mesh->vertices, landmarks, options);
-    const viz::CameraDirection camera = viz::cameraDirection(viz::CameraPreset::Left);
+    const viz::CameraDirection left = viz::cameraDirection(viz::CameraPreset::Left);
+    const Vec3 direction = (left.direction + kObliqueSuperior * viz::cameraDirection(viz::CameraPreset::Superior).direction +
+                            kObliqueAnterior * viz::cameraDirection(viz::CameraPreset::Anterior).direction)
+                               .normalized();
     // posed = R (p - c): a posed-frame direction d is R^T d in the world.
-    scene_.view().setCameraFitting(pose.rotation.transpose() * camera.direction, pose.rotation.transpose() * camera.up);
+    scene_.view().setCameraFitting(pose.rotation.transpose() * direction, pose.rotation.transpose() * left.up);
   } catch (const ms::Error&) {
     scene_.view().resetCamera();  // a degenerate surface (e.g. all points on a line): the default view
   }

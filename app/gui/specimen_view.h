@@ -1,8 +1,9 @@
 #pragma once
 // What the window shows of the current specimen: its surface in the 3D view (edges, colour field),
 // its check report and the status bar's mesh line, redrawn when the selection or the specimen
-// changes. A new specimen starts in the lateral view of its canonical pose (viz/views/view_pose.h:
-// the template's midplane landmarks where it has three, else the principal axes), as the figures do.
+// changes. A new specimen starts in a raised lateral view of its canonical pose (viz/views/view_pose.h:
+// the template's midplane landmarks where it has three, else the principal axes): from the left
+// as the figures, turned towards superior and anterior so that no landmark sits on the outline.
 #include <QObject>
 #include <string>
 

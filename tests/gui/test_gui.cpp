@@ -174,7 +174,11 @@ TEST(GuiScreenshot, OpensAProjectAndShowsTheFirstSpecimensLandmarks) {
   ms::writePly(folder / "coarse_ball.ply", ms::makeIcosphere(1));
   {
     std::ofstream landmarks(folder / "ball.csv");
-    landmarks << "name,x,y,z\npole,0,1.5,0\nequator,2,0,0\n";
+    // "pole" where the first view's centre ray meets the ellipsoid: direction (0.45, 1, 0.55)
+    // (left, raised towards superior and anterior), scaled onto x²/4 + y²/2.25 + z² = 1.
+    const ms::Vec3 d = ms::Vec3(0.45, 1.0, 0.55).normalized();
+    const ms::Vec3 pole = d / std::sqrt(std::pow(d.x() / 2.0, 2) + std::pow(d.y() / 1.5, 2) + std::pow(d.z(), 2));
+    landmarks << "name,x,y,z\npole," << pole.x() << "," << pole.y() << "," << pole.z() << "\nequator,2,0,0\n";
     std::ofstream coarseLandmarks(folder / "coarse_ball.csv");
     coarseLandmarks << "name,x,y,z\npole,0,0,1\nequator,,,\n";  // one missing
     std::ofstream project(folder / "study.json");
@@ -188,8 +192,8 @@ TEST(GuiScreenshot, OpensAProjectAndShowsTheFirstSpecimensLandmarks) {
   ASSERT_TRUE(screenshot.problem.empty()) << screenshot.problem;
   const QImage& image = screenshot.image;
   const int x = screenshot.x, y = screenshot.y, w = screenshot.w, h = screenshot.h;
-  // The first specimen in its lateral view (the camera on the +y side of its canonical pose, superior
-  // up): the landmark on +y (red) sits at the centre, the surface (bone) right beside it.
+  // The first specimen in its first view (from +y, the left, raised towards +z and +x of its
+  // canonical pose): the landmark on that ray (red) sits at the centre, the surface (bone) beside it.
   const QColor centre = image.pixelColor(x + w / 2, y + h / 2);
   EXPECT_GT(centre.red(), centre.green() + 40) << "no landmark sphere at the view centre";
   EXPECT_GT(centre.red(), centre.blue() + 40);
