@@ -348,6 +348,7 @@ TEST(AnnotationWindow, RunUsesUnsavedEditsAndProposesThroughTheSphere) {
   panel.setDocument(&window.document());
   window.resize(1256, 668);
   window.findChild<QAction*>(QStringLiteral("actionRunAnalysis"))->trigger();  // shows the dock
+  waitFor([] { return false; }, 300);  // the relayout and its render are not the run's
   auto analysis = runFromWindow(panel, window, folder / "results_edit");
   ASSERT_TRUE(analysis);
   const ms::SpecimenResults& first = analysis->results().specimens[0];
