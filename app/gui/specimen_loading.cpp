@@ -36,12 +36,16 @@ void dropShownProperties(std::vector<std::string>& notes, const std::vector<Scal
 }
 
 // Reads and checks one mesh; read errors land in specimen.loadError, cancellation propagates.
-void readAndCheck(Specimen& specimen, const Progress& progress, std::vector<std::string>& failures) {
+void readAndCheck(Specimen& specimen, const Progress& progress, std::vector<std::string>& failures, bool check = true) {
   try {
     progress.step(0.0, "Reading " + specimen.meshPath.filename().string());
     MeshReadInfo info;
     auto mesh = std::make_shared<TriangleMesh>(viz::loadMesh(specimen.meshPath, &info));
-    if (meshFormatFromPath(specimen.meshPath) == MeshFormat::Ply) {
+    // The fields are a second pass over the file: only when the reader saw properties besides x, y, z.
+    const bool extraProperties = std::any_of(info.notes.begin(), info.notes.end(), [](const std::string& note) {
+      return note.rfind("Ignored vertex properties: ", 0) == 0;
+    });
+    if (meshFormatFromPath(specimen.meshPath) == MeshFormat::Ply && extraProperties) {
       std::vector<ScalarField> fields = readPlyVertexScalars(specimen.meshPath);
       dropShownProperties(info.notes, fields);
       for (ScalarField& field : fields) {
@@ -54,8 +58,10 @@ void readAndCheck(Specimen& specimen, const Progress& progress, std::vector<std:
       }
     }
     specimen.readInfo = std::move(info);
-    progress.step(0.4, "Checking " + specimen.meshPath.filename().string());
-    specimen.report = checkTopology(*mesh, {}, progress.sub(0.4, 1.0));
+    if (check) {
+      progress.step(0.4, "Checking " + specimen.meshPath.filename().string());
+      specimen.report = checkTopology(*mesh, {}, progress.sub(0.4, 1.0));
+    }
     specimen.mesh = std::move(mesh);
   } catch (const CancelledError&) {
     throw;
@@ -74,14 +80,15 @@ bool isProjectFile(const std::filesystem::path& path) {
   return extension == ".json";
 }
 
-SpecimenLoadResult loadMeshSpecimens(const std::vector<std::filesystem::path>& files, const Progress& progress) {
+SpecimenLoadResult loadMeshSpecimens(const std::vector<std::filesystem::path>& files, const Progress& progress,
+                                     bool checkTopology) {
   SpecimenLoadResult result;
   const double n = static_cast<double>(std::max<std::size_t>(files.size(), 1));
   for (std::size_t i = 0; i < files.size(); ++i) {
     Specimen specimen;
     specimen.id = files[i].stem().string();
     specimen.meshPath = files[i];
-    readAndCheck(specimen, progress.sub(i / n, (i + 1) / n), result.failures);
+    readAndCheck(specimen, progress.sub(i / n, (i + 1) / n), result.failures, checkTopology);
     if (specimen.mesh) result.specimens.push_back(std::move(specimen));
   }
   progress.step(1.0, "Done");

@@ -12,7 +12,8 @@ namespace ms::gui {
 class SpecimenModel : public QAbstractTableModel {
   Q_OBJECT
 public:
-  enum Column { IdColumn, GroupColumn, LandmarksColumn, VerticesColumn, TrianglesColumn, CheckColumn, ColumnCount };
+  // The check beside the landmarks, where a narrow panel still shows it; sizes last.
+  enum Column { IdColumn, GroupColumn, LandmarksColumn, CheckColumn, VerticesColumn, TrianglesColumn, ColumnCount };
   // Asked for an id or group edit from the table (row, column, new text); true when accepted.
   using EditHandler = std::function<bool(int, Column, const std::string&)>;
 
@@ -38,6 +39,9 @@ public:
   void setLandmarks(int row, SpecimenPoints points);
   void setText(int row, Column column, const std::string& text);  // IdColumn or GroupColumn
   void setLandmarkFile(int row, const std::filesystem::path& path, bool modified);
+  // The topology check's report, when it finishes after the specimen was added (no undo: it is
+  // derived from the mesh, which does not change).
+  void setReport(int row, TopologyReport report);
 
 private:
   std::vector<Specimen> specimens_;

@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 #include <fstream>
 
+#include "app/gui/project_document.h"
 #include "app/gui/results/run_report_rows.h"
 #include "core/common/errors.h"
 
@@ -44,16 +45,22 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
   levelSpin_->setRange(0, 8);
   levelSpin_->setValue(7);
   levelSpin_->setToolTip(tr("Icosphere level of the consistent remesh: 10·4^L + 2 vertices (7: 163,842)."));
-  overwriteBox_ = new QCheckBox(tr("Replace an existing results folder (only once the new run has finished)"));
+  overwriteBox_ = new QCheckBox(tr("Replace an existing results folder"));
+  overwriteBox_->setToolTip(tr("The old folder is replaced only once the new run has finished."));
   runButton_ = new QPushButton(tr("Run Analysis"));
   runButton_->setObjectName(QStringLiteral("runAnalysisButton"));
   cancelButton_ = new QPushButton(tr("Cancel"));
   cancelButton_->setObjectName(QStringLiteral("cancelAnalysisButton"));
   cancelButton_->setEnabled(false);
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(runButton_);
-  buttons->addWidget(cancelButton_);
-  buttons->addStretch(1);
+  // Level, replace and the buttons on one line, progress and stage on the next: the dock stays low
+  // enough for the 3D view on a 1366 x 768 screen.
+  auto* settingsRow = new QHBoxLayout;
+  settingsRow->addWidget(levelSpin_);
+  settingsRow->addSpacing(12);
+  settingsRow->addWidget(overwriteBox_);
+  settingsRow->addStretch(1);
+  settingsRow->addWidget(runButton_);
+  settingsRow->addWidget(cancelButton_);
   progress_ = new QProgressBar;
   progress_->setRange(0, 1000);
   progress_->setFormat(QStringLiteral("%p%"));
@@ -67,21 +74,25 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
                                      tr("Folds"), tr("Angle dist. (°)"), tr("Area dist."), tr("Time (s)")});
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->hide();
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
   table_->setAlternatingRowColors(true);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setWordWrap(false);
-  table_->setMinimumHeight(4 * table_->fontMetrics().height());
+  table_->setMinimumHeight(3 * table_->fontMetrics().height());
 
+  progress_->setMaximumWidth(260);
+  auto* progressRow = new QHBoxLayout;
+  progressRow->addWidget(progress_, 1);
+  progressRow->addWidget(stageLabel_, 3);
   auto* form = new QFormLayout;
+  form->setVerticalSpacing(4);
   form->addRow(tr("Project:"), projectLabel_);
   form->addRow(tr("Output folder:"), outputRow);
-  form->addRow(tr("Sampling level:"), levelSpin_);
-  form->addRow(QString(), overwriteBox_);
+  form->addRow(tr("Sampling level:"), settingsRow);
   auto* layout = new QVBoxLayout(this);
+  layout->setSpacing(4);
   layout->addLayout(form);
-  layout->addLayout(buttons);
-  layout->addWidget(progress_);
-  layout->addWidget(stageLabel_);
+  layout->addLayout(progressRow);
   layout->addWidget(table_, 1);
 
   connect(runButton_, &QPushButton::clicked, this, &AnalysisPanel::startRun);
@@ -93,6 +104,7 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
   });
   connect(&run_, &AnalysisRun::finished, this, [this](const QString& dir, bool partial, const QString& summary) {
     setRunning(false);
+    if (document_ != nullptr) document_->setAnalysis(run_.analysis());
     progress_->setValue(1000);
     stageLabel_->setText((partial ? tr("Finished with failures: ") : tr("Finished: ")) + summary +
                          tr(". Largest event-loop gap %1 ms.").arg(largestGapMs_, 0, 'f', 0));
@@ -117,9 +129,35 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
 
 void AnalysisPanel::setProjectFile(const QString& path) {
   projectFile_ = path;
-  projectLabel_->setText(path.isEmpty() ? tr("No project open: open one with File > Open Project.") : path);
   if (!path.isEmpty() && outputEdit_->text().isEmpty())
     outputEdit_->setText(QFileInfo(path).absolutePath() + QStringLiteral("/results"));
+  showSource();
+}
+
+void AnalysisPanel::setDocument(ProjectDocument* document) {
+  document_ = document;
+  if (document_ == nullptr) return;
+  const auto update = [this] {
+    const std::filesystem::path file = document_->file();
+    if (!file.empty()) setProjectFile(QString::fromStdString(file.string()));
+    else showSource();
+  };
+  connect(document_, &ProjectDocument::fileChanged, this, update);
+  connect(&document_->undoStack(), &QUndoStack::cleanChanged, this, [this] { showSource(); });
+  update();
+}
+
+void AnalysisPanel::showSource() {
+  if (document_ != nullptr) {
+    const int count = document_->specimens().count();
+    projectLabel_->setText(count == 0 ? tr("No specimens yet: open a project or add meshes.")
+                                      : tr("%1 as it is in the window (%2 specimens%3)")
+                                            .arg(document_->displayName())
+                                            .arg(count)
+                                            .arg(document_->isModified() ? tr(", unsaved edits included") : QString()));
+    return;
+  }
+  projectLabel_->setText(projectFile_.isEmpty() ? tr("No project open: open one with File > Open Project.") : projectFile_);
 }
 
 void AnalysisPanel::setOutputFolder(const QString& path) { outputEdit_->setText(path); }
@@ -127,7 +165,8 @@ void AnalysisPanel::setSamplingLevel(int level) { levelSpin_->setValue(level); }
 
 void AnalysisPanel::startRun() {
   if (run_.running()) return;
-  if (projectFile_.isEmpty()) {
+  const bool fromDocument = document_ != nullptr && document_->specimens().count() > 0;
+  if (!fromDocument && projectFile_.isEmpty()) {
     stageLabel_->setText(tr("Open a project first (File > Open Project)."));
     return;
   }
@@ -136,7 +175,8 @@ void AnalysisPanel::startRun() {
     return;
   }
   AnalysisRunRequest request;
-  request.projectFile = projectFile_.toStdString();
+  if (fromDocument) request = analysisRequestFromDocument(*document_);
+  else request.projectFile = projectFile_.toStdString();
   request.outputDir = outputEdit_->text().trimmed().toStdString();
   request.samplingLevel = levelSpin_->value();
   request.overwrite = overwriteBox_->isChecked();
