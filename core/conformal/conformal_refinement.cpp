@@ -6,6 +6,7 @@
 
 #include "core/common/errors.h"
 #include "core/common/parallel_for.h"
+#include "core/mesh/sphere_folds.h"
 
 namespace ms {
 namespace {
@@ -84,7 +85,7 @@ void tangentConformalGradient(const std::vector<Triangle>& triangles, const Conf
 }
 
 bool positivelyOriented(const Triangle& tri, const std::vector<Vec3>& f) {
-  return f[tri[0]].dot(f[tri[1]].cross(f[tri[2]])) > 0.0;
+  return !isFoldedOnSphere(f[tri[0]], f[tri[1]], f[tri[2]]);
 }
 
 }  // namespace
@@ -139,18 +140,40 @@ ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surfac
     });
     ++result.iterations;
     if (!(slope < 0.0)) break;
+    // Fold-safe step: vertices of triangles that the trial would turn over keep their place
+    // (rounds until no positive triangle turns), so one tight spot does not stall every vertex.
+    // A step that would fold too many is shortened instead (the held-back set grows from fold to fold).
+    std::vector<char> frozen(n, 0);
+    double frozenSlope = 0.0;
     double step = 1.0, trialEnergy = energy;
     bool accepted = false;
+    const int maxFrozen = std::max(1, static_cast<int>(options.maxFrozenFraction * n));
     for (int halving = 0; halving <= options.maxHalvings && !accepted; ++halving, step *= 0.5) {
+      std::fill(frozen.begin(), frozen.end(), 0);
+      frozenSlope = 0.0;
+      int frozenCount = 0;
       parallelFor(n, threads, [&](std::int64_t v) {
-        trial[v] = (sphere[v] + step * direction.row(v).transpose()).normalized();
+        trial[v] = frozen[v] ? sphere[v] : Vec3((sphere[v] + step * direction.row(v).transpose()).normalized());
       });
+      bool foldFree = false;
+      for (int round = 0; round < options.freezeRounds && !foldFree && frozenCount <= maxFrozen; ++round) {
+        foldFree = true;
+        for (std::int64_t t = 0; t < triangleCount; ++t) {
+          if (!wasPositive[t] || positivelyOriented(triangles[t], trial)) continue;
+          foldFree = false;
+          for (int v : triangles[t]) {
+            if (frozen[v]) continue;
+            frozen[v] = 1;
+            trial[v] = sphere[v];
+            frozenSlope += direction.row(v).dot(gradient.row(v));
+            ++frozenCount;
+          }
+        }
+      }
+      if (!foldFree || frozenCount > maxFrozen || !(slope - frozenSlope < 0.0)) continue;
       trialEnergy = conformalEnergy(triangles, weights, trial, threads);
-      if (!(trialEnergy <= energy + 1e-4 * step * slope)) continue;
-      const double newFolds = parallelSum(triangleCount, threads, [&](std::int64_t t) {
-        return wasPositive[t] && !positivelyOriented(triangles[t], trial) ? 1.0 : 0.0;
-      });
-      accepted = newFolds == 0.0;
+      accepted = trialEnergy <= energy + 1e-4 * step * (slope - frozenSlope);
+      if (accepted) result.frozenVertices += frozenCount;
     }
     if (!accepted) {
       ++result.rejectedSteps;

@@ -19,6 +19,8 @@ struct ConformalRefinementOptions {
   int iterations = 6;               // preconditioned steps at most
   double relativeDecrease = 1e-4;   // stop when a step lowers E_C by less than this fraction
   int maxHalvings = 12;             // line-search backtracking steps
+  int freezeRounds = 8;             // rounds of holding back the vertices of triangles a step would fold
+  double maxFrozenFraction = 0.01;  // more held back than this share of the vertices: shorter step
   int threads = 0;                  // loop threads; 0: the hardware's. Results do not depend on it.
 };
 
@@ -27,6 +29,7 @@ struct ConformalRefinementResult {
   double finalEnergy = 0.0;
   int iterations = 0;
   int rejectedSteps = 0;  // iterations whose line search found no fold-free decrease
+  int frozenVertices = 0; // vertex moves held back because they would have folded a triangle
 };
 
 // What the refinement needs from the surface alone, so it can be computed ahead (for example while

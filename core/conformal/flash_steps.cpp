@@ -75,7 +75,8 @@ constexpr double kMaxBeltramiNorm = 0.999;
 }  // namespace
 
 NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
-                                       const std::function<SurfaceSpdSolver&()>& solver) {
+                                       const std::function<SurfaceSpdSolver&()>& solver,
+                                       const NorthPoleStepOptions& options) {
   NorthPoleStepResult result;
   const int n = surface.vertexCount();
   result.bigTriangle = mostRegularTriangle(surface);
@@ -102,7 +103,7 @@ NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const Closed
     if (!allFinite(planar)) return false;
     return !requireEmbedding || countPlanarFolds(surface, result.bigTriangle, planar) == 0;
   };
-  bool ok = cotangentLaplacianValues(surface, graph, values) && solveWith(true);
+  bool ok = cotangentLaplacianValues(surface, graph, values) && solveWith(options.clampWeightsWhenFolded);
   if (!ok && cotangentLaplacianValues(surface, graph, values)) {
     // Negative cotangent weights (non-Delaunay edges) can fold the harmonic map; with every weight
     // positive it is an embedding (Floater 2003).

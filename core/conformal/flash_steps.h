@@ -28,8 +28,14 @@ struct NorthPoleStepResult {
 // only once the first system is assembled (its symbolic analysis may still be running on another
 // thread until then); on return it holds the factorization of that matrix (identity rows at the
 // big triangle), reused by the refinement.
+struct NorthPoleStepOptions {
+  // Raise negative cotangent weights when the planar harmonic map folds (an embedding, but a
+  // globally different map); false keeps FLASH's map and leaves its folds to a later repair.
+  bool clampWeightsWhenFolded = true;
+};
 NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
-                                       const std::function<SurfaceSpdSolver&()>& solver);
+                                       const std::function<SurfaceSpdSolver&()>& solver,
+                                       const NorthPoleStepOptions& options = {});
 
 struct SouthPoleStepResult {
   int fixedVertices = 0;

@@ -15,6 +15,8 @@
 #include "core/conformal/conformal_refinement.h"
 #include "core/conformal/flash_steps.h"
 #include "core/conformal/fold_untangling.h"
+#include "core/conformal/local_conformal_polish.h"
+#include "core/mesh/sphere_folds.h"
 #include "core/conformal/mobius_centring.h"
 #include "core/conformal/sparse_spd_solver.h"
 
@@ -65,14 +67,33 @@ void applySouthPoleStep(const TriangleMesh& surface, const ClosedSurfaceGraph& g
                     " fixed vertices (attempt " + std::to_string(south.attempts) + ").");
 }
 
-// Folded or degenerate spherical triangles after the FLASH steps are untangled (the refinement
-// never creates a fold, so a fold-free start gives a fold-free result). False when there were none.
-bool untangleFolds(const TriangleMesh& surface, std::vector<Vec3>& sphere, std::vector<std::string>& notes) {
+// Folded spherical triangles after the FLASH steps are repaired locally (local_conformal_polish.h:
+// kernel untangling of single vertices, then Floater re-embedding of growing regions in a gnomonic
+// chart, each followed by the MIPS barrier descent); the refinement never folds a triangle that is
+// not folded, so a fold-free start gives a fold-free result. False when there was nothing to repair.
+bool repairFolds(const TriangleMesh& surface, const ConformalRefinementSurface& refinementSurface,
+                 std::vector<Vec3>& sphere, std::vector<std::string>& notes) {
+  if (countSphericalFolds(surface.triangles, sphere) == 0) return false;
+  LocalPolishOptions repair;
+  repair.sweeps = 0;
+  const LocalPolishResult repaired =
+      polishSphericalMapLocally(surface.triangles, refinementSurface.cornerWeights, sphere, repair);
+  notes.push_back("Fold repair: " + std::to_string(repaired.initialFolds) + " folded spherical triangles; " +
+                  std::to_string(repaired.untangleMoves) + " single-vertex moves and " +
+                  std::to_string(repaired.repairedRegions) + " re-embedded regions (" +
+                  std::to_string(repaired.repairedVertices) + " vertices) left " + std::to_string(repaired.finalFolds) +
+                  " folded.");
+  return true;
+}
+
+// Nearly degenerate spherical triangles (shape quality below 1e-2: a later deformation of the
+// sphere, the landmark flow, could turn them) are widened by local Tutte steps (fold_untangling.h).
+bool widenDegenerate(const TriangleMesh& surface, std::vector<Vec3>& sphere, std::vector<std::string>& notes) {
   const FoldUntanglingOptions untangling;
   if (countBadSphericalTriangles(surface.triangles, sphere, untangling.minShapeQuality) == 0) return false;
   const FoldUntanglingResult untangled = untangleSphericalMap(surface.triangles, sphere, untangling);
-  notes.push_back("Untangling: " + std::to_string(untangled.initialFolds) + " folded and " +
-                  std::to_string(untangled.initialDegenerate) + " degenerate spherical triangles after the FLASH steps; " +
+  notes.push_back("Widening: " + std::to_string(untangled.initialFolds) + " folded and " +
+                  std::to_string(untangled.initialDegenerate) + " degenerate spherical triangles; " +
                   std::to_string(untangled.movedVertices) + " vertex moves in " + std::to_string(untangled.sweeps) +
                   " sweeps left " + std::to_string(untangled.finalFolds) + " folded and " +
                   std::to_string(untangled.finalDegenerate) + " degenerate.");
@@ -96,7 +117,15 @@ static void mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGr
                        const ConformalRefinementSurface& refinementSurface, const SphericalConformalMapOptions& options,
                        StageClock& clock, SphericalMapResult& result, const Progress& progress) {
   const std::vector<double>& areas = qualityReference.vertexAreas;
-  NorthPoleStepResult north = flashNorthPoleStep(surface, graph, analysedSolver);
+  // FLASH's cotangent map even where its negative weights fold it: the folds are few and local and
+  // are repaired below, whereas raising the weights everywhere (the embedding) costs distortion on
+  // every surface with obtuse triangles (measured on S1_pial_lh: 8.1 against 2.0 degrees).
+  NorthPoleStepOptions northOptions;
+  northOptions.clampWeightsWhenFolded = options.clampFoldingWeights;
+  NorthPoleStepResult north = flashNorthPoleStep(surface, graph, analysedSolver, northOptions);
+  if (north.clampedWeights > 0)
+    result.notes.push_back("The harmonic step raised " + std::to_string(north.clampedWeights) +
+                           " negative cotangent weights (an embedding in the plane).");
   std::vector<Vec3> sphere = std::move(north.sphere);
   clock.finish("north_pole_step");
 
@@ -113,9 +142,10 @@ static void mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGr
     clock.finish("mobius_centring");
   }
 
-  if (untangleFolds(surface, sphere, result.notes)) {
+  const bool repaired = repairFolds(surface, refinementSurface, sphere, result.notes);
+  if (widenDegenerate(surface, sphere, result.notes) || repaired) {
     if (options.centreMass) centreOnSphere(sphere, areas, centring);
-    clock.finish("untangling");
+    clock.finish("fold_repair");
   }
 
   if (options.refinementIterations > 0) {
@@ -136,6 +166,9 @@ static void mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGr
     if (options.centreMass) centreOnSphere(sphere, areas, centring);
     clock.finish("refinement");
   }
+  // The centring's Möbius map can turn a near-degenerate triangle: repair and centre again.
+  for (int round = 0; round < 3 && repairFolds(surface, refinementSurface, sphere, result.notes); ++round)
+    if (options.centreMass) centreOnSphere(sphere, areas, centring);
 
   requireFiniteMap(sphere);
 
@@ -174,8 +207,7 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
   clock.finish("topology");
   // Surface-only work for the later stages, done here while the ordering may still be running.
   const ConformalQualityReference qualityReference = conformalQualityReference(surface);
-  const ConformalRefinementSurface refinementSurface =
-      options.refinementIterations > 0 ? prepareConformalRefinement(surface, options.threads) : ConformalRefinementSurface{};
+  const ConformalRefinementSurface refinementSurface = prepareConformalRefinement(surface, options.threads);
 
   progress.step(0.1, "ordering the sparse system");
   SurfaceSpdSolver* solver = nullptr;
@@ -214,9 +246,7 @@ SphericalMapResult SphericalConformalMapper::map(const TriangleMesh& surface, co
   progress.step(0.0, "checking the surface");
   requireFiniteVertices(surface);
   const ConformalQualityReference qualityReference = conformalQualityReference(surface);
-  const ConformalRefinementSurface refinementSurface = options_.refinementIterations > 0
-                                                           ? prepareConformalRefinement(surface, options_.threads)
-                                                           : ConformalRefinementSurface{};
+  const ConformalRefinementSurface refinementSurface = prepareConformalRefinement(surface, options_.threads);
   clock.finish("surface_data");
   SurfaceSpdSolver& solver = *solver_;
   mapCheckedSurface(surface, *graph_, [&solver]() -> SurfaceSpdSolver& { return solver; }, qualityReference,

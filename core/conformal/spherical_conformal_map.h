@@ -37,6 +37,9 @@ struct SphericalConformalMapOptions {
   bool centreMass = true;
   double massCentreTolerance = 1e-10;
   int massCentreMaxIterations = 100;
+  // Raise negative cotangent weights where FLASH's planar harmonic map folds (the old behaviour:
+  // an embedding in the plane, but more distortion); by default the folds are repaired locally.
+  bool clampFoldingWeights = false;
   // Threads for the data-parallel loops (0: the hardware's). The output does not depend on it.
   int threads = 0;
 };

@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 // Raise when the conformal map's output changes for the same input and options (its entries then
 // stop matching); the program version is part of the key too.
-constexpr int kConformalMapRevision = 2;
+constexpr int kConformalMapRevision = 3;
 constexpr char kMagic[8] = {'M', 'S', 'C', 'M', 'A', 'P', '0', '1'};
 constexpr const char* kEntrySuffix = ".map";
 // Header: magic, payload size, payload checksum.
@@ -180,6 +180,7 @@ std::string ConformalMapCache::key(const std::string& meshHash, const SphericalC
   hasher.addValue(options.centreMass);
   hasher.addValue(options.massCentreTolerance);
   hasher.addValue(options.massCentreMaxIterations);
+  hasher.addValue(options.clampFoldingWeights);
   hasher.addString(MORPHOSPHERE_VERSION);
   hasher.addValue(kConformalMapRevision);
   return hasher.hex();

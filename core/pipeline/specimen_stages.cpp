@@ -210,6 +210,11 @@ SpecimenConformalMap mapSpecimenToSphere(const SpecimenResults& specimen, const 
   } catch (const InvalidInputError& e) {
     throw InvalidInputError("Specimen '" + specimen.entry.id + "': " + e.what());
   }
+  // A folded map would fold the remesh: this specimen fails (the others go on), as in `map`.
+  if (map.quality.foldedTriangles > 0)
+    throw NumericalError("Specimen '" + specimen.entry.id + "': its spherical conformal map folds " +
+                         std::to_string(map.quality.foldedTriangles) +
+                         " triangles; remesh it more evenly (morphosphere-cli prepare --edge-length) and run again.");
   result.sphere = std::move(map.sphere.vertices);
   result.quality = map.quality;
   result.notes = std::move(map.notes);

@@ -2,6 +2,7 @@
 // are 1.26 (brain), 1.30 (lion) and 0.91 (david) degrees of mean |angle distortion|, no folds.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "core/conformal/spherical_conformal_map.h"
@@ -10,7 +11,12 @@
 namespace ms {
 namespace {
 
-const std::filesystem::path kBenchmark = MORPHOSPHERE_SOURCE_DIR "/../shared/data/conformal-benchmark";
+// ../shared/data beside the project, or MORPHOSPHERE_SHARED_DATA (a worktree elsewhere).
+std::filesystem::path sharedData() {
+  if (const char* folder = std::getenv("MORPHOSPHERE_SHARED_DATA")) return folder;
+  return MORPHOSPHERE_SOURCE_DIR "/../shared/data";
+}
+const std::filesystem::path kBenchmark = sharedData() / "conformal-benchmark";
 
 void expectBeatsFlash(const std::string& name, double flashMeanDeg) {
   const std::filesystem::path file = kBenchmark / (name + ".ply");
@@ -22,6 +28,24 @@ void expectBeatsFlash(const std::string& name, double flashMeanDeg) {
   EXPECT_LE(result.quality.massCentreNorm, 1e-9) << name;
   for (const Vec3& v : result.sphere.vertices) ASSERT_NEAR(v.norm(), 1.0, 1e-12);
 }
+
+// The pycortex S1 white-matter and pial surfaces (152,893 vertices, deep folds). FLASH (the
+// reference code in Octave) reaches 1.196 and 1.981 degrees with 25 and 119 folded triangles.
+void expectFoldFreeCortex(const std::string& name, double flashMeanDeg) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "two 150k-vertex maps take minutes under AddressSanitizer; the normal build runs this test";
+#endif
+  const std::filesystem::path file = sharedData() / "cortex-surfaces" / (name + ".ply");
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "missing " << file << " (the shared data folder is absent)";
+  const TriangleMesh surface = readPly(file);
+  const SphericalMapResult result = computeSphericalConformalMap(surface);
+  EXPECT_EQ(result.quality.foldedTriangles, 0) << name;
+  EXPECT_LE(result.quality.angleDistortionMeanDeg, flashMeanDeg) << name;
+  EXPECT_LE(result.quality.massCentreNorm, 1e-9) << name;
+}
+
+TEST(ConformalCortex, WhiteMatter) { expectFoldFreeCortex("S1_white_lh", 1.196); }
+TEST(ConformalCortex, Pial) { expectFoldFreeCortex("S1_pial_lh", 1.981); }
 
 TEST(ConformalBenchmark, Brain) { expectBeatsFlash("brain", 1.26); }
 TEST(ConformalBenchmark, Lion) { expectBeatsFlash("lion", 1.30); }

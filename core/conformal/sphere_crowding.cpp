@@ -1,0 +1,83 @@
+#include "core/conformal/sphere_crowding.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstdint>
+#include <utility>
+
+#include "core/mesh/disjoint_sets.h"
+#include "core/mesh/sphere_folds.h"
+
+namespace ms {
+
+SphereCrowding measureSphereCrowding(const TriangleMesh& surface, const std::vector<Vec3>& sphere, int samplingLevel) {
+  constexpr double kPi = 3.14159265358979323846;
+  SphereCrowding crowding;
+  crowding.samplingLevel = samplingLevel;
+  crowding.cellArea = 4.0 * kPi / (20.0 * std::pow(4.0, samplingLevel));
+  const int triangleCount = surface.triangleCount();
+  std::vector<double> imageArea(triangleCount);
+  double surfaceTotal = 0.0;
+  crowding.smallestTriangleArea = std::numeric_limits<double>::infinity();
+  for (int t = 0; t < triangleCount; ++t) {
+    const Triangle& tri = surface.triangles[t];
+    imageArea[t] = std::abs(sphericalTriangleArea(sphere[tri[0]], sphere[tri[1]], sphere[tri[2]]));
+    crowding.smallestTriangleArea = std::min(crowding.smallestTriangleArea, imageArea[t]);
+    surfaceTotal += triangleArea(surface, t);
+    if (imageArea[t] < crowding.cellArea) ++crowding.trianglesBelowCell;
+  }
+  if (triangleCount == 0) crowding.smallestTriangleArea = 0.0;
+  // Small image triangles sharing an edge form one set: sort their edges, unite equal neighbours.
+  DisjointSets sets(triangleCount);
+  std::vector<std::pair<std::uint64_t, int>> edges;
+  for (int t = 0; t < triangleCount; ++t) {
+    if (imageArea[t] >= crowding.cellArea) continue;
+    const Triangle& tri = surface.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const auto [low, high] = std::minmax(tri[k], tri[(k + 1) % 3]);
+      edges.emplace_back((static_cast<std::uint64_t>(low) << 32) | static_cast<std::uint32_t>(high), t);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (size_t i = 1; i < edges.size(); ++i)
+    if (edges[i].first == edges[i - 1].first) sets.unite(edges[i].second, edges[i - 1].second);
+  std::vector<int> label(triangleCount, -1);
+  std::vector<CrowdedRegion> regions;
+  std::vector<std::vector<int>> regionVertices;
+  for (int t = 0; t < triangleCount; ++t) {
+    if (imageArea[t] >= crowding.cellArea) continue;
+    const int root = sets.find(t);
+    if (label[root] < 0) {
+      label[root] = static_cast<int>(regions.size());
+      regions.emplace_back();
+      regionVertices.emplace_back();
+      regions.back().boxMin = regions.back().boxMax = surface.vertices[surface.triangles[t][0]];
+    }
+    CrowdedRegion& region = regions[label[root]];
+    const Triangle& tri = surface.triangles[t];
+    ++region.triangles;
+    region.sphereArea += imageArea[t];
+    region.surfaceAreaShare += triangleArea(surface, t) / surfaceTotal;
+    for (int v : tri) {
+      region.boxMin = region.boxMin.cwiseMin(surface.vertices[v]);
+      region.boxMax = region.boxMax.cwiseMax(surface.vertices[v]);
+      regionVertices[label[root]].push_back(v);
+    }
+  }
+  for (size_t r = 0; r < regions.size(); ++r) {
+    CrowdedRegion& region = regions[r];
+    if (region.sphereArea >= crowding.cellArea) continue;
+    std::vector<int>& vertices = regionVertices[r];
+    std::sort(vertices.begin(), vertices.end());
+    region.vertices = static_cast<int>(std::unique(vertices.begin(), vertices.end()) - vertices.begin());
+    crowding.unresolvedAreaShare += region.surfaceAreaShare;
+    crowding.unresolvedRegions.push_back(region);
+  }
+  std::stable_sort(crowding.unresolvedRegions.begin(), crowding.unresolvedRegions.end(),
+                   [](const CrowdedRegion& a, const CrowdedRegion& b) { return a.surfaceAreaShare > b.surfaceAreaShare; });
+  return crowding;
+}
+
+}  // namespace ms
