@@ -17,6 +17,7 @@ SphereCrowding measureSphereCrowding(const TriangleMesh& surface, const std::vec
   SphereCrowding crowding;
   crowding.samplingLevel = samplingLevel;
   crowding.cellArea = 4.0 * kPi / (20.0 * std::pow(4.0, samplingLevel));
+  const double sampleCount = 10.0 * std::pow(4.0, samplingLevel) + 2.0;
   const int triangleCount = surface.triangleCount();
   std::vector<double> imageArea(triangleCount);
   double surfaceTotal = 0.0;
@@ -68,7 +69,9 @@ SphereCrowding measureSphereCrowding(const TriangleMesh& surface, const std::vec
   }
   for (size_t r = 0; r < regions.size(); ++r) {
     CrowdedRegion& region = regions[r];
-    if (region.sphereArea >= crowding.cellArea) continue;
+    // Missed: its whole image is smaller than one cell, but its surface would get at least four
+    // of the 10 4^L + 2 semilandmarks at uniform density (not a lone small triangle).
+    if (region.sphereArea >= crowding.cellArea || region.surfaceAreaShare * sampleCount < 4.0) continue;
     std::vector<int>& vertices = regionVertices[r];
     std::sort(vertices.begin(), vertices.end());
     region.vertices = static_cast<int>(std::unique(vertices.begin(), vertices.end()) - vertices.begin());

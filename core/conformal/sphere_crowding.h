@@ -22,7 +22,8 @@ struct SphereCrowding {
   double smallestTriangleArea = 0.0;      // spherical area of the smallest image triangle
   int trianglesBelowCell = 0;             // image triangles smaller than one cell
   // Connected sets of image triangles smaller than a cell (sharing edges) whose whole image is
-  // smaller than one cell: at most one semilandmark falls there. Largest surface share first.
+  // smaller than one cell, so at most one semilandmark falls there, while their surface would get
+  // at least four at uniform density. Largest surface share first.
   std::vector<CrowdedRegion> unresolvedRegions;
   double unresolvedAreaShare = 0.0;       // their share of the surface's area
 };

@@ -86,10 +86,13 @@ bool repairFolds(const TriangleMesh& surface, const ConformalRefinementSurface& 
   return true;
 }
 
-// Nearly degenerate spherical triangles (shape quality below 1e-2: a later deformation of the
+// Nearly degenerate spherical triangles (shape quality below 1e-3: a later deformation of the
 // sphere, the landmark flow, could turn them) are widened by local Tutte steps (fold_untangling.h).
+// Not at 1e-2: a conformal map keeps the surface's slivers thin, and widening them all cost S1_pial_lh
+// 0.02 degrees (123 triangles; 2 are below 1e-3).
 bool widenDegenerate(const TriangleMesh& surface, std::vector<Vec3>& sphere, std::vector<std::string>& notes) {
-  const FoldUntanglingOptions untangling;
+  FoldUntanglingOptions untangling;
+  untangling.minShapeQuality = 1e-3;
   if (countBadSphericalTriangles(surface.triangles, sphere, untangling.minShapeQuality) == 0) return false;
   const FoldUntanglingResult untangled = untangleSphericalMap(surface.triangles, sphere, untangling);
   notes.push_back("Widening: " + std::to_string(untangled.initialFolds) + " folded and " +

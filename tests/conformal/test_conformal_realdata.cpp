@@ -2,10 +2,13 @@
 // are 1.26 (brain), 1.30 (lion) and 0.91 (david) degrees of mean |angle distortion|, no folds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <vector>
 #include <filesystem>
 
 #include "core/conformal/spherical_conformal_map.h"
+#include "core/common/errors.h"
 #include "core/io/mesh_io.h"
 
 namespace ms {
@@ -46,6 +49,39 @@ void expectFoldFreeCortex(const std::string& name, double flashMeanDeg) {
 
 TEST(ConformalCortex, WhiteMatter) { expectFoldFreeCortex("S1_white_lh", 1.196); }
 TEST(ConformalCortex, Pial) { expectFoldFreeCortex("S1_pial_lh", 1.981); }
+
+// Every closed genus-0 mesh of libcgal-demo's data/meshes maps without a fold (extracted from the
+// package's data.tar.gz into the build folder; skipped when the package is absent).
+TEST(ConformalCgalMeshes, EveryClosedGenusZeroMeshMapsWithoutFolds) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the sweep maps ~50 meshes and takes minutes under AddressSanitizer; the normal build runs it";
+#endif
+  const std::filesystem::path archive = "/usr/share/doc/libcgal-demo/data.tar.gz";
+  if (!std::filesystem::exists(archive)) GTEST_SKIP() << "libcgal-demo is not installed (" << archive << ")";
+  const std::filesystem::path folder = std::filesystem::current_path() / "cgal-demo-data";
+  std::filesystem::create_directories(folder);
+  const std::string command = "tar -xzf " + archive.string() + " -C " + folder.string() + " data/meshes";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  int mapped = 0;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder / "data" / "meshes"))
+    if (entry.path().extension() == ".off") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const std::filesystem::path& file : files) {
+    TriangleMesh surface;
+    SphericalMapResult map;
+    try {
+      surface = readOff(file);
+      map = computeSphericalConformalMap(surface);
+    } catch (const InvalidInputError&) {
+      continue;  // not one closed genus-0 surface (or not a triangle mesh): not this test's concern
+    }
+    ++mapped;
+    EXPECT_EQ(map.quality.foldedTriangles, 0) << file.filename();
+    EXPECT_LE(map.quality.massCentreNorm, 1e-9) << file.filename();
+  }
+  EXPECT_GE(mapped, 40);
+}
 
 TEST(ConformalBenchmark, Brain) { expectBeatsFlash("brain", 1.26); }
 TEST(ConformalBenchmark, Lion) { expectBeatsFlash("lion", 1.30); }
