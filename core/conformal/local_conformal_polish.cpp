@@ -329,11 +329,13 @@ LocalPolishResult polishSphericalMapLocally(const std::vector<Triangle>& triangl
 
   // What a single vertex cannot untangle: re-embed growing regions around each folded triangle.
   std::vector<char> inRegion(n, 0);
-  for (size_t t = 0; t < triangles.size() && folds > 0; ++t) {
+  long long budget = 20LL * n + 10000;  // vertices re-embedded in all attempts: bounded work
+  for (size_t t = 0; t < triangles.size() && folds > 0 && budget > 0; ++t) {
     const Triangle& tri = triangles[t];
     if (!isFoldedOnSphere(sphere[tri[0]], sphere[tri[1]], sphere[tri[2]])) continue;
     for (int rings : {1, 2, 3, 5, 8, 13, 21}) {
       const std::vector<int> region = growRegion(triangles, stars, {tri.begin(), tri.end()}, rings, inRegion);
+      budget -= static_cast<long long>(region.size());
       const bool repaired = reembedRegion(triangles, cotHalfWeights, stars, region, inRegion, sphere);
       for (int v : region) inRegion[v] = 0;
       if (repaired) {
@@ -344,6 +346,7 @@ LocalPolishResult polishSphericalMapLocally(const std::vector<Triangle>& triangl
         break;
       }
     }
+    if (budget <= 0) break;
     folds = countSphericalFolds(triangles, sphere);
   }
 

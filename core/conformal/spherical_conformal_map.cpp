@@ -185,6 +185,33 @@ static void mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGr
                            " spherical triangles are folded (orientation not positive).");
 }
 
+// Where the repair of FLASH's folds does not succeed (protrusions crowded below what double
+// precision orients, e.g. CGAL's camel.off), the map is computed again from the planar embedding
+// (negative weights raised) and the one with fewer folds is kept, with a note.
+static void retryWithEmbeddingStart(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
+                                    const std::function<SurfaceSpdSolver&()>& analysedSolver,
+                                    const ConformalQualityReference& qualityReference,
+                                    const ConformalRefinementSurface& refinementSurface,
+                                    const SphericalConformalMapOptions& options, StageClock& clock,
+                                    SphericalMapResult& result, const Progress& progress) {
+  if (result.quality.foldedTriangles == 0 || options.clampFoldingWeights) return;
+  SphericalConformalMapOptions embedding = options;
+  embedding.clampFoldingWeights = true;
+  SphericalMapResult second;
+  mapCheckedSurface(surface, graph, analysedSolver, qualityReference, refinementSurface, embedding, clock, second,
+                    progress);
+  const std::string firstFolds = std::to_string(result.quality.foldedTriangles);
+  if (second.quality.foldedTriangles < result.quality.foldedTriangles) {
+    second.notes.insert(second.notes.begin(), "FLASH's map kept " + firstFolds +
+                                                  " folds after repair; this map starts from the planar embedding.");
+    second.stageSeconds = std::move(result.stageSeconds);
+    result = std::move(second);
+  } else {
+    result.notes.push_back("A start from the planar embedding folded " + std::to_string(second.quality.foldedTriangles) +
+                           " triangles, not fewer; FLASH's repaired map is kept.");
+  }
+}
+
 SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
                                                 const SphericalConformalMapOptions& options,
                                                 const Progress& progress) {
@@ -225,6 +252,8 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
   };
   mapCheckedSurface(surface, graph, analysedSolver, qualityReference, refinementSurface, options, clock, result,
                     progress);
+  retryWithEmbeddingStart(surface, graph, analysedSolver, qualityReference, refinementSurface, options, clock, result,
+                          progress);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.step(1.0, "spherical map done");
   return result;
@@ -252,8 +281,10 @@ SphericalMapResult SphericalConformalMapper::map(const TriangleMesh& surface, co
   const ConformalRefinementSurface refinementSurface = prepareConformalRefinement(surface, options_.threads);
   clock.finish("surface_data");
   SurfaceSpdSolver& solver = *solver_;
-  mapCheckedSurface(surface, *graph_, [&solver]() -> SurfaceSpdSolver& { return solver; }, qualityReference,
-                    refinementSurface, options_, clock, result, progress);
+  const auto analysed = [&solver]() -> SurfaceSpdSolver& { return solver; };
+  mapCheckedSurface(surface, *graph_, analysed, qualityReference, refinementSurface, options_, clock, result, progress);
+  retryWithEmbeddingStart(surface, *graph_, analysed, qualityReference, refinementSurface, options_, clock, result,
+                          progress);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.step(1.0, "spherical map done");
   ++maps_;
