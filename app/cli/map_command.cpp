@@ -110,15 +110,8 @@ int runMap(const Args& args) {
   if (folds > 0)
     std::fprintf(stderr, "morphosphere-cli map: warning: %s: %s\n", input.c_str(), foldMessage(surface, result.sphere, folds).c_str());
   const SphereCrowding crowding = measureSphereCrowding(surface, result.sphere.vertices, samplingLevel);
-  if (!crowding.unresolvedRegions.empty()) {
-    const CrowdedRegion& largest = crowding.unresolvedRegions.front();
-    std::fprintf(stderr,
-                 "morphosphere-cli map: warning: %s: %.2f %% of the surface maps to parts of the sphere smaller than one "
-                 "level-%d sampling cell (%zu regions; the largest, %d vertices within %s, %.2f %% of the surface), so "
-                 "semilandmarks would miss it. Remesh or shorten those protrusions (`morphosphere-cli prepare`).\n",
-                 input.c_str(), 100.0 * crowding.unresolvedAreaShare, samplingLevel, crowding.unresolvedRegions.size(),
-                 largest.vertices, boxText(largest.boxMin, largest.boxMax).c_str(), 100.0 * largest.surfaceAreaShare);
-  }
+  if (const std::string warning = crowdingWarning(crowding); !warning.empty())
+    std::fprintf(stderr, "morphosphere-cli map: warning: %s: %s\n", input.c_str(), warning.c_str());
 
   const ConformalQuality& q = result.quality;
   std::printf("%s -> %s: %d vertices, %d triangles\n", input.c_str(), output.c_str(), surface.vertexCount(),
@@ -128,6 +121,9 @@ int runMap(const Args& args) {
   std::printf("  area distortion    %.4f (mean |log area ratio|)\n", q.areaDistortion);
   std::printf("  folded triangles   %d\n", q.foldedTriangles);
   std::printf("  |mass centre|      %.3g\n", q.massCentreNorm);
+  std::printf("  crowding           smallest image triangle %.3g of 4 pi; %d triangles below a level-%d cell; "
+              "%.3f %% of the surface unresolved\n",
+              crowding.smallestTriangleArea, crowding.trianglesBelowCell, samplingLevel, 100.0 * crowding.unresolvedAreaShare);
   std::printf("  time               %.3f s (", result.seconds);
   for (size_t k = 0; k < result.stageSeconds.size(); ++k)
     std::printf("%s%s %.3f", k ? ", " : "", result.stageSeconds[k].first.c_str(), result.stageSeconds[k].second);

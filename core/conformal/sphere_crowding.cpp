@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <cstdint>
 #include <utility>
@@ -81,6 +82,21 @@ SphereCrowding measureSphereCrowding(const TriangleMesh& surface, const std::vec
   std::stable_sort(crowding.unresolvedRegions.begin(), crowding.unresolvedRegions.end(),
                    [](const CrowdedRegion& a, const CrowdedRegion& b) { return a.surfaceAreaShare > b.surfaceAreaShare; });
   return crowding;
+}
+
+std::string crowdingWarning(const SphereCrowding& crowding) {
+  if (crowding.unresolvedRegions.empty()) return {};
+  const CrowdedRegion& largest = crowding.unresolvedRegions.front();
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "%.2f %% of the surface maps to parts of the sphere smaller than one level-%d sampling cell (%zu "
+                "regions; the largest, %d vertices within (%.4g, %.4g, %.4g)-(%.4g, %.4g, %.4g), %.2f %% of the "
+                "surface), so semilandmarks would miss it. Remesh or shorten those protrusions "
+                "(morphosphere-cli prepare).",
+                100.0 * crowding.unresolvedAreaShare, crowding.samplingLevel, crowding.unresolvedRegions.size(),
+                largest.vertices, largest.boxMin.x(), largest.boxMin.y(), largest.boxMin.z(), largest.boxMax.x(),
+                largest.boxMax.y(), largest.boxMax.z(), 100.0 * largest.surfaceAreaShare);
+  return text;
 }
 
 }  // namespace ms

@@ -2,6 +2,7 @@
 // Crowding of a spherical map: how much of the surface lands in parts of the sphere too small for
 // the semilandmark sampling to see. A conformal map shrinks protrusions exponentially (limbs, tips),
 // so a surface region can map to less than one sampling cell and get no semilandmark at all.
+#include <string>
 #include <vector>
 
 #include "core/mesh/triangle_mesh.h"
@@ -29,5 +30,9 @@ struct SphereCrowding {
 };
 
 SphereCrowding measureSphereCrowding(const TriangleMesh& surface, const std::vector<Vec3>& sphere, int samplingLevel);
+
+// The warning when unresolvedRegions is not empty (the share, the largest region's vertices and
+// bounding box on the surface, what to do); empty otherwise.
+std::string crowdingWarning(const SphereCrowding& crowding);
 
 }  // namespace ms

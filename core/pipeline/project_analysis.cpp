@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "core/common/errors.h"
+#include "core/conformal/sphere_crowding.h"
 #include "core/correspondence/spherical_procrustes.h"
 #include "core/mesh/icosphere.h"
 #include "core/pipeline/parallel_specimens.h"
@@ -339,6 +340,10 @@ struct ProjectAnalysis::Update {
               stage = "conformal_map";
               s.map = pipeline::mapSpecimenToSphere(s, conformal, options_.cache.get(), &mappers, p);
               (s.map->fromCache ? cached : computed)[k] = 1;
+              // Parts of the surface too crowded on the sphere for the sampling level get no semilandmark.
+              const std::string crowded = crowdingWarning(
+                  measureSphereCrowding(s.input.surface, s.map->sphere, project_.settings.samplingLevel));
+              if (!crowded.empty()) s.input.warnings.push_back("conformal map: " + crowded);
             }
             stage = "landmark_images";
             s.sphereLandmarks = pipeline::landmarkImagesOnSphere(s, names);
