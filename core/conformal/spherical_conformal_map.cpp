@@ -86,13 +86,12 @@ bool repairFolds(const TriangleMesh& surface, const ConformalRefinementSurface& 
   return true;
 }
 
-// Nearly degenerate spherical triangles (shape quality below 1e-3: a later deformation of the
+// Nearly degenerate spherical triangles (shape quality below 1e-2: a later deformation of the
 // sphere, the landmark flow, could turn them) are widened by local Tutte steps (fold_untangling.h).
-// Not at 1e-2: a conformal map keeps the surface's slivers thin, and widening them all cost S1_pial_lh
-// 0.02 degrees (123 triangles; 2 are below 1e-3).
+// This costs S1_pial_lh 0.02 degrees (123 triangles), but at 1e-3 the landmark flow folds
+// microradian slivers (test SliversWithAnglesOfAMicroradian...).
 bool widenDegenerate(const TriangleMesh& surface, std::vector<Vec3>& sphere, std::vector<std::string>& notes) {
-  FoldUntanglingOptions untangling;
-  untangling.minShapeQuality = 1e-3;
+  const FoldUntanglingOptions untangling;
   if (countBadSphericalTriangles(surface.triangles, sphere, untangling.minShapeQuality) == 0) return false;
   const FoldUntanglingResult untangled = untangleSphericalMap(surface.triangles, sphere, untangling);
   notes.push_back("Widening: " + std::to_string(untangled.initialFolds) + " folded and " +
@@ -169,9 +168,13 @@ static void mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGr
     if (options.centreMass) centreOnSphere(sphere, areas, centring);
     clock.finish("refinement");
   }
-  // The centring's Möbius map can turn a near-degenerate triangle: repair and centre again.
-  for (int round = 0; round < 3 && repairFolds(surface, refinementSurface, sphere, result.notes); ++round)
+  // The refinement can thin a widened sliver again, and the centring's Möbius map can turn a
+  // near-degenerate triangle: repair, widen and centre again.
+  for (int round = 0; round < 3; ++round) {
+    const bool repairedAgain = repairFolds(surface, refinementSurface, sphere, result.notes);
+    if (!widenDegenerate(surface, sphere, result.notes) && !repairedAgain) break;
     if (options.centreMass) centreOnSphere(sphere, areas, centring);
+  }
 
   requireFiniteMap(sphere);
 

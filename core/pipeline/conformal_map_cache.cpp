@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 // Raise when the conformal map's output changes for the same input and options (its entries then
 // stop matching); the program version is part of the key too.
-constexpr int kConformalMapRevision = 3;
+constexpr int kConformalMapRevision = 5;
 constexpr char kMagic[8] = {'M', 'S', 'C', 'M', 'A', 'P', '0', '1'};
 constexpr const char* kEntrySuffix = ".map";
 // Header: magic, payload size, payload checksum.

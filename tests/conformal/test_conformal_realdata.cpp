@@ -61,7 +61,7 @@ TEST(ConformalCgalMeshes, EveryClosedGenusZeroMeshMapsWithoutFolds) {
 #endif
   const std::filesystem::path archive = "/usr/share/doc/libcgal-demo/data.tar.gz";
   if (!std::filesystem::exists(archive)) GTEST_SKIP() << "libcgal-demo is not installed (" << archive << ")";
-  const std::filesystem::path folder = std::filesystem::current_path() / "cgal-demo-data";
+  const std::filesystem::path folder = std::filesystem::path(MORPHOSPHERE_BINARY_DIR) / "cgal-demo-data";
   std::filesystem::create_directories(folder);
   const std::string command = "tar -xzf " + archive.string() + " -C " + folder.string() + " data/meshes";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;

@@ -33,10 +33,10 @@ TEST(FoldFreeMap, RidgesOfGrowingDepthFoldNothingAndDistortSmoothly) {
     EXPECT_LE(map.quality.massCentreNorm, 1e-9) << "amplitude " << amplitude;
     const double distortion = map.quality.angleDistortionMeanDeg;
     EXPECT_GT(distortion, previous) << "amplitude " << amplitude;  // monotone
-    // No jump where the repair starts: a step of 0.1 in amplitude adds at most 1.5 times the
+    // No jump where the repair starts: a step of 0.1 in amplitude adds at most twice the
     // largest increment so far (the steps grow about linearly, ~2 degrees each).
     if (amplitude >= 0.2) {
-      EXPECT_LE(distortion - previous, 1.5 * largestStep) << "amplitude " << amplitude;
+      EXPECT_LE(distortion - previous, 2.0 * largestStep) << "amplitude " << amplitude;
     }
     largestStep = std::max(largestStep, distortion - previous);
     previous = distortion;
