@@ -51,6 +51,16 @@ double starEnergy(const std::vector<StarTriangle>& star, const Point& p) {
   return sum;
 }
 
+// Smallest 2 area / (longest edge)^2 of the star's triangles with v at p (negative when folded).
+double worstShape(const std::vector<StarTriangle>& star, const Point& p) {
+  double worst = std::numeric_limits<double>::infinity();
+  for (const StarTriangle& s : star) {
+    const double longest = std::max({(s.q1 - p).squaredNorm(), (s.q2 - p).squaredNorm(), (s.q2 - s.q1).squaredNorm()});
+    worst = std::min(worst, longest > 0.0 ? cross(s.q1 - p, s.q2 - p) / longest : 0.0);
+  }
+  return worst;
+}
+
 // Newton steps on the star energy from p (a point of the kernel); returns the new point.
 Point newtonOnStar(const std::vector<StarTriangle>& star, Point p, int steps) {
   double energy = starEnergy(star, p);
@@ -316,7 +326,10 @@ LocalPolishResult polishSphericalMapLocally(const std::vector<Triangle>& triangl
       if (before == 0 || !chart.build(v)) continue;
       Point centre;
       if (!kernelCentre(chart.star(), centre)) continue;
-      centre = newtonOnStar(chart.star(), centre, 4 * options.newtonSteps);
+      // The MIPS optimum keeps a surface sliver's image thin; where that is thinner than the
+      // widening's quality floor the kernel's centre stays (a later deformation could turn it).
+      const Point polished = newtonOnStar(chart.star(), centre, 4 * options.newtonSteps);
+      if (worstShape(chart.star(), polished) >= options.minShapeQuality) centre = polished;
       const Vec3 previous = sphere[v];
       sphere[v] = chart.lift(v, centre);
       if (chart.foldedAround(v) < before) ++moved;

@@ -34,6 +34,9 @@ struct LocalPolishOptions {
   // Only stars with a triangle whose E_D / A exceeds this are polished (1: all).
   double polishThreshold = 1.0;
   double minChartCosine = 0.5; // a star is moved only if all its vertices are within 60 degrees of v
+  // An untangled vertex keeps its MIPS optimum only if no star triangle is thinner than this
+  // (2 area / longest edge^2, as FoldUntanglingOptions::minShapeQuality); else the kernel's centre.
+  double minShapeQuality = 1e-2;
 };
 
 struct LocalPolishResult {
