@@ -90,16 +90,19 @@ bool repairFolds(const TriangleMesh& surface, const ConformalRefinementSurface& 
 // sphere, the landmark flow, could turn them) are widened by local Tutte steps (fold_untangling.h).
 // This costs S1_pial_lh 0.02 degrees (123 triangles), but at 1e-3 the landmark flow folds
 // microradian slivers (test SliversWithAnglesOfAMicroradian...).
-bool widenDegenerate(const TriangleMesh& surface, std::vector<Vec3>& sphere, std::vector<std::string>& notes) {
+// True when a vertex moved; `noteUnmoved`: note it even when none could.
+bool widenDegenerate(const TriangleMesh& surface, std::vector<Vec3>& sphere, std::vector<std::string>& notes,
+                     bool noteUnmoved) {
   const FoldUntanglingOptions untangling;
   if (countBadSphericalTriangles(surface.triangles, sphere, untangling.minShapeQuality) == 0) return false;
   const FoldUntanglingResult untangled = untangleSphericalMap(surface.triangles, sphere, untangling);
+  if (untangled.movedVertices == 0 && !noteUnmoved) return false;
   notes.push_back("Widening: " + std::to_string(untangled.initialFolds) + " folded and " +
                   std::to_string(untangled.initialDegenerate) + " degenerate spherical triangles; " +
                   std::to_string(untangled.movedVertices) + " vertex moves in " + std::to_string(untangled.sweeps) +
                   " sweeps left " + std::to_string(untangled.finalFolds) + " folded and " +
                   std::to_string(untangled.finalDegenerate) + " degenerate.");
-  return true;
+  return untangled.movedVertices > 0;
 }
 
 // Postcondition for every caller: a map with a non-finite vertex is a failure, never an output.
@@ -145,7 +148,7 @@ static void mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGr
   }
 
   const bool repaired = repairFolds(surface, refinementSurface, sphere, result.notes);
-  if (widenDegenerate(surface, sphere, result.notes) || repaired) {
+  if (widenDegenerate(surface, sphere, result.notes, true) || repaired) {
     if (options.centreMass) centreOnSphere(sphere, areas, centring);
     clock.finish("fold_repair");
   }
@@ -172,7 +175,7 @@ static void mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGr
   // near-degenerate triangle: repair, widen and centre again.
   for (int round = 0; round < 3; ++round) {
     const bool repairedAgain = repairFolds(surface, refinementSurface, sphere, result.notes);
-    if (!widenDegenerate(surface, sphere, result.notes) && !repairedAgain) break;
+    if (!widenDegenerate(surface, sphere, result.notes, false) && !repairedAgain) break;
     if (options.centreMass) centreOnSphere(sphere, areas, centring);
   }
 
