@@ -7,6 +7,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QFile>
 #include <QXmlStreamReader>
 #include <QElapsedTimer>
@@ -18,6 +19,7 @@
 #include <QSlider>
 #include <QTableWidget>
 #include <QTest>
+#include <QToolTip>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -34,10 +36,12 @@
 #include "app/gui/results/results_window.h"
 #include "app/gui/results/run_report_rows.h"
 #include "app/gui/scene_widget.h"
+#include "core/analysis/morph.h"
 #include "core/io/mesh_io.h"
 #include "core/mesh/icosphere.h"
 #include "core/topology/topology_check.h"
 #include "viz/io/mesh_loader.h"
+#include "viz/views/figure.h"
 #include "core/sample/sample_project.h"
 #include "tests/common/process_scratch.h"
 #include "tests/render/require_display.h"
@@ -119,28 +123,6 @@ TEST(DesktopPlatform, ForcesXcbOnlyOnAWaylandSessionWithoutTheUsersChoice) {
   EXPECT_FALSE(choosePlatform("", "offscreen").forceXcb);
 }
 
-TEST(PcaScatterModel, FindsTheNearestPointWithinTheRadiusAndNoneOutside) {
-  PcaScores scores;
-  scores.ids = {"a", "b", "c"};
-  scores.groups = {"A", "A", "B"};
-  scores.scores = {{-1.0, 0.5}, {0.0, -1.0}, {2.0, 1.0}};
-  scores.percent = {60.0, 30.0};
-  PcaScatterModel model(scores);
-  const PlotFrame frame{10, 10, 200, 100};
-  EXPECT_EQ(model.groups().size(), 2u);
-  EXPECT_EQ(model.axisTitle(true), "PC1 (60.0 %)");
-  for (int i = 0; i < 3; ++i) {
-    const Vec2 p = model.toPixel(i, frame);
-    EXPECT_GT(p.x(), frame.left);  // inside the frame, padded
-    EXPECT_LT(p.x(), frame.left + frame.width);
-    EXPECT_EQ(model.pointAt(p.x() + 3, p.y() - 2, frame, 8.0), std::optional<int>(i));
-  }
-  // y grows upwards on screen: c (PC2 = 1) is above b (PC2 = -1).
-  EXPECT_LT(model.toPixel(2, frame).y(), model.toPixel(1, frame).y());
-  EXPECT_FALSE(model.pointAt(frame.left + frame.width - 1, frame.top + frame.height - 1, frame, 3.0).has_value());
-  EXPECT_THROW(model.setComponents(0, 2), InvalidInputError);
-}
-
 TEST(RunReportRows, ListsAnalysedFailedAndSkippedSpecimensWithTheirNumbers) {
   const nlohmann::json report = {
       {"format", "morphosphere-run-report"},
@@ -163,6 +145,35 @@ TEST(RunReportRows, ListsAnalysedFailedAndSkippedSpecimensWithTheirNumbers) {
   EXPECT_EQ(rows[1].message, "the shooting did not converge");
   EXPECT_EQ(rows[2].status, "skipped");
   EXPECT_THROW(runReportRows(nlohmann::json::object()), InvalidInputError);
+}
+
+// The main view's colour at the pixel of each of `vertices` that the view sees unobstructed (a
+// pick at that pixel hits the surface within `tolerance` of the vertex), away from the scalar bar
+// (right fifth) and the orientation axes (bottom-left corner).
+std::vector<QColor> seenColours(ResultsWindow& results, const std::vector<int>& vertices, double tolerance) {
+  SceneWidget& widget = results.mainView();
+  widget.refresh();
+  QApplication::processEvents();
+  const QImage image = widget.screen()->grabWindow(widget.winId()).toImage();
+  const std::vector<Vec3>& shown = results.shownPositions();
+  std::vector<QColor> out;
+  for (int v : vertices) {
+    const auto at = widget.view().worldToDisplay(shown[static_cast<std::size_t>(v)]);
+    if (!at) continue;
+    const auto hit = widget.view().pick(at->x(), at->y());
+    if (!hit || (hit->position - shown[static_cast<std::size_t>(v)]).norm() > tolerance) continue;
+    const int x = static_cast<int>(std::lround(at->x())), y = static_cast<int>(std::lround(at->y()));
+    if (x < 0 || y < 0 || x >= image.width() * 4 / 5 || y >= image.height()) continue;
+    if (x < image.width() / 5 && y > image.height() * 3 / 4) continue;
+    out.push_back(image.pixelColor(x, y));
+  }
+  return out;
+}
+
+template <typename Predicate>
+double fractionOf(const std::vector<QColor>& colours, Predicate predicate) {
+  if (colours.empty()) return 0.0;
+  return static_cast<double>(std::count_if(colours.begin(), colours.end(), predicate)) / static_cast<double>(colours.size());
 }
 
 class ResultsGui : public ::testing::Test {
@@ -233,10 +244,12 @@ TEST_F(ResultsGui, RunsTheSampleMorphsAndExports) {
   ResultsWindow& results = controller_->results();
   ASSERT_TRUE(results.hasResults());
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&results));
-  const ResultsFolder& f = results.model()->folder();
+  const gui::ResultsFolder& f = results.model()->folder();
   ASSERT_TRUE(f.compareFrom.has_value());
   const TriangleMesh from = readMesh(f.meanMesh(*f.compareFrom));
   const TriangleMesh to = readMesh(f.meanMesh(*f.compareTo));
+  // The window shows the shapes in the figures' canonical pose (viz/views/view_pose.h), as render does.
+  const viz::Pose pose = viz::figurePose(f.core);
   auto* slider = results.findChild<QSlider*>(QStringLiteral("morphSlider"));
   ASSERT_NE(slider, nullptr);
   for (int value : {0, 300, 1000}) {
@@ -246,22 +259,83 @@ TEST_F(ResultsGui, RunsTheSampleMorphsAndExports) {
     ASSERT_EQ(shown.size(), from.vertices.size());
     double worst = 0.0, moved = 0.0;
     for (std::size_t i = 0; i < shown.size(); ++i) {
-      worst = std::max(worst, (shown[i] - ((1.0 - t) * from.vertices[i] + t * to.vertices[i])).norm());
-      moved = std::max(moved, (shown[i] - from.vertices[i]).norm());
+      worst = std::max(worst, (shown[i] - pose.apply((1.0 - t) * from.vertices[i] + t * to.vertices[i])).norm());
+      moved = std::max(moved, (shown[i] - pose.apply(from.vertices[i])).norm());
     }
-    EXPECT_LT(worst, 1e-12) << "t = " << t;
+    EXPECT_LT(worst, 1e-9) << "t = " << t;
     if (value > 0) {
       EXPECT_GT(moved, 1e-4) << "t = " << t << ": the surface did not move";
     }
     if (value == 300) saveGrab(results, "morph_t030.png");
   }
+  // The window fits an ordinary 1366 × 768 screen.
+  EXPECT_LE(results.minimumSizeHint().width(), 1366);
+  EXPECT_LE(results.minimumSizeHint().height(), 768 - 60);
+
+  // The normal map (the paper's green-red, as render): red where the surface moved out (normal
+  // displacement > 0), green where it moved in; without the field, neither.
+  auto* gridBox = results.findChild<QCheckBox*>(QStringLiteral("resultsGrid"));
+  gridBox->setChecked(false);  // its lines would cover pixels
+  auto* fieldCombo = results.findChild<QComboBox*>(QStringLiteral("resultsField"));
+  ASSERT_NE(fieldCombo, nullptr);
+  const std::vector<double> normal = readResultsField(f.comparisonMesh(), "normal_displacement");
+  ASSERT_EQ(normal.size(), from.vertices.size());
+  std::vector<int> order(normal.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return normal[a] > normal[b]; });
+  // The tenth most outward and inward vertices, away from the (red) landmark markers.
+  std::vector<LabelledPoint> landmarks = meanLandmarks(f.core, *f.compareTo);
+  for (const LabelledPoint& l : meanLandmarks(f.core, *f.compareFrom)) landmarks.push_back(l);
+  const double diagonal = boundingBox(from).diagonal();
+  auto awayFromLandmarks = [&](int v) {
+    for (const LabelledPoint& l : landmarks)
+      if ((pose.apply(l.position) - results.shownPositions()[static_cast<std::size_t>(v)]).norm() < 0.08 * diagonal) return false;
+    return true;
+  };
+  std::vector<int> outward, inward;
+  for (std::size_t k = 0; k < order.size() / 10; ++k) {
+    if (normal[order[k]] > 0.0 && awayFromLandmarks(order[k])) outward.push_back(order[k]);
+    const int in = order[order.size() - 1 - k];
+    if (normal[in] < 0.0 && awayFromLandmarks(in)) inward.push_back(in);
+  }
+  const double tolerance = 0.01 * diagonal;
+  auto reddish = [](const QColor& c) { return c.red() > c.green() + 25 && c.red() > c.blue() + 25; };
+  auto greenish = [](const QColor& c) { return c.green() > c.red() + 25; };
+  fieldCombo->setCurrentIndex(fieldCombo->findData(static_cast<int>(ResultsField::None)));
+  const std::vector<QColor> plain = seenColours(results, outward, tolerance);
+  saveGrab(results, "map_none.png");
+  fieldCombo->setCurrentIndex(fieldCombo->findData(static_cast<int>(ResultsField::NormalDisplacement)));
+  const std::vector<QColor> movedOut = seenColours(results, outward, tolerance);
+  const std::vector<QColor> movedIn = seenColours(results, inward, tolerance);
+  std::printf("[ colours ] seen outward %zu, inward %zu vertices\n", movedOut.size(), movedIn.size());
+  ASSERT_GE(movedOut.size(), 4u);
+  ASSERT_GE(movedIn.size(), 4u);
+  EXPECT_GE(fractionOf(movedOut, reddish), 0.75) << "the surface that moved out is not red";
+  EXPECT_GE(fractionOf(movedIn, greenish), 0.75) << "the surface that moved in is not green";
+  EXPECT_LE(fractionOf(plain, reddish), 0.25) << "without the normal map the surface is red already";
   saveGrab(results, "map_normal_displacement.png");
 
   // The grid and LOD overlays follow the morph (viz/views objects, updated in place).
-  results.findChild<QCheckBox*>(QStringLiteral("resultsGrid"))->setChecked(true);
+  gridBox->setChecked(true);
   results.findChild<QCheckBox*>(QStringLiteral("resultsLod"))->setChecked(true);
   slider->setValue(600);
   saveGrab(results, "morph_grid_lod.png");
+  results.findChild<QCheckBox*>(QStringLiteral("resultsLod"))->setChecked(false);
+
+  // Tangential arrows on the moving surface; textures on the sphere map (the morph keeps its positions).
+  results.findChild<QCheckBox*>(QStringLiteral("resultsArrows"))->setChecked(true);
+  saveGrab(results, "morph_arrows.png");
+  results.findChild<QCheckBox*>(QStringLiteral("resultsArrows"))->setChecked(false);
+  auto* texture = results.findChild<QComboBox*>(QStringLiteral("resultsTexture"));
+  ASSERT_NE(texture, nullptr);
+  for (auto [kind, name] : {std::pair(SurfaceTexture::Checkerboard, "morph_checkerboard.png"),
+                            std::pair(SurfaceTexture::CameraFixedGrid, "morph_camera_fixed_grid.png")}) {
+    texture->setCurrentIndex(texture->findData(static_cast<int>(kind)));
+    EXPECT_EQ(results.mainView().view().surfaceCount(), 2) << "the textured copy stands in for the surface";
+    saveGrab(results, name);
+  }
+  texture->setCurrentIndex(texture->findData(static_cast<int>(SurfaceTexture::None)));
+  EXPECT_EQ(results.shownPositions().size(), from.vertices.size());
 
   // A PNG figure at exactly the size asked, with the surface on it.
   FigureRequest png;
@@ -286,13 +360,20 @@ TEST_F(ResultsGui, RunsTheSampleMorphsAndExports) {
   QFile file(svg.path);
   ASSERT_TRUE(file.open(QIODevice::ReadOnly));
   QXmlStreamReader xml(&file);
-  QString texts;
+  QString texts, svgWidth, svgHeight;
   while (!xml.atEnd()) {
-    if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QStringLiteral("text"))
+    if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QStringLiteral("svg") && svgWidth.isEmpty()) {
+      svgWidth = xml.attributes().value(QStringLiteral("width")).toString();
+      svgHeight = xml.attributes().value(QStringLiteral("height")).toString();
+    }
+    if (xml.tokenType() == QXmlStreamReader::StartElement && xml.name() == QStringLiteral("text"))
       texts += xml.readElementText(QXmlStreamReader::IncludeChildElements) + QLatin1Char('|');
   }
   EXPECT_FALSE(xml.hasError()) << xml.errorString().toStdString();
   EXPECT_TRUE(texts.contains(QStringLiteral("Normal displacement"))) << texts.toStdString();
+  // GL2PS gives the page in points, one per pixel of the figure.
+  EXPECT_EQ(svgWidth, QStringLiteral("640pt"));
+  EXPECT_EQ(svgHeight, QStringLiteral("480pt"));
 
   // The TPS morph beside: the same t, and the cameras follow each other.
   auto* tps = results.findChild<QCheckBox*>(QStringLiteral("tpsBeside"));
@@ -307,21 +388,62 @@ TEST_F(ResultsGui, RunsTheSampleMorphsAndExports) {
   EXPECT_LT((mainCamera.position - tpsCamera.position).norm(), 1e-12);
   EXPECT_LT((mainCamera.viewUp - tpsCamera.viewUp).norm(), 1e-12);
   saveGrab(results, "morph_and_tps.png");
+  // The TPS view shows (1 − t)·from + t·TPS(from) at the main view's t.
+  ASSERT_NE(results.tpsScene(), nullptr);
+  const TriangleMesh tpsWarp = readMesh(f.tpsMesh());
+  const std::vector<Vec3>& tpsShown = results.tpsScene()->positions();
+  ASSERT_EQ(tpsShown.size(), tpsWarp.vertices.size());
+  double tpsOff = 0.0;
+  for (std::size_t i = 0; i < tpsShown.size(); ++i)
+    tpsOff = std::max(tpsOff, (tpsShown[i] - pose.apply(0.4 * from.vertices[i] + 0.6 * tpsWarp.vertices[i])).norm());
+  EXPECT_LT(tpsOff, 1e-9);
+  // A camera move in the TPS view is followed by the main one too.
+  QTest::mousePress(&results.tpsView(), Qt::LeftButton, {}, QPoint(120, 100));
+  QTest::mouseMove(&results.tpsView(), QPoint(60, 160));
+  QTest::mouseRelease(&results.tpsView(), Qt::LeftButton, {}, QPoint(60, 160));
+  QTest::qWait(50);
+  EXPECT_LT((results.mainView().view().camera().position - results.tpsView().view().camera().position).norm(), 1e-12);
+  EXPECT_GT((results.mainView().view().camera().position - mainCamera.position).norm(), 1e-6) << "the drag did not turn the camera";
+  tps->setChecked(false);
+
+  // A PC's shape at k SD from the slider: mean + k·sd·v, from the run's ±K SD shapes (linear in k).
+  auto* shape = results.findChild<QComboBox*>(QStringLiteral("resultsShape"));
+  shape->setCurrentIndex(shape->findData(static_cast<int>(ResultsShape::PcShape)));
+  auto* sd = results.findChild<QSlider*>(QStringLiteral("pcShapeSlider"));
+  ASSERT_NE(sd, nullptr);
+  sd->setValue(-15);  // −1.5 SD
+  const TriangleMesh pcMinus = readMesh(f.pcShape(0, false)), pcPlus = readMesh(f.pcShape(0, true));
+  const std::vector<Vec3> pc = morphPositions(pcMinus.vertices, pcPlus.vertices, (-1.5 / f.pcShapeStandardDeviations + 1.0) / 2.0);
+  ASSERT_EQ(results.shownPositions().size(), pc.size());
+  double pcOff = 0.0;
+  for (std::size_t i = 0; i < pc.size(); ++i) pcOff = std::max(pcOff, (results.shownPositions()[i] - pose.apply(pc[i])).norm());
+  EXPECT_LT(pcOff, 1e-9);
+  saveGrab(results, "pc1_minus_1_5_sd.png");
 
   // The PCA panel: a click on a specimen's point shows that specimen's remesh.
+  // The PCA panel (viz::ChartView, the chart of render --view pca): hovering a point names its
+  // specimen, a click on it shows that specimen's remesh.
   PcaScatterPanel& pca = results.pcaPanel();
-  ASSERT_NE(pca.model(), nullptr);
-  ASSERT_EQ(pca.model()->scores().ids.size(), 6u);
-  const int clicked = 4;
-  const Vec2 at = pca.model()->toPixel(clicked, pca.plot().frame());
-  QTest::mouseClick(&pca.plot(), Qt::LeftButton, {}, QPoint(static_cast<int>(std::lround(at.x())), static_cast<int>(std::lround(at.y()))));
-  const std::string id = pca.model()->scores().ids[clicked];
+  ASSERT_TRUE(pca.hasScores());
+  ASSERT_EQ(f.pca.ids.size(), 6u);
+  const std::string id = f.pca.ids[4];
+  const auto at = pca.plot().pixelOf(id);
+  ASSERT_TRUE(at.has_value());
+  EXPECT_EQ(pca.plot().specimenAt(*at), std::optional<std::string>(id));
+  QTest::mouseMove(&pca.plot(), at->toPoint());
+  QTest::qWait(50);
+  EXPECT_TRUE(QToolTip::text().contains(QString::fromStdString(id))) << QToolTip::text().toStdString();
+  QTest::mouseClick(&pca.plot(), Qt::LeftButton, {}, at->toPoint());
   const TriangleMesh remesh = readMesh(f.remesh(id));
   ASSERT_EQ(results.shownPositions().size(), remesh.vertices.size());
   double off = 0.0;
-  for (std::size_t i = 0; i < remesh.vertices.size(); ++i) off = std::max(off, (results.shownPositions()[i] - remesh.vertices[i]).norm());
-  EXPECT_EQ(off, 0.0) << "the clicked point's specimen " << id << " is not the one shown";
+  for (std::size_t i = 0; i < remesh.vertices.size(); ++i)
+    off = std::max(off, (results.shownPositions()[i] - pose.apply(remesh.vertices[i])).norm());
+  EXPECT_LT(off, 1e-12) << "the clicked point's specimen " << id << " is not the one shown";
   saveGrab(results, "pca_specimen.png");
+  shape->setCurrentIndex(shape->findData(static_cast<int>(ResultsShape::SpecimenSphere)));
+  saveGrab(results, "specimen_sphere.png");
+  shape->setCurrentIndex(shape->findData(static_cast<int>(ResultsShape::Specimen)));
 
   // Data exports: the scores table as the run wrote it, the shown surface as PLY.
   const fs::path csv = out.parent_path() / "scores.csv";
@@ -360,7 +482,8 @@ TEST_F(ResultsGui, CancelStopsWithinASecondAndLeavesNoOutputFolder) {
 }
 
 // Not a timing assertion: the frame rate of the morph slider on a level-7 surface (163,842
-// vertices), as a user drags it: positions from core, points and normals rewritten in place, render.
+// vertices), as a user drags it (viz::MorphView::setT: surface, grid and landmarks rewritten in
+// place, then the render), and of Play.
 TEST_F(ResultsGui, ReportsTheMorphFrameRateOnALevel7Surface) {
   const fs::path out = scratch.fresh("level7") / "results";
   fs::remove_all(out);
@@ -385,6 +508,12 @@ TEST_F(ResultsGui, ReportsTheMorphFrameRateOnALevel7Surface) {
   std::printf("[ timing ] morph frame on a level-7 surface (327,680 triangles), median of %zu: %.1f ms (%.1f fps); "
               "positions + in-place update %.1f ms, render %.1f ms\n",
               frames.size(), median(frames), 1000.0 / median(frames), median(updates), median(renders));
+  // Play: t follows the clock; the frames shown in the last whole second.
+  results.setPlaying(true);
+  QTest::qWait(2500);
+  results.setPlaying(false);
+  std::printf("[ timing ] morph playback on the level-7 surface: %.1f fps (last second measured)\n", results.playbackFps());
+  EXPECT_GT(results.playbackFps(), 0.0);
   saveGrab(results, "morph_level7.png");
 }
 

@@ -30,14 +30,7 @@ bool needsComparison(ViewKind kind) {
 
 const Rgb kPaperBackground{1.0, 1.0, 1.0};
 
-// What every surface view of one folder shares: the canonical pose (from the grand mean and its
-// landmarks) and the remesh's sphere image (the icosphere of the sampling level).
-struct FolderGeometry {
-  Pose pose;
-  TriangleMesh sphere;                   // icosphere: sphere position of remesh vertex k
-  Eigen::Matrix3d sphereToWorld;         // sphere image -> posed world (pose · Kabsch fit)
-  Eigen::Matrix3d gridFrame;             // sphere -> grid coordinates
-};
+}  // namespace
 
 FolderGeometry folderGeometry(const ResultsFolder& results, const FigureSpec& spec) {
   FolderGeometry g;
@@ -65,6 +58,8 @@ FolderGeometry folderGeometry(const ResultsFolder& results, const FigureSpec& sp
   g.gridFrame = gridFrame(g.pose, fit, poles);
   return g;
 }
+
+namespace {
 
 std::string defaultGroup(const ResultsFolder& results) {
   return results.comparison ? results.comparison->first : std::string("all");
@@ -260,6 +255,7 @@ void buildFigureScene(SceneView& view, const ResultsFolder& results, const Figur
         if (spec.view == ViewKind::Grid) {
           GridViewOptions options;
           options.spacingDegrees = spec.gridSpacingDegrees;
+          options.families = spec.gridFamilies;
           SphericalGridView(s.mesh, g.sphere.vertices, g.gridFrame, options).apply(view);
         } else {
           LodWireframeView(s.mesh).apply(view);
@@ -325,6 +321,7 @@ MorphView::MorphView(const ResultsFolder& results, const FigureSpec& spec) : spe
   toLandmarks_ = posed(g.pose, meanLandmarks(results, results.comparison->second));
   GridViewOptions options;
   options.spacingDegrees = spec.gridSpacingDegrees;
+  options.families = spec.gridFamilies;
   grid_ = std::make_unique<SphericalGridView>(from_, g.sphere.vertices, g.gridFrame, options);
   diagonal_ = boundingBox(from_).diagonal();
 }
@@ -337,7 +334,7 @@ void MorphView::apply(SceneView& view) {
   TriangleMesh now = from_;
   now.vertices = positions(spec_.t);
   surface_ = view.addSurface(now);
-  grid_->apply(view);
+  gridLayer_ = grid_->apply(view);
   grid_->update(view, now.vertices);
   setDistanceColoring(view, now.vertices);
   finishScene(view, spec_, landmarksAt(spec_.t), diagonal_);

@@ -11,6 +11,7 @@
 #include "core/results/results_folder.h"
 #include "viz/render/figure_output.h"
 #include "viz/render/scene_view.h"
+#include "viz/views/spherical_grid.h"
 #include "viz/views/view_pose.h"
 
 namespace ms::viz {
@@ -54,6 +55,7 @@ struct FigureSpec {
   std::pair<int, int> principalComponents{1, 2};  // pca: PC i on x, PC j on y (1-based)
   std::filesystem::path texture;                  // texture: a PNG; empty = the graticule
   double gridSpacingDegrees = 10.0;
+  GridFamilies gridFamilies = GridFamilies::Both;  // grid lines: meridians, parallels or both
   ColorMap normalMap = ColorMap::GreenRed;
   ColorMap growthMap = ColorMap::PurpleYellow;
   bool tpsDistanceColoring = false;  // tps: colour by the distance to the target mean
@@ -65,6 +67,17 @@ struct FigureSpec {
 // Throws InvalidInputError naming what is wrong (unknown specimen or group, t outside [0, 1],
 // a PC beyond the components, no comparison for a comparison view) before anything is drawn.
 void validateFigureSpec(const ResultsFolder& results, const FigureSpec& spec);
+
+// What every surface view of one folder shares: the canonical pose (from the grand mean and its
+// landmarks) and the remesh's sphere image (the icosphere of the sampling level). The GUI builds its
+// own shapes (PC shapes, specimens) in the same frame.
+struct FolderGeometry {
+  Pose pose;
+  TriangleMesh sphere;            // icosphere: sphere position of remesh vertex k
+  Eigen::Matrix3d sphereToWorld;  // sphere image -> posed world (pose · Kabsch fit)
+  Eigen::Matrix3d gridFrame;      // sphere -> grid coordinates
+};
+FolderGeometry folderGeometry(const ResultsFolder& results, const FigureSpec& spec = {});
 
 // Fills `view` with the figure's scene (surfaces, lines, arrows, landmarks, camera) for a surface
 // view (every kind but Pca). The GUI shows it interactively; renderFigure exports it.
@@ -86,6 +99,9 @@ public:
   void apply(SceneView& view);             // at spec.t, with the figure camera
   void setT(SceneView& view, double t);    // in place
   std::vector<Vec3> positions(double t) const;
+  // The layers apply() added (for the GUI's colouring and toggles); nullopt before apply().
+  std::optional<SceneView::SurfaceId> surface() const { return surface_; }
+  std::optional<SceneView::LayerId> gridLayer() const { return gridLayer_; }
 
 private:
   void setDistanceColoring(SceneView& view, const std::vector<Vec3>& now) const;
@@ -97,6 +113,7 @@ private:
   std::vector<LabelledPoint> fromLandmarks_, toLandmarks_;
   std::unique_ptr<SphericalGridView> grid_;
   std::optional<SceneView::SurfaceId> surface_;
+  std::optional<SceneView::LayerId> gridLayer_;
   double diagonal_ = 0.0;
 };
 

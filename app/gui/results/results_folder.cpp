@@ -33,6 +33,7 @@ ResultsFolder openResultsFolder(const fs::path& folder) {
   const ms::ResultsFolder core = ms::openResultsFolder(folder);
   ResultsFolder results;
   results.folder = folder;
+  results.core = core;
   std::ifstream in(folder / "report.json");
   results.report = nlohmann::json::parse(in);  // parsed once already by openResultsFolder
   for (const ResultsSpecimen& specimen : core.specimens) results.specimenIds.push_back(specimen.id);

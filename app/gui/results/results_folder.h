@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/mesh/triangle_mesh.h"
+#include "core/results/results_folder.h"
 
 namespace ms::gui {
 
@@ -23,6 +24,7 @@ struct PcaScores {
 
 struct ResultsFolder {
   std::filesystem::path folder;
+  ms::ResultsFolder core;  // core/results' reading of the folder, as viz/views takes it
   nlohmann::json report;
   std::vector<std::string> specimenIds;  // the analysed ones (remesh/<id>.ply)
   std::optional<std::string> compareFrom, compareTo;  // the group comparison, when the run made one

@@ -74,12 +74,6 @@ std::vector<Vec3> ResultsViewModel::positions() {
   return {};
 }
 
-std::vector<Vec3> ResultsViewModel::tpsPositions() {
-  if (!hasComparison()) return {};
-  return morphPositions(cachedPositions(folder_.meanMesh(*folder_.compareFrom)), cachedPositions(folder_.tpsMesh()),
-                        options_.t);
-}
-
 std::optional<ResultsFieldValues> ResultsViewModel::field() {
   if (options_.field == ResultsField::None || options_.shape != ResultsShape::GroupMorph) return std::nullopt;
   auto it = fields_.find(options_.field);
@@ -108,6 +102,7 @@ std::optional<ResultsFieldValues> ResultsViewModel::field() {
       out.title = "Normal displacement";  // short: the bar sits beside the surface; the caption says the rest
       out.units = units;
       out.signedField = true;
+      out.automaticMap = viz::ColorMap::GreenRed;  // red outward, as the paper's Fig. 6 and render
       break;
     case ResultsField::TangentialDisplacement:
       out.title = "Tangential displacement";
@@ -116,6 +111,7 @@ std::optional<ResultsFieldValues> ResultsViewModel::field() {
     default:
       out.title = "Growth, log area ratio";
       out.signedField = true;
+      out.automaticMap = viz::ColorMap::PurpleYellow;
       break;
   }
   return out;

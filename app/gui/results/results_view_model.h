@@ -1,9 +1,9 @@
 #pragma once
 // Which results shape the window shows and how: a Qt-free model the results panel edits and the
-// 3D view follows, tested without a display. The geometry comes from core (morphPositions); the
-// model only chooses the inputs:
+// 3D view follows, tested without a display. The group morph and its TPS counterpart are drawn by
+// viz::MorphView (ResultsScene); for the other shapes the geometry comes from core (morphPositions)
+// and the model only chooses the inputs:
 //   group morph   (1 − t)·mean(from) + t·mean(to)            (compare/, t in [0, 1])
-//   TPS morph     (1 − t)·mean(from) + t·TPS(mean(from))     (beside the consistent one)
 //   PC shape      mean + k·sd·v_c = morph(minus, plus, (k/K + 1)/2), K = the files' multiple of sd
 //   specimen      remesh/<id>.ply, or its sphere spheres/<id>.ply
 #include <map>
@@ -28,7 +28,7 @@ struct ResultsViewOptions {
   std::string specimen;
   ResultsField field = ResultsField::NormalDisplacement;
   std::optional<double> rangeLow, rangeHigh;  // colour range; default: the field's own (symmetric for signed ones)
-  std::optional<viz::ColorMap> colorMap;      // default: cool-warm for signed fields, viridis otherwise
+  std::optional<viz::ColorMap> colorMap;      // default: the field's automaticMap
 };
 
 // A field as the view colours it.
@@ -37,6 +37,7 @@ struct ResultsFieldValues {
   std::string units;
   std::vector<double> values;
   bool signedField = false;  // diverging map centred on zero
+  viz::ColorMap automaticMap = viz::ColorMap::Viridis;  // the map `render` uses for it
 };
 
 class ResultsViewModel {
@@ -53,8 +54,6 @@ public:
   // The shown surface: connectivity and current positions.
   const TriangleMesh& mesh();
   std::vector<Vec3> positions();
-  // The TPS counterpart of the group morph at the same t (empty mesh without a comparison).
-  std::vector<Vec3> tpsPositions();
   // The colour field on the shown surface, nullopt for None or where it is undefined (PC shapes,
   // specimens have no comparison field).
   std::optional<ResultsFieldValues> field();

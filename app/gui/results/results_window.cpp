@@ -10,6 +10,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
@@ -32,6 +33,7 @@ namespace ms::gui {
 namespace {
 
 constexpr int kSliderSteps = 1000;
+constexpr int kSdSteps = 30;  // the PC shape slider: tenths of a standard deviation, ±3
 constexpr double kSweepSeconds = 2.0;  // one pass of the morph from t = 0 to 1 while playing
 
 const viz::Rgb kBackgroundBottom{0.13, 0.15, 0.19};
@@ -40,20 +42,6 @@ const viz::Rgb kBackgroundTop{0.36, 0.39, 0.46};
 void prepareView(viz::SceneView& view) {
   view.setBackground(kBackgroundBottom, kBackgroundTop);
   view.setOrientationAxesVisible(true);
-}
-
-// Shows `positions` on `connectivity`: in place when the surface exists (morph frames: no prop
-// rebuilt), else as a new surface.
-int showPositions(viz::SceneView& view, std::optional<int> surface, const TriangleMesh& connectivity,
-                  const std::vector<Vec3>& positions, const viz::SurfaceStyle& style) {
-  if (surface) {
-    view.setSurfacePositions(*surface, positions);
-    return *surface;
-  }
-  TriangleMesh mesh;
-  mesh.vertices = positions;
-  mesh.triangles = connectivity.triangles;
-  return view.addSurface(mesh, style);
 }
 
 viz::FigureOutput::Format figureFormat(const QString& format) {
@@ -108,10 +96,15 @@ void ResultsWindow::buildControls() {
   specimenCombo_ = new QComboBox;
   componentSpin_ = new QSpinBox;
   componentSpin_->setPrefix(tr("PC"));
-  sdSpin_ = new QDoubleSpinBox;
-  sdSpin_->setRange(-3.0, 3.0);
-  sdSpin_->setSingleStep(0.1);
-  sdSpin_->setSuffix(tr(" SD"));
+  // mean + k·sd·v of the chosen PC, k from −3 to +3 in tenths.
+  sdSlider_ = new QSlider(Qt::Horizontal);
+  sdSlider_->setObjectName(QStringLiteral("pcShapeSlider"));
+  sdSlider_->setRange(-kSdSteps, kSdSteps);
+  sdLabel_ = new QLabel;
+  sdLabel_->setMinimumWidth(sdLabel_->fontMetrics().horizontalAdvance(QStringLiteral("+3.0 SD")));
+  auto* sdRow = new QHBoxLayout;
+  sdRow->addWidget(sdSlider_, 1);
+  sdRow->addWidget(sdLabel_);
   morphSlider_ = new QSlider(Qt::Horizontal);
   morphSlider_->setObjectName(QStringLiteral("morphSlider"));
   morphSlider_->setRange(0, kSliderSteps);
@@ -132,7 +125,7 @@ void ResultsWindow::buildControls() {
                          ResultsField::LogAreaRatio})
     fieldCombo_->addItem(tr(resultsFieldName(f)), static_cast<int>(f));
   mapCombo_ = new QComboBox;
-  mapCombo_->addItem(tr("Automatic"), -1);
+  mapCombo_->addItem(tr("Automatic (as render: green-red, purple-yellow, viridis)"), -1);
   mapCombo_->addItem(tr("Cool-warm (diverging)"), static_cast<int>(viz::ColorMap::CoolWarm));
   mapCombo_->addItem(tr("Viridis (sequential)"), static_cast<int>(viz::ColorMap::Viridis));
   mapCombo_->addItem(tr("Green-red (diverging, the paper's displacement)"), static_cast<int>(viz::ColorMap::GreenRed));
@@ -158,12 +151,56 @@ void ResultsWindow::buildControls() {
   rangeRow->addWidget(lowSpin_);
   rangeRow->addWidget(highSpin_);
   edgesBox_ = new QCheckBox(tr("Triangle edges"));
-  gridBox_ = new QCheckBox(tr("Spherical grid (15°)"));
+  gridBox_ = new QCheckBox(tr("Spherical grid"));
   gridBox_->setObjectName(QStringLiteral("resultsGrid"));
+  gridBox_->setChecked(true);
   gridBox_->setToolTip(tr("The coordinate grid of the consistent parameterization, carried onto the surface."));
+  gridSpacingSpin_ = new QDoubleSpinBox;
+  gridSpacingSpin_->setObjectName(QStringLiteral("resultsGridSpacing"));
+  gridSpacingSpin_->setRange(2.0, 90.0);
+  gridSpacingSpin_->setDecimals(0);
+  gridSpacingSpin_->setValue(15.0);
+  gridSpacingSpin_->setSuffix(QStringLiteral("°"));
+  gridFamilyCombo_ = new QComboBox;
+  gridFamilyCombo_->setObjectName(QStringLiteral("resultsGridFamilies"));
+  gridFamilyCombo_->addItem(tr("both"), static_cast<int>(viz::GridFamilies::Both));
+  gridFamilyCombo_->addItem(tr("parallels (θ)"), static_cast<int>(viz::GridFamilies::Theta));
+  gridFamilyCombo_->addItem(tr("meridians (φ)"), static_cast<int>(viz::GridFamilies::Phi));
+  auto* gridRow = new QHBoxLayout;
+  gridRow->addWidget(gridBox_);
+  gridRow->addWidget(gridSpacingSpin_);
+  gridRow->addWidget(gridFamilyCombo_);
+  textureCombo_ = new QComboBox;
+  textureCombo_->setObjectName(QStringLiteral("resultsTexture"));
+  textureCombo_->addItem(tr("None"), static_cast<int>(SurfaceTexture::None));
+  textureCombo_->addItem(tr("Checkerboard"), static_cast<int>(SurfaceTexture::Checkerboard));
+  textureCombo_->addItem(tr("Graticule (10°)"), static_cast<int>(SurfaceTexture::Graticule));
+  textureCombo_->addItem(tr("Camera-fixed grid"), static_cast<int>(SurfaceTexture::CameraFixedGrid));
+  textureCombo_->setToolTip(tr("An image on the sphere map (u = φ/2π, v = θ/π); the camera-fixed grid keeps its "
+                               "poles at the top and bottom of the screen as you turn the shape."));
   lodBox_ = new QCheckBox(tr("LOD wireframe (level 3)"));
   lodBox_->setObjectName(QStringLiteral("resultsLod"));
   lodBox_->setToolTip(tr("The edges of the level-3 icosphere drawn through the remesh."));
+  arrowsBox_ = new QCheckBox(tr("Arrows"));
+  arrowsBox_->setObjectName(QStringLiteral("resultsArrows"));
+  arrowsBox_->setToolTip(tr("The tangential displacement of the comparison, at the vertices of an icosphere level."));
+  arrowDensitySpin_ = new QSpinBox;
+  arrowDensitySpin_->setObjectName(QStringLiteral("resultsArrowDensity"));
+  arrowDensitySpin_->setRange(1, 5);
+  arrowDensitySpin_->setValue(3);
+  arrowDensitySpin_->setPrefix(tr("level "));
+  arrowDensitySpin_->setToolTip(tr("Density: one arrow at each vertex of this icosphere level (10·4^L + 2)."));
+  arrowScaleSpin_ = new QDoubleSpinBox;
+  arrowScaleSpin_->setObjectName(QStringLiteral("resultsArrowScale"));
+  arrowScaleSpin_->setRange(0.5, 30.0);
+  arrowScaleSpin_->setDecimals(1);
+  arrowScaleSpin_->setValue(7.0);
+  arrowScaleSpin_->setSuffix(QStringLiteral(" %"));
+  arrowScaleSpin_->setToolTip(tr("Scale: the longest arrow as a percentage of the shape's size."));
+  auto* arrowRow = new QHBoxLayout;
+  arrowRow->addWidget(arrowsBox_);
+  arrowRow->addWidget(arrowDensitySpin_);
+  arrowRow->addWidget(arrowScaleSpin_);
   caption_ = new QLabel;
   caption_->setObjectName(QStringLiteral("resultsCaption"));
   caption_->setWordWrap(true);
@@ -172,20 +209,27 @@ void ResultsWindow::buildControls() {
   form->addRow(tr("Show:"), shapeCombo_);
   form->addRow(tr("Specimen:"), specimenCombo_);
   form->addRow(tr("Component:"), componentSpin_);
-  form->addRow(tr("Shape at:"), sdSpin_);
+  form->addRow(tr("Shape at:"), sdRow);
   form->addRow(tr("Morph:"), morphRow);
   form->addRow(QString(), tpsBox_);
   form->addRow(tr("Colour by:"), fieldCombo_);
   form->addRow(tr("Colour map:"), mapCombo_);
   form->addRow(tr("Range:"), rangeRow);
-  form->addRow(QString(), edgesBox_);
-  form->addRow(QString(), gridBox_);
+  form->addRow(tr("Grid:"), gridRow);
+  form->addRow(tr("Texture:"), textureCombo_);
+  form->addRow(tr("Tangential:"), arrowRow);
   form->addRow(QString(), lodBox_);
+  form->addRow(QString(), edgesBox_);
   form->addRow(caption_);
+  // Scrolls on a small screen rather than making the window taller than it.
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(panel);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
 
   auto* dock = new QDockWidget(tr("Results"), this);
   dock->setObjectName(QStringLiteral("resultsControls"));
-  dock->setWidget(panel);
+  dock->setWidget(scroll);
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
@@ -193,7 +237,7 @@ void ResultsWindow::buildControls() {
   connect(shapeCombo_, &QComboBox::currentIndexChanged, this, changed);
   connect(specimenCombo_, &QComboBox::currentIndexChanged, this, changed);
   connect(componentSpin_, &QSpinBox::valueChanged, this, changed);
-  connect(sdSpin_, &QDoubleSpinBox::valueChanged, this, changed);
+  connect(sdSlider_, &QSlider::valueChanged, this, changed);
   connect(morphSlider_, &QSlider::valueChanged, this, changed);
   connect(tpsBox_, &QCheckBox::toggled, this, changed);
   connect(fieldCombo_, &QComboBox::currentIndexChanged, this, changed);
@@ -205,16 +249,30 @@ void ResultsWindow::buildControls() {
   });
   connect(lowSpin_, &QDoubleSpinBox::valueChanged, this, changed);
   connect(highSpin_, &QDoubleSpinBox::valueChanged, this, changed);
-  connect(edgesBox_, &QCheckBox::toggled, this, [this](bool edges) {
-    viz::SurfaceStyle style;
-    style.showEdges = edges;
-    if (mainSurface_) mainView_->view().setStyle(*mainSurface_, style);
-    if (tpsSurface_) tpsView_->view().setStyle(*tpsSurface_, style);
-    mainView_->refresh();
-    if (tpsView_->isVisible()) tpsView_->refresh();
-  });
-  connect(gridBox_, &QCheckBox::toggled, this, [this] { showShape(/*rebuild=*/false); });
-  connect(lodBox_, &QCheckBox::toggled, this, [this] { showShape(/*rebuild=*/false); });
+  // The overlay choices are remembered between sessions, as the colour map is.
+  {
+    const QSettings settings;
+    gridSpacingSpin_->setValue(settings.value(QStringLiteral("results/gridSpacing"), 15.0).toDouble());
+    gridFamilyCombo_->setCurrentIndex(std::max(0, gridFamilyCombo_->findData(settings.value(QStringLiteral("results/gridFamilies"), 0).toInt())));
+    textureCombo_->setCurrentIndex(std::max(0, textureCombo_->findData(settings.value(QStringLiteral("results/texture"), 0).toInt())));
+    arrowDensitySpin_->setValue(settings.value(QStringLiteral("results/arrowDensity"), 3).toInt());
+    arrowScaleSpin_->setValue(settings.value(QStringLiteral("results/arrowScale"), 7.0).toDouble());
+  }
+  auto layers = [this] {
+    QSettings settings;
+    settings.setValue(QStringLiteral("results/gridSpacing"), gridSpacingSpin_->value());
+    settings.setValue(QStringLiteral("results/gridFamilies"), gridFamilyCombo_->currentData().toInt());
+    settings.setValue(QStringLiteral("results/texture"), textureCombo_->currentData().toInt());
+    settings.setValue(QStringLiteral("results/arrowDensity"), arrowDensitySpin_->value());
+    settings.setValue(QStringLiteral("results/arrowScale"), arrowScaleSpin_->value());
+    layersChanged();
+  };
+  for (QCheckBox* box : {edgesBox_, gridBox_, lodBox_, arrowsBox_}) connect(box, &QCheckBox::toggled, this, layers);
+  connect(gridSpacingSpin_, &QDoubleSpinBox::valueChanged, this, layers);
+  connect(gridFamilyCombo_, &QComboBox::currentIndexChanged, this, layers);
+  connect(textureCombo_, &QComboBox::currentIndexChanged, this, layers);
+  connect(arrowDensitySpin_, &QSpinBox::valueChanged, this, layers);
+  connect(arrowScaleSpin_, &QDoubleSpinBox::valueChanged, this, layers);
   connect(playButton_, &QPushButton::toggled, this, &ResultsWindow::setPlaying);
 
   pcaPanel_ = new PcaScatterPanel;
@@ -222,7 +280,7 @@ void ResultsWindow::buildControls() {
   pcaDock->setObjectName(QStringLiteral("pcaScores"));
   pcaDock->setWidget(pcaPanel_);
   pcaDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  addDockWidget(Qt::LeftDockWidgetArea, pcaDock);
+  addDockWidget(Qt::RightDockWidgetArea, pcaDock);
   connect(pcaPanel_, &PcaScatterPanel::specimenClicked, this, &ResultsWindow::showSpecimen);
 }
 
@@ -241,22 +299,21 @@ void ResultsWindow::showSpecimen(const QString& id) {
 
 void ResultsWindow::openFolder(const QString& folder) {
   auto model = std::make_unique<ResultsViewModel>(openResultsFolder(folder.toStdString()));
+  // Both scenes read the folder's pose before anything is replaced: a bad folder leaves the old one shown.
+  auto mainScene = std::make_unique<ResultsScene>(mainView_->view(), model->folder().core);
+  auto tpsScene = std::make_unique<ResultsScene>(tpsView_->view(), model->folder().core);
   setPlaying(false);
+  if (mainScene_) mainScene_->clear();
+  if (tpsScene_) tpsScene_->clear();
   model_ = std::move(model);
-  overlays_.clear(mainView_->view());
-  mainView_->view().clear();
-  tpsView_->view().clear();
-  mainSurface_.reset();
-  tpsSurface_.reset();
+  mainScene_ = std::move(mainScene);
+  tpsScene_ = std::move(tpsScene);
   fieldShown_.reset();
-  overlaysShown_ = {};
   syncControlsFromModel();
-  pcaPanel_->setScores(model_->folder().pca);
+  pcaPanel_->setResults(model_->folder());
   setWindowTitle(tr("%1 — Results — MorphoSphere").arg(QDir(folder).dirName()));
-  showShape(/*rebuild=*/true);
-  mainView_->view().resetCamera();
-  tpsView_->view().resetCamera();
-  mainView_->refresh();
+  showSceneOf(model_->options(), /*fitCamera=*/true);
+  showShape(/*rebuild=*/false);
 }
 
 void ResultsWindow::syncControlsFromModel() {
@@ -268,7 +325,7 @@ void ResultsWindow::syncControlsFromModel() {
   specimenCombo_->setCurrentText(QString::fromStdString(o.specimen));
   componentSpin_->setRange(1, std::max(1, f.pca.componentCount()));
   componentSpin_->setValue(o.component + 1);
-  sdSpin_->setValue(o.standardDeviations);
+  sdSlider_->setValue(static_cast<int>(std::lround(o.standardDeviations * 10.0)));
   morphSlider_->setValue(static_cast<int>(o.t * kSliderSteps + 0.5));
   shapeCombo_->setCurrentIndex(shapeCombo_->findData(static_cast<int>(o.shape)));
   fieldCombo_->setCurrentIndex(fieldCombo_->findData(static_cast<int>(o.field)));
@@ -285,14 +342,19 @@ void ResultsWindow::optionsChanged() {
   o.shape = static_cast<ResultsShape>(shapeCombo_->currentData().toInt());
   o.specimen = specimenCombo_->currentText().toStdString();
   o.component = componentSpin_->value() - 1;
-  o.standardDeviations = sdSpin_->value();
+  o.standardDeviations = sdSlider_->value() / 10.0;
   o.t = static_cast<double>(morphSlider_->value()) / kSliderSteps;
   o.field = static_cast<ResultsField>(fieldCombo_->currentData().toInt());
   const int map = mapCombo_->currentData().toInt();
   o.colorMap = map < 0 ? std::nullopt : std::optional<viz::ColorMap>(static_cast<viz::ColorMap>(map));
   o.rangeLow = autoRangeBox_->isChecked() ? std::nullopt : std::optional<double>(lowSpin_->value());
   o.rangeHigh = autoRangeBox_->isChecked() ? std::nullopt : std::optional<double>(highSpin_->value());
-  const bool rebuild = !model_->sameMeshAs(o) || o.shape != model_->options().shape;
+  const ResultsViewOptions before = model_->options();
+  // A new shape (or component, or specimen) is a new scene; t and the SD multiple move it in place.
+  const bool specimenShape = o.shape == ResultsShape::Specimen || o.shape == ResultsShape::SpecimenSphere;
+  const bool rebuild = !model_->sameMeshAs(o) || o.shape != before.shape ||
+                       (specimenShape && o.specimen != before.specimen) ||
+                       (o.shape == ResultsShape::PcShape && o.component != before.component);
   try {
     model_->setOptions(o);
   } catch (const ms::Error& e) {
@@ -303,104 +365,147 @@ void ResultsWindow::optionsChanged() {
   showShape(rebuild);
 }
 
+SceneLayers ResultsWindow::layers() const {
+  SceneLayers l;
+  l.grid = gridBox_->isChecked();
+  l.gridSpacingDegrees = gridSpacingSpin_->value();
+  l.gridFamilies = static_cast<viz::GridFamilies>(gridFamilyCombo_->currentData().toInt());
+  l.lod = lodBox_->isChecked();
+  l.texture = static_cast<SurfaceTexture>(textureCombo_->currentData().toInt());
+  l.arrows = arrowsBox_->isChecked();
+  l.arrowSampleLevel = arrowDensitySpin_->value();
+  l.arrowLongestRelative = arrowScaleSpin_->value() / 100.0;
+  l.edges = edgesBox_->isChecked();
+  return l;
+}
+
+// The TPS morph has no correspondence of its own to draw arrows of: the rest as in the main view.
+SceneLayers ResultsWindow::tpsLayers() const {
+  SceneLayers l = layers();
+  l.arrows = false;
+  return l;
+}
+
+void ResultsWindow::layersChanged() {
+  if (!model_) return;
+  try {
+    mainScene_->setLayers(layers());
+    if (tpsScene_->showsMorph()) tpsScene_->setLayers(tpsLayers());
+    prepareView(mainView_->view());
+    prepareView(tpsView_->view());
+  } catch (const ms::Error& e) {
+    caption_->setText(QString::fromStdString(e.what()));
+  }
+  fieldShown_.reset();  // a rebuilt morph has lost its colours
+  showShape(/*rebuild=*/false);
+}
+
+// The scene of the options' shape, new: the morph through viz::MorphView, the others as surfaces of
+// the folder in the same pose (the camera kept, so that shapes compare from one viewpoint).
+void ResultsWindow::showSceneOf(const ResultsViewOptions& o, bool fitCamera) {
+  const ResultsFolder& f = model_->folder();
+  fieldShown_.reset();
+  if (o.shape == ResultsShape::GroupMorph) {
+    mainScene_->showMorph(/*tps=*/false, o.t, layers(), fitCamera);
+    prepareView(mainView_->view());  // the figure's white ground is for print; the window keeps its own
+    return;
+  }
+  tpsScene_->clear();
+  TriangleMesh shape = model_->mesh();
+  shape.vertices = model_->positions();
+  std::vector<LabelledPoint> landmarks;
+  if (o.shape == ResultsShape::Specimen) landmarks = alignedLandmarks(f.core, o.specimen);
+  if (o.shape == ResultsShape::SpecimenSphere) landmarks = consensusLandmarks(f.core);
+  const SceneSurfaceKind kind = o.shape == ResultsShape::SpecimenSphere ? SceneSurfaceKind::Sphere : SceneSurfaceKind::Remesh;
+  // The sphere has another size than the shapes: brought into view (and out again).
+  const bool resize = fitCamera || (kind == SceneSurfaceKind::Sphere) != sphereShown_;
+  mainScene_->showSurface(shape, kind, landmarks, layers(), resize);
+  sphereShown_ = kind == SceneSurfaceKind::Sphere;
+}
+
+void ResultsWindow::colourSurface(const ResultsViewOptions& o, bool rebuilt) {
+  const auto surface = mainScene_->surface();
+  if (!surface) return;
+  viz::SceneView& view = mainView_->view();
+  const auto field = model_->field();
+  if (field && (rebuilt || !fieldShown_ || *fieldShown_ != o.field || o.colorMap != mapShown_)) {
+    viz::ScalarColoring coloring;
+    coloring.name = field->title;
+    coloring.units = field->units;
+    coloring.values = field->values;
+    coloring.map = o.colorMap.value_or(field->automaticMap);
+    coloring.symmetricAroundZero = field->signedField;
+    view.setScalars(*surface, coloring);
+    fieldRange_ = automaticRange(field->values, field->signedField);
+  } else if (!field && fieldShown_) {
+    view.clearScalars(*surface);
+  }
+  fieldShown_ = field ? std::optional<ResultsField>(o.field) : std::nullopt;
+  mapShown_ = o.colorMap;
+  if (!field) return;
+  const double low = o.rangeLow.value_or(fieldRange_.first);
+  const double high = o.rangeHigh.value_or(fieldRange_.second);
+  if (low < high) view.setScalarRange(*surface, low, high);
+  if (!o.rangeLow) {
+    // Automatic: show the range in use, as the start of a typed one.
+    const bool wasSyncing = syncing_;
+    syncing_ = true;
+    lowSpin_->setValue(fieldRange_.first);
+    highSpin_->setValue(fieldRange_.second);
+    syncing_ = wasSyncing;
+  }
+}
+
 void ResultsWindow::showShape(bool rebuild) {
   if (!model_) return;
   const ResultsViewOptions& o = model_->options();
   const bool morph = o.shape == ResultsShape::GroupMorph;
   specimenCombo_->setEnabled(o.shape == ResultsShape::Specimen || o.shape == ResultsShape::SpecimenSphere);
   componentSpin_->setEnabled(o.shape == ResultsShape::PcShape);
-  sdSpin_->setEnabled(o.shape == ResultsShape::PcShape);
+  sdSlider_->setEnabled(o.shape == ResultsShape::PcShape);
+  sdLabel_->setText(QStringLiteral("%1 SD").arg(o.standardDeviations, 0, 'f', 1).replace(QStringLiteral("-"), QStringLiteral("−")));
+  if (o.standardDeviations > 0.0) sdLabel_->setText(QLatin1Char('+') + sdLabel_->text());
   morphSlider_->setEnabled(morph);
   playButton_->setEnabled(morph);
+  arrowsBox_->setEnabled(morph);
+  lodBox_->setEnabled(o.shape != ResultsShape::SpecimenSphere);
   morphLabel_->setText(QStringLiteral("t = %1").arg(o.t, 0, 'f', 3));
-  std::optional<int> selected;
-  if (o.shape == ResultsShape::Specimen || o.shape == ResultsShape::SpecimenSphere) {
-    const auto& ids = model_->folder().pca.ids;
-    const auto it = std::find(ids.begin(), ids.end(), o.specimen);
-    if (it != ids.end()) selected = static_cast<int>(it - ids.begin());
-  }
+  std::optional<std::string> selected;
+  if (o.shape == ResultsShape::Specimen || o.shape == ResultsShape::SpecimenSphere) selected = o.specimen;
   pcaPanel_->plot().setSelected(selected);
   try {
-    viz::SurfaceStyle style;
-    style.showEdges = edgesBox_->isChecked();
-    viz::SceneView& view = mainView_->view();
-    if (rebuild) {
-      overlays_.clear(view);
-      overlaysShown_ = {};
-      if (mainSurface_) view.removeSurface(*mainSurface_);
-      if (tpsSurface_) tpsView_->view().removeSurface(*tpsSurface_);
-      mainSurface_.reset();
-      tpsSurface_.reset();
-    }
-    const TriangleMesh& mesh = model_->mesh();
     QElapsedTimer update;
     update.start();
-    mainSurface_ = showPositions(view, mainSurface_, mesh, model_->positions(), style);
-    // Grid and LOD lines on the icosphere-connected shapes; they follow the surface in place.
-    OverlayOptions overlays;
-    const bool icosphere = o.shape != ResultsShape::SpecimenSphere;
-    gridBox_->setEnabled(icosphere);
-    lodBox_->setEnabled(icosphere);
-    overlays.grid = icosphere && gridBox_->isChecked();
-    overlays.lod = icosphere && lodBox_->isChecked();
-    const int level = model_->folder().report.value("sampling_level", 7);
-    if (overlays.grid != overlaysShown_.grid || overlays.lod != overlaysShown_.lod) {
-      overlays_.show(view, view.surfaceMesh(*mainSurface_), level, overlays);
-      overlaysShown_ = overlays;
-    } else {
-      overlays_.update(view, view.surfaceMesh(*mainSurface_).vertices);
-    }
-    lastUpdateMs_ = static_cast<double>(update.nsecsElapsed()) * 1e-6;
-    const auto field = model_->field();
-    if (field && (rebuild || !fieldShown_ || *fieldShown_ != o.field || o.colorMap != mapShown_)) {
-      viz::ScalarColoring coloring;
-      coloring.name = field->title;
-      coloring.units = field->units;
-      coloring.values = field->values;
-      coloring.map = o.colorMap.value_or(field->signedField ? viz::ColorMap::CoolWarm : viz::ColorMap::Viridis);
-      coloring.symmetricAroundZero = field->signedField;
-      view.setScalars(*mainSurface_, coloring);
-      fieldRange_ = automaticRange(field->values, field->signedField);
-    } else if (!field && fieldShown_) {
-      view.clearScalars(*mainSurface_);
-    }
-    fieldShown_ = field ? std::optional<ResultsField>(o.field) : std::nullopt;
-    mapShown_ = o.colorMap;
-    if (field) {
-      const double low = o.rangeLow.value_or(fieldRange_.first);
-      const double high = o.rangeHigh.value_or(fieldRange_.second);
-      if (low < high) view.setScalarRange(*mainSurface_, low, high);
-      if (!o.rangeLow) {
-        // Automatic: show the range in use, as the start of a typed one.
-        const bool wasSyncing = syncing_;
-        syncing_ = true;
-        lowSpin_->setValue(fieldRange_.first);
-        highSpin_->setValue(fieldRange_.second);
-        syncing_ = wasSyncing;
-      }
+    if (rebuild) {
+      showSceneOf(o, /*fitCamera=*/false);
+    } else if (morph) {
+      mainScene_->setT(o.t);
+    } else if (o.shape == ResultsShape::PcShape) {
+      mainScene_->setPositions(model_->positions());
     }
     const bool tps = morph && tpsBox_->isChecked() && model_->hasComparison();
     tpsView_->setVisible(tps);
     if (tps) {
-      const bool first = !tpsSurface_;
-      tpsSurface_ = showPositions(tpsView_->view(), tpsSurface_, mesh, model_->tpsPositions(), style);
-      if (first) tpsView_->view().setCamera(view.camera());
-      tpsView_->refresh();
+      if (!tpsScene_->showsMorph()) {
+        tpsScene_->showMorph(/*tps=*/true, o.t, tpsLayers(), /*fitCamera=*/false);
+        prepareView(tpsView_->view());
+        tpsView_->view().setCamera(mainView_->view().camera());
+      } else {
+        tpsScene_->setT(o.t);
+      }
     }
+    lastUpdateMs_ = static_cast<double>(update.nsecsElapsed()) * 1e-6;
+    colourSurface(o, rebuild);
     QString caption = QString::fromStdString(model_->caption());
-    if (field) {
+    if (const auto field = model_->field()) {
       caption += tr("\nColour: %1%2, lengths of the unit-volume Procrustes shapes.")
                      .arg(QString::fromStdString(field->title))
                      .arg(o.field == ResultsField::NormalDisplacement ? tr(" (+ outward)")
                           : o.field == ResultsField::LogAreaRatio    ? tr(" (+ expands)")
                                                                      : QString());
     }
+    if (tps) caption += tr("\nRight: the landmark-only TPS morph at the same t.");
     caption_->setText(caption);
-    // A new kind of shape (e.g. a specimen's remesh, in its own coordinates): bring it into view.
-    if (rebuild) {
-      view.resetCamera();
-      if (tps) tpsView_->view().setCamera(view.camera());
-    }
   } catch (const ms::Error& e) {
     caption_->setText(QString::fromStdString(e.what()));
   }
@@ -408,6 +513,7 @@ void ResultsWindow::showShape(bool rebuild) {
   render.start();
   mainView_->refresh();
   lastRenderMs_ = static_cast<double>(render.nsecsElapsed()) * 1e-6;
+  if (tpsView_->isVisible()) tpsView_->refresh();
   emit shown();
 }
 
@@ -423,14 +529,21 @@ bool ResultsWindow::eventFilter(QObject* watched, QEvent* event) {
 }
 
 void ResultsWindow::linkCamera(SceneWidget& from, SceneWidget& to) {
+  ResultsScene* fromScene = &from == mainView_ ? mainScene_.get() : tpsScene_.get();
+  ResultsScene* toScene = &to == mainView_ ? mainScene_.get() : tpsScene_.get();
+  if (fromScene) {
+    fromScene->cameraMoved();  // the camera-fixed grid turns with the camera
+    from.refresh();
+  }
   if (!to.isVisible()) return;
   to.view().setCamera(from.view().camera());
+  if (toScene) toScene->cameraMoved();
   to.refresh();
 }
 
 const std::vector<Vec3>& ResultsWindow::shownPositions() const {
   static const std::vector<Vec3> none;
-  return mainSurface_ ? mainView_->view().surfaceMesh(*mainSurface_).vertices : none;
+  return mainScene_ ? mainScene_->positions() : none;
 }
 
 void ResultsWindow::setMorphT(double t) { morphSlider_->setValue(static_cast<int>(std::clamp(t, 0.0, 1.0) * kSliderSteps + 0.5)); }
@@ -504,10 +617,9 @@ void ResultsWindow::exportScoresCsv(const QString& path) const {
 }
 
 void ResultsWindow::exportShownSurfacePly(const QString& path) const {
-  if (!model_ || !mainSurface_) throw InvalidInputError("No results surface is shown.");
-  TriangleMesh mesh;
-  mesh.vertices = shownPositions();
-  mesh.triangles = model_->mesh().triangles;
+  if (!model_ || !mainScene_ || !mainScene_->surface()) throw InvalidInputError("No results surface is shown.");
+  // As shown: the posed positions on the shape's own connectivity.
+  const TriangleMesh& mesh = mainView_->view().surfaceMesh(*mainScene_->surface());
   writePly(path.toStdString(), mesh);
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 // The results of a run: the 3D view of the chosen shape (group morph, PC shape, specimen, its
-// sphere) with the TPS morph beside it, the controls (morph slider with play/pause, shape, colour
-// field, map and range), the run report and the export actions. The shapes come from
-// ResultsViewModel (Qt-free); this window only lays out widgets and forwards their values.
+// sphere) with the TPS morph beside it in a second view whose camera follows the first, the controls
+// (morph slider with play/pause, shape, colour field, map and range, grid, texture, LOD wireframe,
+// arrows), the PCA panel and the export actions. What is shown comes from ResultsViewModel and the
+// scenes from ResultsScene (viz/views, as `render` draws them; both Qt-free); this window only lays
+// out widgets and forwards their values.
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QTimer>
@@ -10,7 +12,7 @@
 #include <optional>
 
 #include "app/gui/results/export_figure_dialog.h"
-#include "app/gui/results/results_overlays.h"
+#include "app/gui/results/results_scene.h"
 #include "app/gui/results/results_view_model.h"
 #include "viz/render/scene_view.h"
 
@@ -42,8 +44,11 @@ public:
   PcaScatterPanel& pcaPanel() { return *pcaPanel_; }
   // Shows one specimen's remesh (as a click on its PCA point does).
   void showSpecimen(const QString& id);
-  // The vertex positions the main view's surface holds (the rendered points), empty before results.
+  // The vertex positions the main view's surface holds (the rendered points, in the figures' canonical
+  // pose), empty before results.
   const std::vector<Vec3>& shownPositions() const;
+  ResultsScene* mainScene() { return mainScene_.get(); }
+  ResultsScene* tpsScene() { return tpsScene_.get(); }
   void setMorphT(double t);     // moves the slider (and so the view)
   void setPlaying(bool playing);
   bool playing() const { return playTimer_.isActive(); }
@@ -74,18 +79,24 @@ private:
   void syncControlsFromModel();
   void advancePlayback();
   void linkCamera(SceneWidget& from, SceneWidget& to);
+  SceneLayers layers() const;
+  SceneLayers tpsLayers() const;
+  void layersChanged();
+  void showSceneOf(const ResultsViewOptions& o, bool fitCamera);
+  void colourSurface(const ResultsViewOptions& o, bool rebuilt);
 
   std::unique_ptr<ResultsViewModel> model_;
   SceneWidget* mainView_ = nullptr;
   SceneWidget* tpsView_ = nullptr;
-  std::optional<int> mainSurface_, tpsSurface_;  // SceneView::SurfaceId
+  std::unique_ptr<ResultsScene> mainScene_, tpsScene_;
   std::optional<ResultsField> fieldShown_;
   std::optional<viz::ColorMap> mapShown_;
   std::pair<double, double> fieldRange_{0.0, 1.0};
   QComboBox* shapeCombo_ = nullptr;
   QComboBox* specimenCombo_ = nullptr;
   QSpinBox* componentSpin_ = nullptr;
-  QDoubleSpinBox* sdSpin_ = nullptr;
+  QSlider* sdSlider_ = nullptr;
+  QLabel* sdLabel_ = nullptr;
   QSlider* morphSlider_ = nullptr;
   QLabel* morphLabel_ = nullptr;
   QPushButton* playButton_ = nullptr;
@@ -98,11 +109,16 @@ private:
   QCheckBox* edgesBox_ = nullptr;
   QCheckBox* gridBox_ = nullptr;
   QCheckBox* lodBox_ = nullptr;
-  ResultsOverlays overlays_;
-  OverlayOptions overlaysShown_;
+  QDoubleSpinBox* gridSpacingSpin_ = nullptr;
+  QComboBox* gridFamilyCombo_ = nullptr;
+  QComboBox* textureCombo_ = nullptr;
+  QCheckBox* arrowsBox_ = nullptr;
+  QSpinBox* arrowDensitySpin_ = nullptr;
+  QDoubleSpinBox* arrowScaleSpin_ = nullptr;
   QLabel* caption_ = nullptr;
   PcaScatterPanel* pcaPanel_ = nullptr;
   bool syncing_ = false;
+  bool sphereShown_ = false;  // the main scene shows a sphere map (another size than the shapes)
   QTimer playTimer_;
   QElapsedTimer playClock_;
   double playDirection_ = 1.0;
