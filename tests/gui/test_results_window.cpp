@@ -15,6 +15,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScreen>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTableWidget>
@@ -85,7 +86,9 @@ QApplication& application() {
   static char* argv[] = {name, nullptr};
   static QApplication* app = [] {
     QApplication::setOrganizationName(QStringLiteral("MorphoSphereTests"));  // keeps the user's settings apart
-    return new QApplication(argc, argv);
+    auto* created = new QApplication(argc, argv);
+    QSettings().clear();  // every run starts from the defaults (layout, colour map, overlays)
+    return created;
   }();
   return *app;
 }

@@ -1,5 +1,8 @@
 #include "app/gui/results/results_scene.h"
 
+#include <cmath>
+#include <limits>
+
 #include "core/common/errors.h"
 #include "viz/views/figure.h"
 #include "viz/views/surface_views.h"
@@ -7,6 +10,8 @@
 
 namespace ms::gui {
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 // Generated once: the graticule is 2048 × 1024 texels.
 const viz::TextureImage& graticule() {
@@ -53,13 +58,34 @@ void ResultsScene::clear() {
   view_.clear();  // surfaces, lines, arrows and landmarks
 }
 
-void ResultsScene::fitCamera() {
-  // As the figures do (viz/views/figure.cpp): the lateral view of the canonical pose, 25 % closer
-  // than the bounding sphere's fit.
-  const viz::CameraDirection camera = viz::cameraDirection(viz::CameraPreset::Left);
-  view_.setCameraFitting(camera.direction, camera.up);
+void ResultsScene::fitCamera(int width, int height, int reservedRight) {
+  const std::vector<Vec3>& shown = positions();
+  if (shown.empty() || width < 1 || height < 1) return;
+  // The figures' default direction (left lateral), framed for this view's shape rather than the
+  // bounding sphere: a braincase is long and flat, and a narrow view (the TPS view beside) must
+  // still show it whole.
+  const viz::CameraDirection direction = viz::cameraDirection(viz::CameraPreset::Left);
+  const Vec3 back = direction.direction.normalized();
+  const Vec3 up = (direction.up - direction.up.dot(back) * back).normalized();
+  const Vec3 right = up.cross(back);  // the screen's x
+  Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity()), high = -low;
+  for (const Vec3& v : shown) {
+    const Vec3 q(v.dot(right), v.dot(up), v.dot(back));
+    low = low.cwiseMin(q);
+    high = high.cwiseMax(q);
+  }
+  const Vec3 mid = (low + high) / 2.0, half = (high - low) / 2.0;
   viz::CameraPose pose = view_.camera();
-  pose.position = pose.focalPoint + (pose.position - pose.focalPoint) / 1.25;
+  const double tanHalf = std::tan(pose.viewAngleDegrees * kPi / 360.0);
+  const double usable = std::max(0.4 * width, static_cast<double>(width - reservedRight));
+  // 25 % room: the landmark labels stand beside their points, the near side looks larger.
+  const double margin = 1.25;
+  const double distance = margin * std::max(half.y(), half.x() * height / usable) / tanHalf + half.z();
+  const double worldPerPixel = 2.0 * distance * tanHalf / height;  // at the focal plane
+  // The shape's centre in the middle of the usable part (the reserve on the right stays free).
+  pose.focalPoint = mid.x() * right + mid.y() * up + mid.z() * back + right * (0.5 * (width - usable) * worldPerPixel);
+  pose.position = pose.focalPoint + back * distance;
+  pose.viewUp = up;
   view_.setCamera(pose);
 }
 
@@ -72,7 +98,7 @@ void ResultsScene::showMorph(bool tps, double t, const SceneLayers& layers, bool
   spec.gridFamilies = layers.gridFamilies;
   const viz::CameraPose keep = view_.camera();
   morph_ = std::make_unique<viz::MorphView>(results_, spec);
-  morph_->apply(view_);  // surface, grid, landmarks and the figure camera
+  morph_->apply(view_);  // surface, grid, landmarks and the figure camera (refined by fitCamera)
   if (!fitCamera) view_.setCamera(keep);
   tps_ = tps;
   t_ = t;
@@ -84,6 +110,7 @@ void ResultsScene::showMorph(bool tps, double t, const SceneLayers& layers, bool
 
 void ResultsScene::showSurface(const TriangleMesh& surface, SceneSurfaceKind kind,
                                const std::vector<LabelledPoint>& landmarks, const SceneLayers& layers, bool fitCamera) {
+  const viz::CameraPose keep = view_.camera();
   clear();
   kind_ = kind;
   sphere_ = kind == SceneSurfaceKind::Sphere ? surface.vertices : geometry_->folder.sphere.vertices;
@@ -100,7 +127,7 @@ void ResultsScene::showSurface(const TriangleMesh& surface, SceneSurfaceKind kin
   viz::showLandmarks(view_, points);
   layers_ = layers;
   buildOverlays();
-  if (fitCamera) this->fitCamera();
+  if (!fitCamera) view_.setCamera(keep);
 }
 
 void ResultsScene::setT(double t) {

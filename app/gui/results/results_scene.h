@@ -53,10 +53,10 @@ public:
   ResultsScene(const ResultsScene&) = delete;
   ResultsScene& operator=(const ResultsScene&) = delete;
 
-  // The group morph at t through viz::MorphView (tps: the landmark-only TPS morph); the camera
-  // goes to the figures' default pose when fitCamera.
+  // The group morph at t through viz::MorphView (tps: the landmark-only TPS morph). The camera is
+  // kept unless fitCamera (then call fitCamera once the view has its size).
   void showMorph(bool tps, double t, const SceneLayers& layers, bool fitCamera);
-  // Another shape, positions in its own frame (kind); landmarks in the same frame.
+  // Another shape, positions in its own frame (kind); landmarks in the same frame; camera as above.
   void showSurface(const TriangleMesh& surface, SceneSurfaceKind kind, const std::vector<LabelledPoint>& landmarks,
                    const SceneLayers& layers, bool fitCamera);
   void setT(double t);                                   // the morph, in place
@@ -64,6 +64,9 @@ public:
   // Overlays rebuilt as asked (the morph itself when its grid's spacing or families change).
   void setLayers(const SceneLayers& layers);
   void cameraMoved();  // the camera-fixed grid follows the camera
+  // The figures' default view direction, the shape framed in a view of width × height logical
+  // pixels with `reservedRight` pixels on the right left free (for the scalar bar).
+  void fitCamera(int width, int height, int reservedRight);
   void clear();
 
   bool showsMorph() const { return morph_ != nullptr; }
@@ -76,7 +79,6 @@ private:
   void clearOverlays();
   void buildOverlays();
   void updateOverlays();
-  void fitCamera();
   void showArrows();
 
   viz::SceneView& view_;

@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
@@ -71,7 +72,9 @@ ResultsWindow::ResultsWindow(QWidget* parent) : QMainWindow(parent) {
   tpsView_ = new SceneWidget;
   prepareView(mainView_->view());
   prepareView(tpsView_->view());
-  auto* splitter = new QSplitter;
+  // The TPS morph below the consistent one, as in the paper's morph figure (render's morph_row.png):
+  // a skull seen from the side is wide and flat, so two views one above the other both stay wide.
+  auto* splitter = new QSplitter(Qt::Vertical);
   splitter->addWidget(mainView_);
   splitter->addWidget(tpsView_);
   tpsView_->hide();
@@ -117,7 +120,7 @@ void ResultsWindow::buildControls() {
   morphRow->addWidget(playButton_);
   morphRow->addWidget(morphSlider_, 1);
   morphRow->addWidget(morphLabel_);
-  tpsBox_ = new QCheckBox(tr("TPS morph beside (same t)"));
+  tpsBox_ = new QCheckBox(tr("TPS morph below (same t)"));
   tpsBox_->setObjectName(QStringLiteral("tpsBeside"));
   fieldCombo_ = new QComboBox;
   fieldCombo_->setObjectName(QStringLiteral("resultsField"));
@@ -226,6 +229,9 @@ void ResultsWindow::buildControls() {
   scroll->setWidget(panel);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // As wide as the controls need (nothing clipped), scrolling only vertically on a small screen.
+  scroll->setMinimumWidth(panel->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
 
   auto* dock = new QDockWidget(tr("Results"), this);
   dock->setObjectName(QStringLiteral("resultsControls"));
@@ -253,7 +259,8 @@ void ResultsWindow::buildControls() {
   {
     const QSettings settings;
     gridSpacingSpin_->setValue(settings.value(QStringLiteral("results/gridSpacing"), 15.0).toDouble());
-    gridFamilyCombo_->setCurrentIndex(std::max(0, gridFamilyCombo_->findData(settings.value(QStringLiteral("results/gridFamilies"), 0).toInt())));
+    gridFamilyCombo_->setCurrentIndex(std::max(0, gridFamilyCombo_->findData(settings.value(
+        QStringLiteral("results/gridFamilies"), static_cast<int>(viz::GridFamilies::Both)).toInt())));
     textureCombo_->setCurrentIndex(std::max(0, textureCombo_->findData(settings.value(QStringLiteral("results/texture"), 0).toInt())));
     arrowDensitySpin_->setValue(settings.value(QStringLiteral("results/arrowDensity"), 3).toInt());
     arrowScaleSpin_->setValue(settings.value(QStringLiteral("results/arrowScale"), 7.0).toDouble());
@@ -280,7 +287,7 @@ void ResultsWindow::buildControls() {
   pcaDock->setObjectName(QStringLiteral("pcaScores"));
   pcaDock->setWidget(pcaPanel_);
   pcaDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  addDockWidget(Qt::RightDockWidgetArea, pcaDock);
+  addDockWidget(Qt::LeftDockWidgetArea, pcaDock);
   connect(pcaPanel_, &PcaScatterPanel::specimenClicked, this, &ResultsWindow::showSpecimen);
 }
 
@@ -314,6 +321,22 @@ void ResultsWindow::openFolder(const QString& folder) {
   setWindowTitle(tr("%1 — Results — MorphoSphere").arg(QDir(folder).dirName()));
   showSceneOf(model_->options(), /*fitCamera=*/true);
   showShape(/*rebuild=*/false);
+  fitCamerasLater();
+}
+
+// After the layout has given the views their sizes (a posted event, handled before this call).
+void ResultsWindow::fitCamerasLater() {
+  QMetaObject::invokeMethod(this, [this] { fitCameras(); }, Qt::QueuedConnection);
+}
+
+void ResultsWindow::fitCameras() {
+  if (!mainScene_) return;
+  cameraTouched_ = false;
+  // The scalar bar's box: its labels and bar (about 100 px) and the margin to the edge (2.5 %).
+  const int bar = model_->field() ? 100 + mainView_->width() / 40 : 0;
+  mainScene_->fitCamera(mainView_->width(), mainView_->height(), bar);
+  mainView_->refresh();
+  if (tpsView_->isVisible()) linkCamera(*mainView_, *tpsView_);
 }
 
 void ResultsWindow::syncControlsFromModel() {
@@ -421,6 +444,7 @@ void ResultsWindow::showSceneOf(const ResultsViewOptions& o, bool fitCamera) {
   const bool resize = fitCamera || (kind == SceneSurfaceKind::Sphere) != sphereShown_;
   mainScene_->showSurface(shape, kind, landmarks, layers(), resize);
   sphereShown_ = kind == SceneSurfaceKind::Sphere;
+  if (resize) fitCamerasLater();
 }
 
 void ResultsWindow::colourSurface(const ResultsViewOptions& o, bool rebuilt) {
@@ -484,6 +508,8 @@ void ResultsWindow::showShape(bool rebuild) {
       mainScene_->setPositions(model_->positions());
     }
     const bool tps = morph && tpsBox_->isChecked() && model_->hasComparison();
+    // The views change their width: both framed again (the shape whole in the narrower view).
+    if (tps != tpsView_->isVisible()) fitCamerasLater();
     tpsView_->setVisible(tps);
     if (tps) {
       if (!tpsScene_->showsMorph()) {
@@ -504,7 +530,7 @@ void ResultsWindow::showShape(bool rebuild) {
                           : o.field == ResultsField::LogAreaRatio    ? tr(" (+ expands)")
                                                                      : QString());
     }
-    if (tps) caption += tr("\nRight: the landmark-only TPS morph at the same t.");
+    if (tps) caption += tr("\nBelow: the landmark-only TPS morph at the same t.");
     caption_->setText(caption);
   } catch (const ms::Error& e) {
     caption_->setText(QString::fromStdString(e.what()));
@@ -519,6 +545,10 @@ void ResultsWindow::showShape(bool rebuild) {
 
 bool ResultsWindow::eventFilter(QObject* watched, QEvent* event) {
   const QEvent::Type type = event->type();
+  if (type == QEvent::MouseButtonPress || type == QEvent::Wheel) cameraTouched_ = true;
+  // Until the user turns or zooms, the shape stays framed as the views change size (the TPS view
+  // opening beside, the window resized).
+  if (type == QEvent::Resize && watched == mainView_ && !cameraTouched_) fitCamerasLater();
   if (type == QEvent::MouseMove || type == QEvent::Wheel || type == QEvent::MouseButtonRelease) {
     SceneWidget* from = watched == tpsView_ ? tpsView_ : mainView_;
     SceneWidget* to = from == mainView_ ? tpsView_ : mainView_;

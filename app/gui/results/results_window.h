@@ -80,6 +80,8 @@ private:
   void advancePlayback();
   void linkCamera(SceneWidget& from, SceneWidget& to);
   SceneLayers layers() const;
+  void fitCameras();
+  void fitCamerasLater();
   SceneLayers tpsLayers() const;
   void layersChanged();
   void showSceneOf(const ResultsViewOptions& o, bool fitCamera);
@@ -118,7 +120,8 @@ private:
   QLabel* caption_ = nullptr;
   PcaScatterPanel* pcaPanel_ = nullptr;
   bool syncing_ = false;
-  bool sphereShown_ = false;  // the main scene shows a sphere map (another size than the shapes)
+  bool sphereShown_ = false;
+  bool cameraTouched_ = false;  // turned or zoomed by the user since the last framing  // the main scene shows a sphere map (another size than the shapes)
   QTimer playTimer_;
   QElapsedTimer playClock_;
   double playDirection_ = 1.0;
