@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
 #include <xcb/xcb.h>
 
@@ -437,11 +438,20 @@ TEST_F(ResultsGui, RunsTheSampleMorphsAndExports) {
   QTest::qWait(50);
   EXPECT_TRUE(QToolTip::text().contains(QString::fromStdString(id))) << QToolTip::text().toStdString();
   QTest::mouseClick(&pca.plot(), Qt::LeftButton, {}, at->toPoint());
-  const TriangleMesh remesh = readMesh(f.remesh(id));
-  ASSERT_EQ(results.shownPositions().size(), remesh.vertices.size());
+  // Its remesh in the aligned space of the means: its row of semilandmarks.csv, read here.
+  std::ifstream semilandmarks(out / "semilandmarks.csv");
+  std::string row;
+  std::vector<Vec3> aligned;
+  while (std::getline(semilandmarks, row)) {
+    if (row.rfind(id + ",", 0) != 0) continue;
+    std::istringstream values(row.substr(id.size() + 1));
+    std::string x, y, z;
+    while (std::getline(values, x, ',') && std::getline(values, y, ',') && std::getline(values, z, ','))
+      aligned.emplace_back(std::stod(x), std::stod(y), std::stod(z));
+  }
+  ASSERT_EQ(results.shownPositions().size(), aligned.size());
   double off = 0.0;
-  for (std::size_t i = 0; i < remesh.vertices.size(); ++i)
-    off = std::max(off, (results.shownPositions()[i] - pose.apply(remesh.vertices[i])).norm());
+  for (std::size_t i = 0; i < aligned.size(); ++i) off = std::max(off, (results.shownPositions()[i] - pose.apply(aligned[i])).norm());
   EXPECT_LT(off, 1e-12) << "the clicked point's specimen " << id << " is not the one shown";
   saveGrab(results, "pca_specimen.png");
   shape->setCurrentIndex(shape->findData(static_cast<int>(ResultsShape::SpecimenSphere)));

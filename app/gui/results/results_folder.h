@@ -34,7 +34,8 @@ struct ResultsFolder {
   std::filesystem::path meanMesh(const std::string& group) const;     // means/<group>.ply ("all": grand mean)
   std::filesystem::path comparisonMesh() const;                        // compare/<from>_to_<to>.ply (with fields)
   std::filesystem::path tpsMesh() const;                               // compare/<from>_to_<to>_tps.ply
-  std::filesystem::path remesh(const std::string& id) const;           // remesh/<id>.ply
+  std::filesystem::path remesh(const std::string& id) const;           // remesh/<id>.ply (the specimen's own coordinates)
+  std::filesystem::path semilandmarks() const;                         // semilandmarks.csv (aligned, unit volume)
   std::filesystem::path sphere(const std::string& id) const;           // spheres/<id>.ply
   std::filesystem::path pcShape(int component, bool plus) const;       // component from 0
 };
@@ -45,6 +46,10 @@ ResultsFolder openResultsFolder(const std::filesystem::path& folder);
 
 // A results mesh (PLY); FileError / InvalidInputError naming the file.
 TriangleMesh readResultsMesh(const std::filesystem::path& path);
+// One specimen's row of semilandmarks.csv: its remesh vertices in the aligned unit-volume space of
+// the means and landmarks_aligned.csv (docs/analysis.md). FileError when unreadable,
+// InvalidInputError naming the file when the specimen has no row or a row is malformed.
+std::vector<Vec3> readAlignedSemilandmarks(const std::filesystem::path& csv, const std::string& id);
 // A vertex field of a results mesh (e.g. compare/*.ply's "normal_displacement"); InvalidInputError if absent.
 std::vector<double> readResultsField(const std::filesystem::path& path, const std::string& field);
 

@@ -122,8 +122,15 @@ void ResultsScene::showSurface(const TriangleMesh& surface, SceneSurfaceKind kin
   TriangleMesh shown = surface;
   shown.vertices = posed(surface.vertices, kind);
   surface_ = view_.addSurface(shown);
+  // Lifted off the surface as the figures lift the means' landmarks (viz/views/figure.cpp): a point
+  // on the silhouette would otherwise be found behind the surface and lose its label.
+  const double lift = 0.006 * boundingBox(shown).diagonal();
   std::vector<LabelledPoint> points = landmarks;
-  for (LabelledPoint& p : points) p.position = posed({p.position}, kind).front();
+  for (LabelledPoint& p : points) {
+    p.position = posed({p.position}, kind).front();
+    const double r = p.position.norm();
+    if (r > 0.0) p.position *= 1.0 + lift / r;
+  }
   viz::showLandmarks(view_, points);
   layers_ = layers;
   buildOverlays();

@@ -68,7 +68,17 @@ std::vector<Vec3> ResultsViewModel::positions() {
                             cachedPositions(folder_.pcShape(options_.component, true)),
                             (options_.standardDeviations / k + 1.0) / 2.0);
     }
-    case ResultsShape::Specimen:
+    case ResultsShape::Specimen: {
+      // In the aligned space of the means and the landmarks (the remesh file is in the specimen's own).
+      auto it = aligned_.find(options_.specimen);
+      if (it == aligned_.end())
+        it = aligned_.emplace(options_.specimen, readAlignedSemilandmarks(folder_.semilandmarks(), options_.specimen)).first;
+      if (it->second.size() != mesh().vertices.size())
+        throw InvalidInputError(folder_.semilandmarks().string() + " has " + std::to_string(it->second.size()) +
+                                " semilandmarks for " + options_.specimen + ", its remesh " +
+                                std::to_string(mesh().vertices.size()) + " vertices.");
+      return it->second;
+    }
     case ResultsShape::SpecimenSphere: return mesh().vertices;
   }
   return {};
@@ -127,7 +137,7 @@ std::string ResultsViewModel::caption() const {
     case ResultsShape::PcShape:
       std::snprintf(text, sizeof text, "PC%d at %+.1f SD", options_.component + 1, options_.standardDeviations);
       break;
-    case ResultsShape::Specimen: std::snprintf(text, sizeof text, "Specimen %s (remesh)", options_.specimen.c_str()); break;
+    case ResultsShape::Specimen: std::snprintf(text, sizeof text, "Specimen %s (remesh, aligned)", options_.specimen.c_str()); break;
     case ResultsShape::SpecimenSphere:
       std::snprintf(text, sizeof text, "Specimen %s on the sphere", options_.specimen.c_str());
       break;

@@ -5,7 +5,7 @@
 // and the model only chooses the inputs:
 //   group morph   (1 − t)·mean(from) + t·mean(to)            (compare/, t in [0, 1])
 //   PC shape      mean + k·sd·v_c = morph(minus, plus, (k/K + 1)/2), K = the files' multiple of sd
-//   specimen      remesh/<id>.ply, or its sphere spheres/<id>.ply
+//   specimen      its row of semilandmarks.csv on the remesh's connectivity, or its sphere spheres/<id>.ply
 #include <map>
 #include <optional>
 #include <string>
@@ -68,6 +68,7 @@ private:
   ResultsViewOptions options_;
   std::map<std::filesystem::path, TriangleMesh> meshes_;
   std::map<ResultsField, std::vector<double>> fields_;
+  std::map<std::string, std::vector<Vec3>> aligned_;  // specimens' semilandmarks (aligned space)
 };
 
 const char* resultsFieldName(ResultsField field);  // for menus and settings

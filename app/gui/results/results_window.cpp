@@ -333,8 +333,10 @@ void ResultsWindow::fitCameras() {
   if (!mainScene_) return;
   cameraTouched_ = false;
   // The scalar bar's box: its labels and bar (about 100 px) and the margin to the edge (2.5 %).
+  // Landmark labels stand to the right of their points: room for a name like "occipital_pole".
   const int bar = model_->field() ? 100 + mainView_->width() / 40 : 0;
-  mainScene_->fitCamera(mainView_->width(), mainView_->height(), bar);
+  const int labels = 70;
+  mainScene_->fitCamera(mainView_->width(), mainView_->height(), bar + labels);
   mainView_->refresh();
   if (tpsView_->isVisible()) linkCamera(*mainView_, *tpsView_);
 }
@@ -492,6 +494,7 @@ void ResultsWindow::showShape(bool rebuild) {
   morphSlider_->setEnabled(morph);
   playButton_->setEnabled(morph);
   arrowsBox_->setEnabled(morph);
+  fieldCombo_->setEnabled(morph && model_->hasComparison());  // the comparison's fields live on the morph
   lodBox_->setEnabled(o.shape != ResultsShape::SpecimenSphere);
   morphLabel_->setText(QStringLiteral("t = %1").arg(o.t, 0, 'f', 3));
   std::optional<std::string> selected;
