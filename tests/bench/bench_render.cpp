@@ -4,7 +4,8 @@
 // (a) one 4000 x 3000 PNG of a 163,842-vertex surface with a line layer through SceneView, beside
 //     a bare VTK offscreen render of the same surface written by vtkPNGWriter; counters split the
 //     time into first render, read-back and PNG compression;
-// (b) a morph frame: new positions -> render at 1280 x 800, same surface and lines;
+// (b) a morph frame at 1280 x 800, same surface and lines: new positions written and uploaded
+//     (CPU path), or a new t for the vertex shader (GPU path: both endpoints uploaded once);
 // (c) picking on a 2 M-triangle sphere-like mesh (no display needed), and the tree build apart.
 #include <benchmark/benchmark.h>
 #include <vtkActor.h>
@@ -221,6 +222,35 @@ void BM_MorphFrame1280x800(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The same morph frame drawn by the vertex shader (SceneView::setSurfaceMorph / setLineMorph):
+// both endpoints of the surface (163,842 vertices) and of the grid lines uploaded once, a frame is
+// a new t (two uniforms), the render and the read-back. With MeasureProcessCPUTime the CPU column
+// counts every thread of the process (llvmpipe's rasterizer threads too).
+void BM_MorphFrame1280x800_Gpu(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  const ms::TriangleMesh& from = remesh();
+  std::vector<ms::Vec3> to = from.vertices;
+  for (ms::Vec3& v : to) v = v.cwiseProduct(ms::Vec3(1.3, 0.8, 1.0));
+  ms::viz::SceneView view;
+  const auto id = view.addSurface(from);
+  const ms::viz::LineSet lines = gridLines();
+  std::vector<ms::Vec3> linesTo = lines.points;
+  for (ms::Vec3& p : linesTo) p = p.cwiseProduct(ms::Vec3(1.3, 0.8, 1.0));
+  const auto grid = view.addLines(lines);
+  view.setSurfaceMorph(id, to);
+  view.setLineMorph(grid, linesTo);
+  view.setStandardView(ms::viz::StandardView::Isometric);
+  view.renderImage(1280, 800);  // context, shaders and the one upload outside the loop
+  int frame = 0;
+  for (auto _ : state) {
+    const double t = 0.5 - 0.5 * std::cos(0.2 * frame++);
+    view.setSurfaceMorphT(id, t);
+    view.setLineMorphT(grid, t);
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // A frame after a camera turn, nothing uploaded: what the rasterizer alone costs.
 void BM_CameraFrame1280x800(benchmark::State& state) {
   if (!displayOrSkip(state)) return;
@@ -303,9 +333,10 @@ void BM_Pick2M(benchmark::State& state) {
 
 BENCHMARK(BM_FigurePng4000x3000_SceneView)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_FigurePng4000x3000_BareVtk)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
-BENCHMARK(BM_MorphFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_CameraFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_MorphFrame1280x800_BareVtk)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MorphFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_MorphFrame1280x800_Gpu)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_CameraFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_MorphFrame1280x800_BareVtk)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_PickTreeBuild2M)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Pick2M)->Unit(benchmark::kMicrosecond);
 

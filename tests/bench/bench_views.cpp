@@ -33,6 +33,9 @@ void BM_CameraFixedUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_CameraFixedUpdate)->Unit(benchmark::kMillisecond);
 
+// The camera-fixed grid as drawn: the frame A·F is a uniform of the fragment shader
+// (SceneView::setSphericalTexture), so an update is the rotation read and one uniform; the
+// render at 1280 x 800 apart (BM_CameraFixedFrame).
 void BM_CameraFixedUpdateAndUpload(benchmark::State& state) {
   if (!ms::viz::renderingUnavailableReason().empty()) {
     state.SkipWithError("no X display (run under xvfb-run)");
@@ -48,7 +51,28 @@ void BM_CameraFixedUpdateAndUpload(benchmark::State& state) {
     grid.update(view);
   }
 }
-BENCHMARK(BM_CameraFixedUpdateAndUpload)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CameraFixedUpdateAndUpload)->Unit(benchmark::kMicrosecond);
+
+// A whole camera-fixed frame: camera turned, grid frame updated, rendered at 1280 x 800 and read back.
+void BM_CameraFixedFrame1280x800(benchmark::State& state) {
+  if (!ms::viz::renderingUnavailableReason().empty()) {
+    state.SkipWithError("no X display (run under xvfb-run)");
+    return;
+  }
+  ms::viz::SceneView view;
+  view.setViewportSize(1280, 800);
+  ms::viz::CameraFixedGridView grid(level7(), level7().vertices, Eigen::Matrix3d::Identity(), ms::viz::graticuleTexture());
+  grid.apply(view);
+  view.renderImage(1280, 800);
+  int frame = 0;
+  for (auto _ : state) {
+    view.setCameraFitting(rotationFor(frame++) * ms::Vec3(0, 0, 1), ms::Vec3(0, 1, 0));
+    grid.update(view);
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CameraFixedFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 void BM_SphericalGridExtraction(benchmark::State& state) {
   ms::viz::SphericalGridOptions options;

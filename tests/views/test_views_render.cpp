@@ -18,6 +18,9 @@
 #include "tests/common/process_scratch.h"
 #include "tests/render/image_compare.h"
 #include "tests/render/require_display.h"
+#ifdef MORPHOSPHERE_HAVE_THEORA_DECODER
+#include "tests/views/theora_decoder.h"
+#endif
 #include "viz/views/figure.h"
 #include "viz/views/pca_chart.h"
 #include "viz/views/surface_views.h"
@@ -192,6 +195,60 @@ TEST(ViewsRender, CameraFixedGridKeepsThePoleAtTheTop) {
   }
 }
 
+// The image of the camera-fixed grid (the fragment shader's θ, φ in A·F) against the CPU reference
+// (per-vertex coordinates of CameraFixedTextureCoordinates on the unshared surface), for three
+// camera turns; and on the image: the graticule's red equator and prime meridian cross at the centre
+// of the sphere's image, the equator runs horizontally and the meridian vertically (pole at the top).
+TEST(ViewsRender, CameraFixedGridImageMatchesTheCpuCoordinatesAndKeepsThePoleUp) {
+  REQUIRE_DISPLAY();
+  const ms::TriangleMesh sphere = ms::makeIcosphere(5);
+  const TextureImage graticule = graticuleTexture(1024, 512);
+  SceneView view;
+  view.setViewportSize(300, 300);
+  SurfaceStyle flat;
+  flat.lit = false;
+  CameraFixedGridView grid(sphere, sphere.vertices, Eigen::Matrix3d::Identity(), graticule, flat);
+  grid.apply(view);
+  SceneView reference;
+  reference.setViewportSize(300, 300);
+  ms::TriangleMesh unshared;
+  unshared.vertices = grid.coordinates().unsharedPositions(sphere.vertices);
+  unshared.triangles = grid.coordinates().unsharedTriangles();
+  const auto referenceSurface = reference.addSurface(unshared, flat);
+  auto isRed = [](const std::array<std::uint8_t, 3>& c) { return c[0] > 120 && c[1] < 90 && c[2] < 90; };
+  for (const Vec3& direction : {Vec3(0, 0, 1), Vec3(1, 2, 0.5), Vec3(-1, 0.3, -2)}) {
+    const Vec3 up = Vec3(0.2, 1, -0.4).cross(direction).cross(direction).normalized() * -1.0;
+    view.setCameraFitting(direction, up);
+    grid.update(view);
+    const RgbImage image = view.renderImage(300, 300);
+    reference.setCameraFitting(direction, up);
+    std::vector<Vec2> uv;
+    grid.coordinates().update(grid.frameFor(reference.cameraRotation()), uv);
+    for (Vec2& c : uv) c.x() *= 0.5;  // the image twice side by side
+    reference.setTexture(referenceSurface, periodicInU(graticule), uv);
+    const auto d = ms::test::compareImages(image, reference.renderImage(300, 300), 60);
+    EXPECT_LT(d.fractionDifferent, 0.01) << direction.transpose();
+
+    const auto centre = view.worldToDisplay(Vec3::Zero());
+    ASSERT_TRUE(centre);
+    const int cx = static_cast<int>(centre->x()), cy = static_cast<int>(centre->y());
+    auto redNear = [&](int x, int y) {
+      for (int dy = -2; dy <= 2; ++dy) {
+        for (int dx = -2; dx <= 2; ++dx) {
+          if (isRed(image.at(x + dx, y + dy))) return true;
+        }
+      }
+      return false;
+    };
+    EXPECT_TRUE(redNear(cx, cy)) << direction.transpose();
+    for (int offset : {-60, -30, 30, 60}) {
+      EXPECT_TRUE(redNear(cx + offset, cy)) << "equator, " << offset << " px, " << direction.transpose();
+      EXPECT_TRUE(redNear(cx, cy + offset)) << "prime meridian, " << offset << " px, " << direction.transpose();
+      EXPECT_FALSE(redNear(cx + offset, cy + offset)) << "diagonal, " << offset << " px, " << direction.transpose();
+    }
+  }
+}
+
 // Colour changes along the image row through `centre`, within ±halfWidth pixels.
 int transitions(const RgbImage& image, const Vec2& centre, int halfWidth) {
   int count = 0;
@@ -263,6 +320,49 @@ TEST(ViewsRender, TpsMorphAtOneIsTheTpsWarpAndMeetsTheTargetLandmarks) {
   const auto toMorph = ms::distancesToSurface(targetPoints, atOne, from.triangles);
   const auto toSource = ms::distancesToSurface(sourcePoints, from.vertices, from.triangles);
   for (std::size_t i = 0; i < toMorph.size(); ++i) EXPECT_NEAR(toMorph[i], toSource[i], 0.01) << target[i].label;
+}
+
+// The morph animation's video decodes: as many Theora frames as PNG frames, at the asked size
+// (Theora's even crop), each frame's luma the PNG frame's (BT.601 video range) within the lossy
+// coder's error, and the first and last frames differ as the morph does.
+TEST(ViewsRender, MorphVideoDecodesToThePngFrames) {
+  REQUIRE_DISPLAY();
+#ifndef MORPHOSPHERE_HAVE_THEORA_DECODER
+  GTEST_SKIP() << "libtheoradec/libogg were not found at configure time: the video is not decoded";
+#else
+  const ms::ResultsFolder results = ms::openResultsFolder(sampleResults());
+  const fs::path dir = scratch.fresh("video") / "frames";
+  FigureSpec spec;
+  spec.view = ViewKind::Morph;
+  constexpr int kFrames = 5;
+  renderMorphFrames(results, spec, dir, kFrames, 160, 120);
+  const ms::test::DecodedVideo video = ms::test::decodeTheora(dir / "morph.ogv");
+  ASSERT_TRUE(video.error.empty()) << video.error;
+  EXPECT_EQ(video.width, 160);
+  EXPECT_EQ(video.height, 120);
+  ASSERT_EQ(static_cast<int>(video.luma.size()), kFrames);
+  auto meanDifference = [&](const std::vector<std::uint8_t>& luma, const RgbImage& png) {
+    double sum = 0;
+    for (int y = 0; y < video.height; ++y) {
+      for (int x = 0; x < video.width; ++x) {
+        const auto c = png.at(x, y);
+        const double expected = 16.0 + 219.0 * (0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2]) / 255.0;
+        sum += std::abs(expected - luma[static_cast<std::size_t>(y) * video.width + x]);
+      }
+    }
+    return sum / (video.width * video.height);
+  };
+  for (int k : {0, kFrames - 1}) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", k);
+    const auto png = ms::test::readPngImage(dir / name);
+    ASSERT_TRUE(png);
+    EXPECT_LT(meanDifference(video.luma[static_cast<std::size_t>(k)], *png), 6.0) << name;
+  }
+  double change = 0;
+  for (std::size_t i = 0; i < video.luma.front().size(); ++i) change += std::abs(video.luma.front()[i] - video.luma.back()[i]);
+  EXPECT_GT(change / static_cast<double>(video.luma.front().size()), 0.5) << "the morph moves between the first and the last frame";
+#endif
 }
 
 TEST(ViewsRender, DefaultPoseFromTheTemplatesMidplaneAndDirections) {

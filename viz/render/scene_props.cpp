@@ -27,9 +27,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "core/common/errors.h"
+#include "viz/render/gpu_shaders.h"
 
 namespace ms::viz::detail {
 namespace {
@@ -57,6 +59,33 @@ vtkSmartPointer<vtkDoubleArray> wrap(std::vector<Vec3>& values, const char* name
   array->SetArray(values.empty() ? nullptr : values.front().data(), 3 * static_cast<vtkIdType>(values.size()),
                   /*save=*/1);
   return array;
+}
+
+// See SurfaceLayer::closedOrientation. Every undirected edge must be used exactly twice, once in
+// each direction; then the sign of the enclosed volume (divergence theorem) tells outward from inward.
+int closedOrientation(const TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) return 0;
+  std::vector<std::uint64_t> edges;  // (min, max, direction bit)
+  edges.reserve(3 * mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const auto a = static_cast<std::uint64_t>(t[k]);
+      const auto b = static_cast<std::uint64_t>(t[(k + 1) % 3]);
+      if (a == b) return 0;
+      edges.push_back(((std::min(a, b) << 32 | std::max(a, b)) << 1) | (a < b ? 1u : 0u));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size(); i += 2) {
+    if (i + 1 >= edges.size() || (edges[i] >> 1) != (edges[i + 1] >> 1) || (edges[i] & 1u) != 0 || (edges[i + 1] & 1u) != 1) {
+      return 0;
+    }
+  }
+  double volume = 0.0;
+  for (const Triangle& t : mesh.triangles) {
+    volume += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
+  }
+  return volume > 0.0 ? 1 : (volume < 0.0 ? -1 : 0);
 }
 
 vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
@@ -108,6 +137,12 @@ vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
     texture->RepeatOff();
     texture->EdgeClampOn();
     actor->SetTexture(texture);
+    if (surface.sphericalFrame) addSphericalTextureShader(*actor, *mapper);
+  }
+  if (surface.morph) addMorphShader(*actor, *mapper, surface.style.lit);
+  if (surface.style.opacity >= 1.0 && !surface.style.showEdges) {
+    if (surface.closedOrientation > 0) property->BackfaceCullingOn();
+    if (surface.closedOrientation < 0) property->FrontfaceCullingOn();
   }
   return actor;
 }
@@ -126,6 +161,7 @@ vtkSmartPointer<vtkActor> lineActor(const LineLayer& lines) {
   property->SetRenderLinesAsTubes(lines.style.renderAsTubes);
   if (!lines.style.renderAsTubes) property->LightingOff();  // flat lines keep their exact colour
   property->SetLineWidth(static_cast<float>(lines.style.width));
+  if (lines.morph) addMorphShader(*actor, *mapper, false);
   return actor;
 }
 
@@ -273,9 +309,100 @@ void initializeSurface(SurfaceLayer& layer, TriangleMesh mesh) {
   layer.polyData->SetPolys(cells);
   layer.polyData->GetPointData()->SetNormals(wrap(layer.normals, "Normals"));
   layer.lookup = lookupTable(ColorMap::Viridis, 0.0, 1.0);
+  layer.closedOrientation = closedOrientation(layer.mesh);
+}
+
+namespace {
+void lerpInto(const GpuMorph& morph, double t, std::vector<Vec3>& out) {
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = (1.0 - t) * morph.start[i] + t * morph.end[i];
+}
+void requireMorphEnd(std::size_t expected, const std::vector<Vec3>& end, const char* what) {
+  if (end.size() != expected) {
+    throw InvalidInputError(std::string("Morph end of the ") + what + ": " + std::to_string(end.size()) +
+                            " positions given, but it has " + std::to_string(expected) + ".");
+  }
+  for (const Vec3& p : end) {
+    if (!p.allFinite()) throw InvalidInputError(std::string("The morph end of the ") + what + " has a non-finite position.");
+  }
+}
+}  // namespace
+
+void startSurfaceMorph(SurfaceLayer& layer, const std::vector<Vec3>& end) {
+  requireMorphEnd(layer.mesh.vertices.size(), end, "surface");
+  if (layer.morph) updateSurfacePositions(layer, layer.mesh.vertices);  // the current shape is the new start
+  auto morph = std::make_unique<GpuMorph>();
+  morph->start = layer.mesh.vertices;
+  morph->end = end;
+  TriangleMesh endMesh;
+  endMesh.vertices = end;
+  endMesh.triangles = layer.mesh.triangles;
+  morph->endNormals = vertexNormals(endMesh);
+  layer.polyData->GetPoints()->SetData(wrap(morph->start, "Points"));
+  vtkPointData* data = layer.polyData->GetPointData();
+  data->AddArray(wrap(morph->end, kMorphEndArray));
+  data->AddArray(wrap(morph->endNormals, kMorphEndNormalArray));
+  layer.polyData->Modified();
+  layer.morph = std::move(morph);
+  ++layer.version;  // the actor gets the morph shader
+}
+
+void setSurfaceMorphParameter(SurfaceLayer& layer, double t) {
+  if (!layer.morph) throw InvalidInputError("setSurfaceMorphT: the surface has no morph (setSurfaceMorph first).");
+  if (!(t >= 0.0 && t <= 1.0)) throw InvalidInputError("A morph parameter must lie in [0, 1]; got " + std::to_string(t) + ".");
+  layer.morph->t = t;
+  lerpInto(*layer.morph, t, layer.mesh.vertices);  // not wrapped by VTK during the morph: nothing uploads
+  layer.bvh.reset();
+}
+
+void startLineMorph(LineLayer& layer, const std::vector<Vec3>& end) {
+  requireMorphEnd(layer.points.size(), end, "line set");
+  if (layer.morph) endLineMorph(layer);
+  auto morph = std::make_unique<GpuMorph>();
+  morph->start = layer.points;
+  morph->end = end;
+  layer.polyData->GetPoints()->SetData(wrap(morph->start, "Points"));
+  layer.polyData->GetPointData()->AddArray(wrap(morph->end, kMorphEndArray));
+  layer.polyData->Modified();
+  layer.morph = std::move(morph);
+  ++layer.version;
+}
+
+void setLineMorphParameter(LineLayer& layer, double t) {
+  if (!layer.morph) throw InvalidInputError("setLineMorphT: the line set has no morph (setLineMorph first).");
+  if (!(t >= 0.0 && t <= 1.0)) throw InvalidInputError("A morph parameter must lie in [0, 1]; got " + std::to_string(t) + ".");
+  layer.morph->t = t;
+  lerpInto(*layer.morph, t, layer.points);
+}
+
+void endLineMorph(LineLayer& layer) {
+  if (!layer.morph) return;
+  layer.polyData->GetPoints()->SetData(wrap(layer.points, "Points"));
+  layer.polyData->GetPointData()->RemoveArray(kMorphEndArray);
+  layer.polyData->Modified();
+  layer.morph.reset();
+  ++layer.version;
+}
+
+const TriangleBvh& SurfaceLayer::pickTree() const {
+  if (!bvh) bvh = std::make_unique<TriangleBvh>(mesh);
+  return *bvh;
+}
+
+const TriangleBvh& SurfaceLayer::occluderTree() const {
+  if (!morph) return pickTree();
+  std::unique_ptr<TriangleBvh>& tree = morph->t < 0.5 ? morph->startBvh : morph->endBvh;
+  if (!tree) tree = std::make_unique<TriangleBvh>(morph->t < 0.5 ? morph->start : morph->end, mesh.triangles);
+  return *tree;
 }
 
 void updateSurfacePositions(SurfaceLayer& layer, const std::vector<Vec3>& positions) {
+  if (layer.morph) {  // back to positions uploaded as they are
+    layer.polyData->GetPoints()->SetData(wrap(layer.mesh.vertices, "Points"));
+    layer.polyData->GetPointData()->RemoveArray(kMorphEndArray);
+    layer.polyData->GetPointData()->RemoveArray(kMorphEndNormalArray);
+    layer.morph.reset();
+    ++layer.version;
+  }
   std::copy(positions.begin(), positions.end(), layer.mesh.vertices.begin());  // same storage: still wrapped
   const std::vector<Vec3> normals = vertexNormals(layer.mesh);
   std::copy(normals.begin(), normals.end(), layer.normals.begin());
@@ -455,6 +582,19 @@ void RendererProps::sync(const SceneContent& content) {
   syncLayers(surfaces_, content.surfaces, [](const SurfaceLayer& l) -> vtkSmartPointer<vtkProp> { return surfaceActor(l); });
   syncLayers(lines_, content.lines, [](const LineLayer& l) -> vtkSmartPointer<vtkProp> { return lineActor(l); });
   syncLayers(arrows_, content.arrows, [](const ArrowLayer& l) -> vtkSmartPointer<vtkProp> { return arrowActor(l); });
+  // Shader parameters: a morph frame or a camera-fixed grid frame is a uniform, nothing uploads.
+  for (auto& [id, built] : surfaces_) {
+    const SurfaceLayer& layer = content.surfaces.at(id);
+    auto* actor = built.props.empty() ? nullptr : vtkActor::SafeDownCast(built.props.front());
+    if (!actor) continue;
+    if (layer.morph) setMorphParameter(*actor, layer.morph->t);
+    if (layer.sphericalFrame && layer.texture) setSphericalFrame(*actor, *layer.sphericalFrame);
+  }
+  for (auto& [id, built] : lines_) {
+    const LineLayer& layer = content.lines.at(id);
+    auto* actor = built.props.empty() ? nullptr : vtkActor::SafeDownCast(built.props.front());
+    if (actor && layer.morph) setMorphParameter(*actor, layer.morph->t);
+  }
   if (landmarks_.version != content.landmarkVersion) replace(landmarks_, landmarkProps(content), content.landmarkVersion);
   if (scalarBar_.version != content.scalarBarVersion) replace(scalarBar_, scalarBarProps(content), content.scalarBarVersion);
 }

@@ -6,6 +6,8 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <Eigen/Core>
+
 #include <map>
 #include <memory>
 #include <optional>
@@ -25,8 +27,22 @@ namespace ms::viz::detail {
 
 // Version counters: a RendererProps rebuilds a layer's props only when its version changed
 // (structure or style); data written in place only marks the VTK objects modified.
+// A morph drawn by the vertex shader (SceneView::setSurfaceMorph, setLineMorph): the VTK points
+// wrap `start`, an extra attribute array wraps `end` (and `endNormals` for surfaces).
+struct GpuMorph {
+  std::vector<Vec3> start;
+  std::vector<Vec3> end;
+  std::vector<Vec3> endNormals;
+  double t = 0.0;
+  // Label occlusion during a morph is tested against the nearer endpoint (built once each), so a
+  // frame never rebuilds a tree; pick() stays exact (the layer's own tree at the current t).
+  mutable std::unique_ptr<TriangleBvh> startBvh;
+  mutable std::unique_ptr<TriangleBvh> endBvh;
+};
+
 struct SurfaceLayer {
-  TriangleMesh mesh;          // the VTK points array wraps mesh.vertices' storage (no second copy)
+  TriangleMesh mesh;          // the VTK points array wraps mesh.vertices' storage (no second copy),
+                              // or morph->start during a GPU morph (mesh.vertices: the CPU positions at t)
   std::vector<Vec3> normals;  // wrapped by the normals array
   vtkSmartPointer<vtkPolyData> polyData;
   vtkSmartPointer<vtkLookupTable> lookup;  // shared by every mapper and the scalar bar; its range is the colour range
@@ -38,10 +54,21 @@ struct SurfaceLayer {
   unsigned version = 1;
   // The picking tree, built on first use and dropped when positions change.
   mutable std::unique_ptr<TriangleBvh> bvh;
+  std::unique_ptr<GpuMorph> morph;
+  std::optional<Eigen::Matrix3d> sphericalFrame;  // set: the texture is looked up per fragment (gpu_shaders.h)
+  // +1: closed and consistently oriented outwards (back faces are culled when opaque), -1: the
+  // same inwards (front faces culled), 0: anything else (nothing culled). Culling halves what Mesa's
+  // llvmpipe rasterizes for a closed surface and changes no pixel.
+  int closedOrientation = 0;
+  // The tree pick() or the label occlusion test uses: the layer's own, or during a GPU morph the
+  // nearer endpoint's for occlusion.
+  const TriangleBvh& occluderTree() const;
+  const TriangleBvh& pickTree() const;
 };
 
 struct LineLayer {
-  std::vector<Vec3> points;  // wrapped by the VTK points array
+  std::vector<Vec3> points;  // wrapped by the VTK points array (morph->start during a GPU morph)
+  std::unique_ptr<GpuMorph> morph;
   vtkSmartPointer<vtkPolyData> polyData;
   LineStyle style;
   bool visible = true;
@@ -70,8 +97,14 @@ struct SceneContent {
 // Builds the persistent data of a surface in place (the layer must not move afterwards: the VTK
 // arrays wrap its vectors). Throws InvalidInputError when a triangle index is out of range.
 void initializeSurface(SurfaceLayer& layer, TriangleMesh mesh);
-// New positions (same count): points and normals rewritten, the picking tree dropped.
+// New positions (same count): points and normals rewritten, the picking tree dropped; ends a GPU morph.
 void updateSurfacePositions(SurfaceLayer& layer, const std::vector<Vec3>& positions);
+// GPU morphs: start (the current positions) to end; the CPU positions follow t.
+void startSurfaceMorph(SurfaceLayer& layer, const std::vector<Vec3>& end);
+void setSurfaceMorphParameter(SurfaceLayer& layer, double t);
+void startLineMorph(LineLayer& layer, const std::vector<Vec3>& end);
+void setLineMorphParameter(LineLayer& layer, double t);
+void endLineMorph(LineLayer& layer);
 
 void initializeLines(LineLayer& layer, const LineSet& lines);
 void updateArrows(ArrowLayer& layer, const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors);
@@ -94,6 +127,7 @@ public:
   RendererProps(const RendererProps&) = delete;
   RendererProps& operator=(const RendererProps&) = delete;
 
+  // Adds, removes and rebuilds what changed; pushes the shader parameters (morph t, texture frame).
   void sync(const SceneContent& content);
   void adaptToImage(const SceneContent& content, int width, int height);
   // Places the 2D overlays (scalar bar, its title) of a fullWidth x fullHeight image for the tile

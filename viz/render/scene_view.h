@@ -95,6 +95,11 @@ struct TextureImage {
   std::vector<std::uint8_t> rgba;  // 4 * width * height
 };
 
+// The image twice side by side (u in [0, 1/2) the first copy). SceneView's textures clamp at the
+// edge (no repeat): coordinates that run past u = 1 (a seam-split surface) read the second copy with
+// u halved, and the spherical texture's per-fragment u reads where both bilinear neighbours exist.
+TextureImage periodicInU(const TextureImage& image);
+
 struct CameraPose {
   Vec3 position = Vec3(0, 0, 1);
   Vec3 focalPoint = Vec3::Zero();
@@ -167,6 +172,23 @@ public:
   void setTexture(SurfaceId surface, const TextureImage& image, const std::vector<Vec2>& uvPerVertex);
   void setTextureCoordinates(SurfaceId surface, const std::vector<Vec2>& uvPerVertex);
   void clearTexture(SurfaceId surface);
+  // A texture addressed per fragment by spherical coordinates: each vertex carries its sphere
+  // direction s, and every fragment computes q = F·s/|s| (F = `frame`, sphere -> grid coordinates),
+  // φ = atan2(q_x, q_z) in [0, 2π), θ = angle(q, +y), and samples u = φ/2π, v = θ/π (v = 0 the
+  // image's first row). φ is found per fragment, so there is no seam band wherever the seam lies,
+  // and setSphericalTextureFrame only changes F (a uniform: nothing is uploaded), e.g. the
+  // camera-fixed grid's A·F. Replaces the scalar colouring while set; clearTexture removes it.
+  // Throws InvalidInputError for a count other than the vertex count or a zero/non-finite direction.
+  void setSphericalTexture(SurfaceId surface, const TextureImage& image, const std::vector<Vec3>& sphereDirections,
+                           const Eigen::Matrix3d& frame);
+  void setSphericalTextureFrame(SurfaceId surface, const Eigen::Matrix3d& frame);
+  // A morph drawn by the vertex shader: the surface's current positions and normals are its start,
+  // `end` (same count) its end, uploaded once; setSurfaceMorphT(t) then draws (1 − t)·start + t·end
+  // with the normalized lerp of the two endpoints' normals, and a frame uploads nothing (one uniform).
+  // The CPU positions (surfaceMesh, pick, bounds) follow t. setSurfacePositions ends the morph.
+  // Throws InvalidInputError for another count or a non-finite position, t outside [0, 1].
+  void setSurfaceMorph(SurfaceId surface, const std::vector<Vec3>& end);
+  void setSurfaceMorphT(SurfaceId surface, double t);
   const TriangleMesh& surfaceMesh(SurfaceId surface) const;
   void setStyle(SurfaceId surface, const SurfaceStyle& style);
   void setVisible(SurfaceId surface, bool visible);
@@ -178,7 +200,11 @@ public:
   // Lines drawn over surfaces without z-fighting (depth offset towards the camera).
   // Throws InvalidInputError for an index out of range or a polyline of fewer than 2 points.
   LayerId addLines(const LineSet& lines, const LineStyle& style = {});
-  void setLinePoints(LayerId layer, const std::vector<Vec3>& points);  // same count, in place
+  void setLinePoints(LayerId layer, const std::vector<Vec3>& points);  // same count, in place (ends a morph)
+  // The line set's morph, drawn by the vertex shader like setSurfaceMorph: the current points are
+  // the start, `end` (same count) the end; setLineMorphT(t) draws (1 − t)·start + t·end.
+  void setLineMorph(LayerId layer, const std::vector<Vec3>& end);
+  void setLineMorphT(LayerId layer, double t);
   void setLineStyle(LayerId layer, const LineStyle& style);
   // Throws InvalidInputError when the counts differ or a value is not finite.
   LayerId addArrows(const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors, const ArrowStyle& style = {});

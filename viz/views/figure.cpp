@@ -333,22 +333,25 @@ MorphView::~MorphView() = default;
 
 std::vector<Vec3> MorphView::positions(double t) const { return morphPositions(from_.vertices, target_, t); }
 
+// Both endpoints (surface and grid) are uploaded once and the vertex shader draws the morph at t
+// (SceneView::setSurfaceMorph): a frame is one uniform per layer. The grid at t is the lerp of the
+// endpoints' lifted grid points, within the lift (0.15 % of the diagonal) of the grid lifted at t.
 void MorphView::apply(SceneView& view) {
-  TriangleMesh now = from_;
-  now.vertices = positions(spec_.t);
-  surface_ = view.addSurface(now);
-  grid_->apply(view);
-  grid_->update(view, now.vertices);
-  setDistanceColoring(view, now.vertices);
+  surface_ = view.addSurface(from_);
+  view.setSurfaceMorph(*surface_, target_);
+  gridLayer_ = grid_->apply(view);
+  view.setLineMorph(*gridLayer_, grid_->linePoints(target_));
+  view.setSurfaceMorphT(*surface_, spec_.t);
+  view.setLineMorphT(*gridLayer_, spec_.t);
+  setDistanceColoring(view, positions(spec_.t));
   finishScene(view, spec_, landmarksAt(spec_.t), diagonal_);
 }
 
 void MorphView::setT(SceneView& view, double t) {
   if (!surface_) return;
-  const std::vector<Vec3> now = positions(t);
-  view.setSurfacePositions(*surface_, now);
-  grid_->update(view, now);
-  setDistanceColoring(view, now);
+  view.setSurfaceMorphT(*surface_, t);
+  view.setLineMorphT(*gridLayer_, t);
+  if (tps_ && spec_.tpsDistanceColoring) setDistanceColoring(view, view.surfaceMesh(*surface_).vertices);
   showLiftedLandmarks(view, spec_, landmarksAt(t), diagonal_);
 }
 

@@ -97,6 +97,7 @@ private:
   std::vector<LabelledPoint> fromLandmarks_, toLandmarks_;
   std::unique_ptr<SphericalGridView> grid_;
   std::optional<SceneView::SurfaceId> surface_;
+  std::optional<SceneView::LayerId> gridLayer_;
   double diagonal_ = 0.0;
 };
 

@@ -39,19 +39,6 @@ void requireSameCount(std::size_t a, std::size_t b, const char* what) {
   }
 }
 
-// SceneView's textures clamp at the edge (no repeat), and the seam-split coordinates run to u < 2:
-// the image side by side twice, u halved, gives the same picture with every u inside [0, 1].
-TextureImage periodicInU(const TextureImage& image) {
-  TextureImage twice{2 * image.width, image.height, std::vector<std::uint8_t>(2 * image.rgba.size())};
-  const std::size_t row = 4 * static_cast<std::size_t>(image.width);
-  for (int y = 0; y < image.height; ++y) {
-    const std::uint8_t* src = &image.rgba[row * y];
-    std::memcpy(&twice.rgba[2 * row * y], src, row);
-    std::memcpy(&twice.rgba[2 * row * y + row], src, row);
-  }
-  return twice;
-}
-
 std::vector<Vec2> halvedU(std::vector<Vec2> uv) {
   for (Vec2& c : uv) c.x() *= 0.5;
   return uv;
@@ -230,32 +217,31 @@ void TextureView::update(SceneView& view, const std::vector<Vec3>& vertices) {
 CameraFixedGridView::CameraFixedGridView(const TriangleMesh& surface, const std::vector<Vec3>& spherePositions,
                                          const Eigen::Matrix3d& sphereToWorld, TextureImage image, const SurfaceStyle& style)
     : coordinates_(surface.triangles, spherePositions), triangles_(surface.triangles), vertices_(surface.vertices),
+      spherePositions_(spherePositions),
       sphereToWorld_(sphereToWorld), image_(std::move(image)), style_(style) {
   requireSameCount(surface.vertices.size(), spherePositions.size(), "Camera-fixed grid");
 }
 
+// The surface is drawn as it is (shared vertices) with its sphere directions as a vertex attribute;
+// the fragment shader finds θ, φ in the frame A·F per fragment (SceneView::setSphericalTexture), so a
+// new camera rotation is one uniform and the moving seam never smears.
 SceneView::SurfaceId CameraFixedGridView::apply(SceneView& view) {
   TriangleMesh mesh;
-  mesh.vertices = coordinates_.unsharedPositions(vertices_);
-  mesh.triangles = coordinates_.unsharedTriangles();
+  mesh.vertices = vertices_;
+  mesh.triangles = triangles_;
   surface_ = view.addSurface(mesh, style_);
-  coordinates_.update(frameFor(view.cameraRotation()), uv_);
-  for (Vec2& c : uv_) c.x() *= 0.5;
-  view.setTexture(*surface_, periodicInU(image_), uv_);
+  view.setSphericalTexture(*surface_, image_, spherePositions_, frameFor(view.cameraRotation()));
   return *surface_;
 }
 
 void CameraFixedGridView::update(SceneView& view) {
-  if (!surface_) return;
-  coordinates_.update(frameFor(view.cameraRotation()), uv_);
-  for (Vec2& c : uv_) c.x() *= 0.5;  // the periodic image (periodicInU)
-  view.setTextureCoordinates(*surface_, uv_);
+  if (surface_) view.setSphericalTextureFrame(*surface_, frameFor(view.cameraRotation()));
 }
 
 void CameraFixedGridView::updatePositions(SceneView& view, const std::vector<Vec3>& vertices) {
   requireSameCount(vertices_.size(), vertices.size(), "Camera-fixed grid");
   vertices_ = vertices;
-  if (surface_) view.setSurfacePositions(*surface_, coordinates_.unsharedPositions(vertices_));
+  if (surface_) view.setSurfacePositions(*surface_, vertices_);
 }
 
 // ---- fields -------------------------------------------------------------------------------------

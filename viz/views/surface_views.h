@@ -112,16 +112,17 @@ public:
   void updatePositions(SceneView& view, const std::vector<Vec3>& vertices);
   // The grid frame for a camera rotation (rows: camera right, up, back in world coordinates).
   Eigen::Matrix3d frameFor(const Eigen::Matrix3d& cameraRotation) const { return cameraRotation * sphereToWorld_; }
+  // The same coordinates per vertex on the CPU (unshared triangles; a reference for the shader).
   const CameraFixedTextureCoordinates& coordinates() const { return coordinates_; }
 
 private:
   CameraFixedTextureCoordinates coordinates_;
   std::vector<Triangle> triangles_;
   std::vector<Vec3> vertices_;
+  std::vector<Vec3> spherePositions_;
   Eigen::Matrix3d sphereToWorld_;
   TextureImage image_;
   SurfaceStyle style_;
-  std::vector<Vec2> uv_;
   std::optional<SceneView::SurfaceId> surface_;
 };
 

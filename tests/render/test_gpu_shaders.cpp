@@ -1,0 +1,262 @@
+// The shader paths of SceneView against the CPU paths they replace: a vertex-shader morph at t draws
+// what the CPU positions at t draw (same image within the tolerant metric, the silhouette's extreme
+// points at their projected pixels, line points where the projection puts them); the CPU positions
+// follow t (picking, bounds); back-face culling of closed surfaces keeps every pixel of an
+// outward and of an inward oriented sphere; the per-fragment spherical texture puts each texel
+// where the sphere direction's (θ, φ) in the frame says, and a new frame moves it.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+#include "core/common/errors.h"
+#include "core/mesh/icosphere.h"
+#include "tests/render/image_compare.h"
+#include "tests/render/require_display.h"
+#include "viz/render/scene_view.h"
+
+namespace {
+
+using ms::Vec2;
+using ms::Vec3;
+using namespace ms::viz;
+constexpr double kPi = 3.14159265358979323846;
+
+const Rgb kWhite{1, 1, 1};
+
+SurfaceStyle flatRed() {
+  SurfaceStyle style;
+  style.lit = false;
+  style.color = {0.8, 0.1, 0.1};
+  return style;
+}
+
+std::vector<Vec3> stretched(const std::vector<Vec3>& points, const Vec3& factors, const Vec3& shift = Vec3::Zero()) {
+  std::vector<Vec3> out = points;
+  for (Vec3& p : out) p = p.cwiseProduct(factors) + shift;
+  return out;
+}
+
+std::vector<Vec3> lerp(const std::vector<Vec3>& a, const std::vector<Vec3>& b, double t) {
+  std::vector<Vec3> out(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) out[i] = (1 - t) * a[i] + t * b[i];
+  return out;
+}
+
+// Two meridian-like polylines just outside the unit sphere.
+LineSet twoLines() {
+  LineSet lines;
+  for (int k = 0; k < 2; ++k) {
+    lines.polylines.emplace_back();
+    for (int s = 0; s <= 40; ++s) {
+      const double theta = kPi * s / 40, phi = k * kPi / 2 + 0.3;
+      lines.polylines.back().push_back(static_cast<int>(lines.points.size()));
+      lines.points.push_back(1.01 * Vec3(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi)));
+    }
+  }
+  return lines;
+}
+
+void placeCamera(SceneView& view) {
+  CameraPose pose;
+  pose.position = Vec3(0.4, 0.3, 6.0);
+  pose.focalPoint = Vec3(0.1, 0, 0);
+  pose.viewUp = Vec3(0, 1, 0);
+  view.setCamera(pose);
+  view.setBackground(kWhite);
+}
+
+bool isBackground(const RgbImage& image, int x, int y) {
+  const auto c = image.at(x, y);
+  return c[0] > 245 && c[1] > 245 && c[2] > 245;
+}
+
+TEST(GpuMorph, DrawsWhatTheCpuPositionsDraw) {
+  REQUIRE_DISPLAY();
+  const ms::TriangleMesh sphere = ms::makeIcosphere(4);
+  const std::vector<Vec3> end = stretched(sphere.vertices, Vec3(1.5, 0.7, 1.0), Vec3(0.3, 0, 0));
+  const LineSet lines = twoLines();
+  const std::vector<Vec3> linesEnd = stretched(lines.points, Vec3(1.5, 0.7, 1.0), Vec3(0.3, 0, 0));
+  for (double t : {0.3, 0.8}) {
+    SceneView gpu;
+    gpu.setViewportSize(320, 240);
+    const auto surface = gpu.addSurface(sphere, flatRed());
+    const auto layer = gpu.addLines(lines);
+    gpu.setSurfaceMorph(surface, end);
+    gpu.setLineMorph(layer, linesEnd);
+    gpu.setSurfaceMorphT(surface, t);
+    gpu.setLineMorphT(layer, t);
+    placeCamera(gpu);
+    const RgbImage shader = gpu.renderImage(320, 240);
+
+    ms::TriangleMesh now = sphere;
+    now.vertices = lerp(sphere.vertices, end, t);
+    SceneView cpu;
+    cpu.setViewportSize(320, 240);
+    cpu.addSurface(now, flatRed());
+    LineSet linesNow = lines;
+    linesNow.points = lerp(lines.points, linesEnd, t);
+    cpu.addLines(linesNow);
+    placeCamera(cpu);
+    const RgbImage reference = cpu.renderImage(320, 240);
+    const auto d = ms::test::compareImages(shader, reference, 24);
+    EXPECT_LT(d.fractionDifferent, 0.005) << "t = " << t;
+
+    // The CPU positions follow t, and the silhouette's extreme points project where the image ends.
+    EXPECT_LT((gpu.surfaceMesh(surface).vertices[5] - now.vertices[5]).norm(), 1e-12);
+    int rightmost = 0, leftmost = 0;
+    for (int v = 0; v < now.vertexCount(); ++v) {
+      if (now.vertices[v].x() > now.vertices[rightmost].x()) rightmost = v;
+      if (now.vertices[v].x() < now.vertices[leftmost].x()) leftmost = v;
+    }
+    for (int v : {rightmost, leftmost}) {
+      const auto at = gpu.worldToDisplay(now.vertices[v]);
+      ASSERT_TRUE(at);
+      const int x = static_cast<int>(at->x()), y = static_cast<int>(at->y());
+      const int inward = v == rightmost ? -3 : 3;
+      EXPECT_FALSE(isBackground(shader, x + inward, y)) << "t = " << t << " vertex " << v;
+      EXPECT_TRUE(isBackground(shader, x - inward, y)) << "t = " << t << " vertex " << v;
+    }
+    // A line point at t is drawn (dark) at its projection.
+    const auto linePixel = gpu.worldToDisplay(linesNow.points[20]);
+    ASSERT_TRUE(linePixel);
+    int darkest = 255;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        darkest = std::min(darkest, static_cast<int>(shader.at(static_cast<int>(linePixel->x()) + dx, static_cast<int>(linePixel->y()) + dy)[1]));
+      }
+    }
+    EXPECT_LT(darkest, 60) << "t = " << t;
+    // Picking follows t: the ray through the projection of the front-most vertex at t hits it.
+    int front = 0;
+    for (int v = 0; v < now.vertexCount(); ++v) {
+      if (now.vertices[v].z() > now.vertices[front].z()) front = v;
+    }
+    const auto frontPixel = gpu.worldToDisplay(now.vertices[front]);
+    ASSERT_TRUE(frontPixel);
+    const auto picked = gpu.pick(frontPixel->x(), frontPixel->y());
+    ASSERT_TRUE(picked);
+    EXPECT_LT((picked->position - now.vertices[front]).norm(), 1e-6) << "t = " << t;
+  }
+}
+
+TEST(GpuMorph, NewPositionsEndTheMorphAndBadInputIsRefused) {
+  REQUIRE_DISPLAY();
+  const ms::TriangleMesh sphere = ms::makeIcosphere(3);
+  SceneView view;
+  const auto surface = view.addSurface(sphere, flatRed());
+  EXPECT_THROW(view.setSurfaceMorphT(surface, 0.5), ms::InvalidInputError);  // no morph yet
+  EXPECT_THROW(view.setSurfaceMorph(surface, std::vector<Vec3>(3, Vec3::Zero())), ms::InvalidInputError);
+  view.setSurfaceMorph(surface, stretched(sphere.vertices, Vec3(2, 1, 1)));
+  EXPECT_THROW(view.setSurfaceMorphT(surface, 1.5), ms::InvalidInputError);
+  view.setSurfaceMorphT(surface, 1.0);
+  placeCamera(view);
+  const RgbImage wide = view.renderImage(200, 150);
+  view.setSurfacePositions(surface, sphere.vertices);  // the plain sphere again, no morph
+  const RgbImage round = view.renderImage(200, 150);
+  EXPECT_THROW(view.setSurfaceMorphT(surface, 0.5), ms::InvalidInputError);
+  auto width = [](const RgbImage& image) {
+    int count = 0;
+    for (int x = 0; x < image.width; ++x) count += !isBackground(image, x, image.height / 2);
+    return count;
+  };
+  EXPECT_GT(width(wide), 1.7 * width(round));
+}
+
+TEST(Culling, ClosedSpheresOfEitherOrientationCoverTheSamePixels) {
+  REQUIRE_DISPLAY();
+  ms::TriangleMesh outward = ms::makeIcosphere(3);
+  ms::TriangleMesh inward = outward;
+  for (ms::Triangle& t : inward.triangles) std::swap(t[1], t[2]);
+  ms::TriangleMesh open = outward;  // not closed: nothing is culled
+  open.triangles.resize(open.triangles.size() - 1);
+  auto render = [](const ms::TriangleMesh& mesh) {
+    SceneView view;
+    view.addSurface(mesh, flatRed());
+    placeCamera(view);
+    return view.renderImage(200, 150);
+  };
+  const RgbImage a = render(outward), b = render(inward), c = render(open);
+  int covered = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      covered += !isBackground(a, x, y);
+      EXPECT_EQ(isBackground(a, x, y), isBackground(b, x, y)) << x << ", " << y;
+    }
+  }
+  EXPECT_GT(covered, 2000);
+  EXPECT_LT(ms::test::compareImages(a, c, 24).fractionDifferent, 0.002);
+}
+
+// A texture of four vertical colour bands by u (φ quadrants) and a dark top half (θ < 90°).
+TextureImage quadrantTexture() {
+  TextureImage image;
+  image.width = 64;
+  image.height = 32;
+  image.rgba.resize(4 * 64 * 32);
+  const std::uint8_t bands[4][3] = {{230, 30, 30}, {30, 200, 30}, {30, 30, 230}, {230, 230, 30}};
+  for (int y = 0; y < 32; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      std::uint8_t* p = &image.rgba[4 * (y * 64 + x)];
+      const double dim = y < 16 ? 0.5 : 1.0;  // first rows: v = 0, the north pole side
+      for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(bands[x / 16][k] * dim);
+      p[3] = 255;
+    }
+  }
+  return image;
+}
+
+// The band expected at a sphere direction in grid frame `frame`.
+std::array<int, 3> expectedColour(const Vec3& direction, const Eigen::Matrix3d& frame) {
+  const Vec3 q = frame * direction.normalized();
+  double phi = std::atan2(q.x(), q.z());
+  if (phi < 0) phi += 2 * kPi;
+  const int band = std::min(3, static_cast<int>(phi / (kPi / 2)));
+  const int bands[4][3] = {{230, 30, 30}, {30, 200, 30}, {30, 30, 230}, {230, 230, 30}};
+  const double dim = q.y() > 0 ? 0.5 : 1.0;
+  return {static_cast<int>(bands[band][0] * dim), static_cast<int>(bands[band][1] * dim), static_cast<int>(bands[band][2] * dim)};
+}
+
+TEST(SphericalTexture, EachFragmentShowsItsSphericalCoordinates) {
+  REQUIRE_DISPLAY();
+  const ms::TriangleMesh sphere = ms::makeIcosphere(5);
+  SceneView view;
+  view.setViewportSize(300, 300);
+  SurfaceStyle style;
+  style.lit = false;
+  const auto surface = view.addSurface(sphere, style);
+  Eigen::Matrix3d frame = Eigen::AngleAxisd(0.7, Vec3(0.2, 1, 0.4).normalized()).toRotationMatrix();
+  view.setSphericalTexture(surface, quadrantTexture(), sphere.vertices, frame);
+  view.setCameraFitting(Vec3(0.3, 0.4, 1.0), Vec3(0, 1, 0));
+  for (int round = 0; round < 2; ++round) {
+    if (round == 1) {  // a new frame: only the uniform changes
+      frame = Eigen::AngleAxisd(2.1, Vec3(1, 0.3, -0.2).normalized()).toRotationMatrix();
+      view.setSphericalTextureFrame(surface, frame);
+    }
+    const RgbImage image = view.renderImage(300, 300);
+    int checked = 0, wrong = 0;
+    for (int y = 20; y < 280; y += 7) {
+      for (int x = 20; x < 280; x += 7) {
+        const auto [origin, direction] = view.displayToWorldRay(x + 0.5, y + 0.5);
+        const auto hit = view.pick(x + 0.5, y + 0.5);
+        if (!hit) continue;
+        // Skip pixels within a degree of a band or hemisphere boundary (bilinear filtering there).
+        const Vec3 q = frame * hit->position.normalized();
+        const double phi = std::atan2(q.x(), q.z());
+        const double toBoundary = std::abs(std::remainder(phi, kPi / 2));
+        if (toBoundary < 0.06 || std::abs(q.y()) < 0.03) continue;
+        const auto want = expectedColour(hit->position, frame);
+        const auto c = image.at(x, y);
+        ++checked;
+        if (std::max({std::abs(c[0] - want[0]), std::abs(c[1] - want[1]), std::abs(c[2] - want[2])}) > 24) ++wrong;
+      }
+    }
+    EXPECT_GT(checked, 300);
+    EXPECT_EQ(wrong, 0) << "round " << round;
+  }
+  EXPECT_THROW(view.setSphericalTexture(surface, quadrantTexture(), std::vector<Vec3>(4, Vec3(0, 0, 1)), frame),
+               ms::InvalidInputError);
+}
+
+}  // namespace

@@ -1,0 +1,96 @@
+#include "viz/render/gpu_shaders.h"
+
+#include <vtkActor.h>
+#include <vtkDataObject.h>
+#include <vtkOpenGLPolyDataMapper.h>
+#include <vtkOpenGLVertexBufferObject.h>
+#include <vtkShaderProperty.h>
+#include <vtkUniforms.h>
+
+#include <string>
+
+namespace ms::viz::detail {
+namespace {
+
+constexpr const char* kMorphUniform = "msMorphT";
+constexpr const char* kFrameRows[3] = {"msFrameRow0", "msFrameRow1", "msFrameRow2"};
+
+// The extra attributes are uploaded as given; VTK's automatic shift and scale of the positions
+// would apply to its own points only, so it is switched off for these mappers (scenes here are
+// centred near the origin at unit size, where shift and scale are not needed for precision).
+void uploadUnshifted(vtkPolyDataMapper& mapper) {
+  if (auto* gl = vtkOpenGLPolyDataMapper::SafeDownCast(&mapper)) {
+    gl->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+  }
+}
+
+}  // namespace
+
+void addMorphShader(vtkActor& actor, vtkPolyDataMapper& mapper, bool withNormals) {
+  uploadUnshifted(mapper);
+  mapper.MapDataArrayToVertexAttribute("msMorphEndMC", kMorphEndArray, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  vtkShaderProperty* shader = actor.GetShaderProperty();
+  std::string declarations = "//VTK::PositionVC::Dec\nin vec3 msMorphEndMC;\n";
+  if (withNormals) {
+    mapper.MapDataArrayToVertexAttribute("msMorphEndNormalMC", kMorphEndNormalArray,
+                                         vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    declarations += "in vec3 msMorphEndNormalMC;\n";
+    shader->AddVertexShaderReplacement("//VTK::Normal::Impl", true,
+                                       "normalVCVSOutput = normalMatrix * normalize(mix(normalMC, msMorphEndNormalMC, msMorphT));\n",
+                                       false);
+  }
+  shader->AddVertexShaderReplacement("//VTK::PositionVC::Dec", true, declarations, false);
+  shader->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true,
+                                     "vec4 msMorphedMC = vec4(mix(vertexMC.xyz, msMorphEndMC, msMorphT), 1.0);\n"
+                                     "  vertexVCVSOutput = MCVCMatrix * msMorphedMC;\n"
+                                     "  gl_Position = MCDCMatrix * msMorphedMC;\n",
+                                     false);
+  setMorphParameter(actor, 0.0);
+}
+
+void setMorphParameter(vtkActor& actor, double t) {
+  actor.GetShaderProperty()->GetVertexCustomUniforms()->SetUniformf(kMorphUniform, static_cast<float>(t));
+}
+
+void addSphericalTextureShader(vtkActor& actor, vtkPolyDataMapper& mapper) {
+  uploadUnshifted(mapper);
+  mapper.MapDataArrayToVertexAttribute("msSphereMC", kSphereDirectionArray, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  vtkShaderProperty* shader = actor.GetShaderProperty();
+  shader->AddVertexShaderReplacement("//VTK::TCoord::Dec", true,
+                                     "//VTK::TCoord::Dec\nin vec3 msSphereMC;\nout vec3 msSphereVSOutput;\n", false);
+  shader->AddVertexShaderReplacement("//VTK::TCoord::Impl", true, "//VTK::TCoord::Impl\nmsSphereVSOutput = msSphereMC;\n",
+                                     false);
+  // φ = atan2(q_x, q_z) in [0, 2π), θ = acos(q_y): the grid's convention (spherical_grid.h). The
+  // image is stored twice side by side: u < 1/2 reads the second copy, u >= 1/2 the first, so the
+  // bilinear neighbours of every u (also across φ = 0) lie inside the texture.
+  shader->AddFragmentShaderReplacement("//VTK::TCoord::Dec", true,
+                                       "//VTK::TCoord::Dec\n"
+                                       "in vec3 msSphereVSOutput;\n"
+                                       "vec2 msSphericalUV(vec3 s) {\n"
+                                       "  vec3 d = normalize(s);\n"
+                                       "  vec3 q = vec3(dot(msFrameRow0, d), dot(msFrameRow1, d), dot(msFrameRow2, d));\n"
+                                       "  float u = atan(q.x, q.z) * 0.15915494309;\n"
+                                       "  if (u < 0.0) u += 1.0;\n"
+                                       "  float v = acos(clamp(q.y, -1.0, 1.0)) * 0.31830988618;\n"
+                                       "  return vec2(u < 0.5 ? 0.5 * (u + 1.0) : 0.5 * u, v);\n"
+                                       "}\n",
+                                       false);
+  // VTK's texture lookup reads tcoordVCVSOutput; from here on it reads the per-fragment coordinates.
+  shader->AddFragmentShaderReplacement("//VTK::TCoord::Impl", true,
+                                       "vec2 msUV = msSphericalUV(msSphereVSOutput);\n"
+                                       "#define tcoordVCVSOutput msUV\n"
+                                       "//VTK::TCoord::Impl\n",
+                                       false);
+  setSphericalFrame(actor, Eigen::Matrix3d::Identity());
+}
+
+void setSphericalFrame(vtkActor& actor, const Eigen::Matrix3d& frame) {
+  vtkUniforms* uniforms = actor.GetShaderProperty()->GetFragmentCustomUniforms();
+  for (int row = 0; row < 3; ++row) {
+    const float values[3] = {static_cast<float>(frame(row, 0)), static_cast<float>(frame(row, 1)),
+                             static_cast<float>(frame(row, 2))};
+    uniforms->SetUniform3f(kFrameRows[row], values);
+  }
+}
+
+}  // namespace ms::viz::detail

@@ -1,0 +1,30 @@
+#pragma once
+// Internal to viz/render: the two vertex/fragment shader additions of SceneView, as VTK shader
+// replacements on a vtkOpenGLPolyDataMapper's program.
+// - Morph: both endpoints of a morph are uploaded once (the points and, for surfaces, the normals as
+//   VTK's own attributes, the end shape as extra attributes); the vertex shader draws
+//   mix(start, end, t) with the normalized mix of the endpoints' normals. A frame is one uniform.
+// - Spherical texture: each vertex carries its sphere direction; the fragment shader computes the
+//   grid coordinates q = F·s/|s| and u = φ/2π, v = θ/π per fragment (no per-vertex φ, so no seam
+//   band), F a uniform (three rows).
+#include <Eigen/Core>
+
+class vtkActor;
+class vtkPolyDataMapper;
+
+namespace ms::viz::detail {
+
+inline constexpr const char* kMorphEndArray = "msMorphEnd";
+inline constexpr const char* kMorphEndNormalArray = "msMorphEndNormal";
+inline constexpr const char* kSphereDirectionArray = "msSphereDirection";
+
+// Adds the morph to the actor's program (withNormals: the surface is lit and has normals).
+void addMorphShader(vtkActor& actor, vtkPolyDataMapper& mapper, bool withNormals);
+void setMorphParameter(vtkActor& actor, double t);
+
+// Adds the spherical texture lookup; the actor's texture must be the image stored twice side by
+// side (periodicTexture in scene_view.cpp), so bilinear filtering never meets the image edge at φ = 0.
+void addSphericalTextureShader(vtkActor& actor, vtkPolyDataMapper& mapper);
+void setSphericalFrame(vtkActor& actor, const Eigen::Matrix3d& frame);
+
+}  // namespace ms::viz::detail
