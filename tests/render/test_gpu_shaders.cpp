@@ -238,7 +238,6 @@ TEST(SphericalTexture, EachFragmentShowsItsSphericalCoordinates) {
     int checked = 0, wrong = 0;
     for (int y = 20; y < 280; y += 7) {
       for (int x = 20; x < 280; x += 7) {
-        const auto [origin, direction] = view.displayToWorldRay(x + 0.5, y + 0.5);
         const auto hit = view.pick(x + 0.5, y + 0.5);
         if (!hit) continue;
         // Skip pixels within a degree of a band or hemisphere boundary (bilinear filtering there).

@@ -36,14 +36,18 @@ void addMorphShader(vtkActor& actor, vtkPolyDataMapper& mapper, bool withNormals
                                          vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
     declarations += "in vec3 msMorphEndNormalMC;\n";
     shader->AddVertexShaderReplacement("//VTK::Normal::Impl", true,
-                                       "normalVCVSOutput = normalMatrix * normalize(mix(normalMC, msMorphEndNormalMC, msMorphT));\n",
+                                       "vec3 msMorphedNormalMC = normalize(mix(normalMC, msMorphEndNormalMC, msMorphT));\n"
+                                       "#define normalMC msMorphedNormalMC\n"
+                                       "//VTK::Normal::Impl\n",
                                        false);
   }
   shader->AddVertexShaderReplacement("//VTK::PositionVC::Dec", true, declarations, false);
+  // VTK's own position code follows (what it contains depends on lighting, picking, ...); from here
+  // on it reads the morphed position.
   shader->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true,
                                      "vec4 msMorphedMC = vec4(mix(vertexMC.xyz, msMorphEndMC, msMorphT), 1.0);\n"
-                                     "  vertexVCVSOutput = MCVCMatrix * msMorphedMC;\n"
-                                     "  gl_Position = MCDCMatrix * msMorphedMC;\n",
+                                     "#define vertexMC msMorphedMC\n"
+                                     "//VTK::PositionVC::Impl\n",
                                      false);
   setMorphParameter(actor, 0.0);
 }
