@@ -458,6 +458,18 @@ TEST_F(ResultsGui, RunsTheSampleMorphsAndExports) {
   saveGrab(results, "specimen_sphere.png");
   shape->setCurrentIndex(shape->findData(static_cast<int>(ResultsShape::Specimen)));
 
+  // The morph animation through render's code: three frames of the asked size, t = 0, 0.5, 1
+  // (different pictures: the surface moved), and the Ogg video beside them.
+  const fs::path animation = out.parent_path() / "animation";
+  const auto written = results.exportMorphAnimation(QString::fromStdString(animation.string()), 3, 160, 120);
+  EXPECT_GE(written.size(), 4u);
+  const QImage first(QString::fromStdString((animation / "frame_0000.png").string()));
+  const QImage last(QString::fromStdString((animation / "frame_0002.png").string()));
+  EXPECT_EQ(first.size(), QSize(160, 120));
+  EXPECT_EQ(last.size(), QSize(160, 120));
+  EXPECT_NE(first, last) << "the morph did not move between t = 0 and t = 1";
+  EXPECT_GT(fs::file_size(animation / "morph.ogv"), 0u);
+
   // Data exports: the scores table as the run wrote it, the shown surface as PLY.
   const fs::path csv = out.parent_path() / "scores.csv";
   results.exportScoresCsv(QString::fromStdString(csv.string()));

@@ -163,10 +163,10 @@ void ResultsController::buildMenus() {
       report(tr("Cannot export the figure"), QString::fromStdString(e.what()));
     }
   });
-  QAction* animation = file->addAction(tr("Morph &Animation (PNG frames)…"));
+  QAction* animation = file->addAction(tr("Morph &Animation (PNG frames and video)…"));
   connect(animation, &QAction::triggered, this, [this] {
     if (!results_->hasResults()) return;
-    const QString dir = QFileDialog::getExistingDirectory(results_, tr("Folder for the Morph Frames"),
+    const QString dir = QFileDialog::getExistingDirectory(results_, tr("New or Empty Folder for the Morph Animation"),
                                                           QSettings().value(kLastExportKey).toString());
     if (dir.isEmpty()) return;
     bool ok = false;
@@ -174,8 +174,8 @@ void ResultsController::buildMenus() {
                                             1000, 1, &ok);
     if (!ok) return;
     try {
-      results_->exportMorphFrames(dir, frames, 1280, 960);
-      results_->statusBar()->showMessage(tr("Wrote %1 frames to %2").arg(frames).arg(dir), 5000);
+      const auto written = results_->exportMorphAnimation(dir, frames, 1280, 960);
+      results_->statusBar()->showMessage(tr("Wrote %1 files (%2 frames and the video) to %3").arg(written.size()).arg(frames).arg(dir), 5000);
     } catch (const std::exception& e) {
       report(tr("Cannot export the animation"), QString::fromStdString(e.what()));
     }

@@ -29,6 +29,7 @@
 #include "core/common/errors.h"
 #include "core/io/mesh_io.h"
 #include "viz/render/figure_output.h"
+#include "viz/views/figure.h"
 
 namespace ms::gui {
 namespace {
@@ -622,20 +623,16 @@ void ResultsWindow::exportFigure(const FigureRequest& request) {
   const_cast<SceneWidget&>(widget).view().exportFigure(out);
 }
 
-void ResultsWindow::exportMorphFrames(const QString& folder, int frames, int width, int height) {
+std::vector<std::filesystem::path> ResultsWindow::exportMorphAnimation(const QString& folder, int frames, int width,
+                                                                      int height) {
   if (!model_ || !model_->hasComparison()) throw InvalidInputError("These results have no group morph to export.");
-  if (frames < 2) throw InvalidInputError("A morph animation needs at least two frames.");
-  std::filesystem::create_directories(folder.toStdString());
-  const double keep = model_->options().t;
-  for (int i = 0; i < frames; ++i) {
-    setMorphT(static_cast<double>(i) / (frames - 1));
-    FigureRequest frame;
-    frame.path = QStringLiteral("%1/morph_%2.png").arg(folder).arg(i, 4, 10, QLatin1Char('0'));
-    frame.width = width;
-    frame.height = height;
-    exportFigure(frame);
-  }
-  setMorphT(keep);
+  // render's own animation (viz::renderMorphFrames: the figures' pose and camera, all or nothing),
+  // with the grid as the window shows it.
+  viz::FigureSpec spec;
+  spec.view = viz::ViewKind::Morph;
+  spec.gridSpacingDegrees = gridSpacingSpin_->value();
+  spec.gridFamilies = static_cast<viz::GridFamilies>(gridFamilyCombo_->currentData().toInt());
+  return viz::renderMorphFrames(model_->folder().core, spec, folder.toStdString(), frames, width, height);
 }
 
 void ResultsWindow::exportScoresCsv(const QString& path) const {

@@ -8,6 +8,7 @@
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QTimer>
+#include <filesystem>
 #include <memory>
 #include <optional>
 
@@ -60,7 +61,9 @@ public:
 
   // Exports (also used by the menus and tests).
   void exportFigure(const FigureRequest& request);
-  void exportMorphFrames(const QString& folder, int frames, int width, int height);
+  // frame_0000.png ... and morph.ogv (and morph.mp4 with ffmpeg) into `folder` (new or empty) through
+  // render's code; returns the files written.
+  std::vector<std::filesystem::path> exportMorphAnimation(const QString& folder, int frames, int width, int height);
   void exportScoresCsv(const QString& path) const;
   void exportShownSurfacePly(const QString& path) const;
 
