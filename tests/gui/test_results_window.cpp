@@ -103,7 +103,7 @@ fs::path sampleProject(const std::string& name, int meshLevel = 4) {
 }
 
 void saveGrab(QWidget& widget, const std::string& name) {
-  QApplication::processEvents();
+  QTest::qWait(150);  // queued work (the views framed again after a layout change) done, as a user would see it
   const QPixmap pixmap = widget.screen()->grabWindow(widget.winId());
   pixmap.save(QString::fromStdString((artefacts() / name).string()), "PNG");
 }
