@@ -33,10 +33,10 @@ void BM_CameraFixedUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_CameraFixedUpdate)->Unit(benchmark::kMillisecond);
 
-// The camera-fixed grid as drawn: the frame A·F is a uniform of the fragment shader
-// (SceneView::setSphericalTexture), so an update is the rotation read and one uniform; the
-// render at 1280 x 800 apart (BM_CameraFixedFrame).
-void BM_CameraFixedUpdateAndUpload(benchmark::State& state) {
+// The camera-fixed grid's update as drawn: the frame A·F is a uniform of the fragment shader
+// (SceneView::setSphericalTexture), so an update is the camera rotation read and one uniform set
+// (pushed at the next render); the whole frame with its render is BM_CameraFixedFrame1280x800.
+void BM_CameraFixedGridViewUpdate(benchmark::State& state) {
   if (!ms::viz::renderingUnavailableReason().empty()) {
     state.SkipWithError("no X display (run under xvfb-run)");
     return;
@@ -47,11 +47,13 @@ void BM_CameraFixedUpdateAndUpload(benchmark::State& state) {
   grid.apply(view);
   int frame = 0;
   for (auto _ : state) {
+    state.PauseTiming();  // the camera turn itself (a bounds pass over the surface) is not the grid's
     view.setCameraFitting(rotationFor(frame++) * ms::Vec3(0, 0, 1), ms::Vec3(0, 1, 0));
+    state.ResumeTiming();
     grid.update(view);
   }
 }
-BENCHMARK(BM_CameraFixedUpdateAndUpload)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CameraFixedGridViewUpdate)->Unit(benchmark::kMicrosecond)->Iterations(300);
 
 // A whole camera-fixed frame: camera turned, grid frame updated, rendered at 1280 x 800 and read back.
 void BM_CameraFixedFrame1280x800(benchmark::State& state) {
