@@ -189,17 +189,33 @@ void BM_FigurePng4000x3000_BareVtk(benchmark::State& state) {
   state.counters["png_MB"] = static_cast<double>(std::filesystem::file_size(kOutput)) / 1e6;
 }
 
+// The morph benchmarks' scene: the remesh and the grid lines, and their end shapes.
+struct MorphScene {
+  const ms::TriangleMesh& from = remesh();
+  const ms::viz::LineSet lines = gridLines();
+  std::vector<ms::Vec3> to = stretched(from.vertices);
+  std::vector<ms::Vec3> linesTo = stretched(lines.points);
+  ms::viz::SceneView view;
+  ms::viz::SceneView::SurfaceId id = view.addSurface(from);
+  ms::viz::SceneView::LayerId grid = view.addLines(lines);
+
+  static std::vector<ms::Vec3> stretched(std::vector<ms::Vec3> points) {
+    for (ms::Vec3& p : points) p = p.cwiseProduct(ms::Vec3(1.3, 0.8, 1.0));
+    return points;
+  }
+};
+
 // One morph frame: positions interpolated between two shapes, written in place, rendered.
 void BM_MorphFrame1280x800(benchmark::State& state) {
   if (!displayOrSkip(state)) return;
-  const ms::TriangleMesh& from = remesh();
-  std::vector<ms::Vec3> to = from.vertices;
-  for (ms::Vec3& v : to) v = v.cwiseProduct(ms::Vec3(1.3, 0.8, 1.0));
-  ms::viz::SceneView view;
-  const auto id = view.addSurface(from);
-  ms::viz::LineSet lines = gridLines();
-  const std::vector<ms::Vec3> linesFrom = lines.points;
-  const auto grid = view.addLines(lines);
+  MorphScene scene;
+  const ms::TriangleMesh& from = scene.from;
+  const std::vector<ms::Vec3>& to = scene.to;
+  ms::viz::SceneView& view = scene.view;
+  const auto id = scene.id;
+  const std::vector<ms::Vec3>& linesFrom = scene.lines.points;
+  const std::vector<ms::Vec3>& linesTo = scene.linesTo;
+  const auto grid = scene.grid;
   view.setStandardView(ms::viz::StandardView::Isometric);
   view.renderImage(1280, 800);  // context and first upload outside the loop
   std::vector<ms::Vec3> positions(from.vertices.size());
@@ -209,8 +225,7 @@ void BM_MorphFrame1280x800(benchmark::State& state) {
   for (auto _ : state) {
     const double t = 0.5 - 0.5 * std::cos(0.2 * frame++);
     for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = (1 - t) * from.vertices[i] + t * to[i];
-    for (std::size_t i = 0; i < linePoints.size(); ++i)
-      linePoints[i] = linesFrom[i].cwiseProduct(ms::Vec3(1 + 0.3 * t, 1 - 0.2 * t, 1.0));
+    for (std::size_t i = 0; i < linePoints.size(); ++i) linePoints[i] = (1 - t) * linesFrom[i] + t * linesTo[i];
     view.setSurfacePositions(id, positions);
     view.setLinePoints(grid, linePoints);
     benchmark::DoNotOptimize(view.renderImage(1280, 800));
@@ -228,17 +243,12 @@ void BM_MorphFrame1280x800(benchmark::State& state) {
 // counts every thread of the process (llvmpipe's rasterizer threads too).
 void BM_MorphFrame1280x800_Gpu(benchmark::State& state) {
   if (!displayOrSkip(state)) return;
-  const ms::TriangleMesh& from = remesh();
-  std::vector<ms::Vec3> to = from.vertices;
-  for (ms::Vec3& v : to) v = v.cwiseProduct(ms::Vec3(1.3, 0.8, 1.0));
-  ms::viz::SceneView view;
-  const auto id = view.addSurface(from);
-  const ms::viz::LineSet lines = gridLines();
-  std::vector<ms::Vec3> linesTo = lines.points;
-  for (ms::Vec3& p : linesTo) p = p.cwiseProduct(ms::Vec3(1.3, 0.8, 1.0));
-  const auto grid = view.addLines(lines);
-  view.setSurfaceMorph(id, to);
-  view.setLineMorph(grid, linesTo);
+  MorphScene scene;
+  ms::viz::SceneView& view = scene.view;
+  const auto id = scene.id;
+  const auto grid = scene.grid;
+  view.setSurfaceMorph(id, scene.to);
+  view.setLineMorph(grid, scene.linesTo);
   view.setStandardView(ms::viz::StandardView::Isometric);
   view.renderImage(1280, 800);  // context, shaders and the one upload outside the loop
   int frame = 0;

@@ -36,15 +36,27 @@ BENCHMARK(BM_CameraFixedUpdate)->Unit(benchmark::kMillisecond);
 // The camera-fixed grid's update as drawn: the frame A·F is a uniform of the fragment shader
 // (SceneView::setSphericalTexture), so an update is the camera rotation read and one uniform set
 // (pushed at the next render); the whole frame with its render is BM_CameraFixedFrame1280x800.
-void BM_CameraFixedGridViewUpdate(benchmark::State& state) {
-  if (!ms::viz::renderingUnavailableReason().empty()) {
-    state.SkipWithError("no X display (run under xvfb-run)");
-    return;
-  }
+// The graticule as the camera-fixed grid on the level-7 surface, in a 1280 x 800 view.
+struct CameraFixedScene {
   ms::viz::SceneView view;
-  view.setViewportSize(1280, 800);
-  ms::viz::CameraFixedGridView grid(level7(), level7().vertices, Eigen::Matrix3d::Identity(), ms::viz::graticuleTexture());
-  grid.apply(view);
+  ms::viz::CameraFixedGridView grid{level7(), level7().vertices, Eigen::Matrix3d::Identity(), ms::viz::graticuleTexture()};
+  CameraFixedScene() {
+    view.setViewportSize(1280, 800);
+    grid.apply(view);
+  }
+};
+
+bool displayOrSkip(benchmark::State& state) {
+  if (ms::viz::renderingUnavailableReason().empty()) return true;
+  state.SkipWithError("no X display (run under xvfb-run)");
+  return false;
+}
+
+void BM_CameraFixedGridViewUpdate(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  CameraFixedScene scene;
+  ms::viz::SceneView& view = scene.view;
+  ms::viz::CameraFixedGridView& grid = scene.grid;
   int frame = 0;
   for (auto _ : state) {
     state.PauseTiming();  // the camera turn itself (a bounds pass over the surface) is not the grid's
@@ -57,14 +69,10 @@ BENCHMARK(BM_CameraFixedGridViewUpdate)->Unit(benchmark::kMicrosecond)->Iteratio
 
 // A whole camera-fixed frame: camera turned, grid frame updated, rendered at 1280 x 800 and read back.
 void BM_CameraFixedFrame1280x800(benchmark::State& state) {
-  if (!ms::viz::renderingUnavailableReason().empty()) {
-    state.SkipWithError("no X display (run under xvfb-run)");
-    return;
-  }
-  ms::viz::SceneView view;
-  view.setViewportSize(1280, 800);
-  ms::viz::CameraFixedGridView grid(level7(), level7().vertices, Eigen::Matrix3d::Identity(), ms::viz::graticuleTexture());
-  grid.apply(view);
+  if (!displayOrSkip(state)) return;
+  CameraFixedScene scene;
+  ms::viz::SceneView& view = scene.view;
+  ms::viz::CameraFixedGridView& grid = scene.grid;
   view.renderImage(1280, 800);
   int frame = 0;
   for (auto _ : state) {
