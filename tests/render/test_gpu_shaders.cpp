@@ -141,6 +141,43 @@ TEST(GpuMorph, DrawsWhatTheCpuPositionsDraw) {
   }
 }
 
+// A landmark on the morph at t, inside the larger endpoint's surface, keeps its label (as the CPU
+// morph shows it): a label is hidden only when the surface hides the landmark at both endpoints.
+TEST(GpuMorph, LabelsOfLandmarksOnTheMorphAreShownAsOnTheCpuMorph) {
+  REQUIRE_DISPLAY();
+  const ms::TriangleMesh sphere = ms::makeIcosphere(4);
+  const std::vector<Vec3> end = stretched(sphere.vertices, Vec3(1.3, 1.3, 1.3));
+  const double t = 0.5;
+  const std::vector<Landmark> landmarks{{"L", Vec3(0, 0, 1.17), LandmarkState::Placed, false}};
+  auto render = [&](bool gpu) {
+    SceneView view;
+    view.setViewportSize(320, 240);
+    ms::TriangleMesh mesh = sphere;
+    if (!gpu) mesh.vertices = lerp(sphere.vertices, end, t);
+    const auto surface = view.addSurface(mesh, flatRed());
+    if (gpu) {
+      view.setSurfaceMorph(surface, end);
+      view.setSurfaceMorphT(surface, t);
+    }
+    view.setLandmarks(landmarks);
+    placeCamera(view);
+    return std::make_pair(view.renderImage(320, 240), view.worldToDisplay(landmarks[0].position));
+  };
+  const auto [shader, anchor] = render(true);
+  const auto [reference, unused] = render(false);
+  ASSERT_TRUE(anchor);
+  int labelPixels = 0, differing = 0;
+  for (int y = static_cast<int>(anchor->y()) - 40; y < static_cast<int>(anchor->y()); ++y) {
+    for (int x = static_cast<int>(anchor->x()); x < static_cast<int>(anchor->x()) + 40; ++x) {
+      const auto a = shader.at(x, y), b = reference.at(x, y);
+      labelPixels += b[0] < 110 && b[1] < 60;  // the label's dark box (over the red surface) in the CPU morph's image
+      differing += std::abs(a[0] - b[0]) > 60 || std::abs(a[1] - b[1]) > 60;
+    }
+  }
+  EXPECT_GT(labelPixels, 40);
+  EXPECT_LT(differing, 20);
+}
+
 TEST(GpuMorph, NewPositionsEndTheMorphAndBadInputIsRefused) {
   REQUIRE_DISPLAY();
   const ms::TriangleMesh sphere = ms::makeIcosphere(3);

@@ -388,11 +388,11 @@ const TriangleBvh& SurfaceLayer::pickTree() const {
   return *bvh;
 }
 
-const TriangleBvh& SurfaceLayer::occluderTree() const {
-  if (!morph) return pickTree();
-  std::unique_ptr<TriangleBvh>& tree = morph->t < 0.5 ? morph->startBvh : morph->endBvh;
-  if (!tree) tree = std::make_unique<TriangleBvh>(morph->t < 0.5 ? morph->start : morph->end, mesh.triangles);
-  return *tree;
+std::vector<const TriangleBvh*> SurfaceLayer::occluderTrees() const {
+  if (!morph) return {&pickTree()};
+  if (!morph->startBvh) morph->startBvh = std::make_unique<TriangleBvh>(morph->start, mesh.triangles);
+  if (!morph->endBvh) morph->endBvh = std::make_unique<TriangleBvh>(morph->end, mesh.triangles);
+  return {morph->startBvh.get(), morph->endBvh.get()};
 }
 
 void updateSurfacePositions(SurfaceLayer& layer, const std::vector<Vec3>& positions) {

@@ -34,8 +34,9 @@ struct GpuMorph {
   std::vector<Vec3> end;
   std::vector<Vec3> endNormals;
   double t = 0.0;
-  // Label occlusion during a morph is tested against the nearer endpoint (built once each), so a
-  // frame never rebuilds a tree; pick() stays exact (the layer's own tree at the current t).
+  // Label occlusion during a morph is tested against both endpoints (trees built once each): a
+  // label is hidden when the surface hides its landmark at both ends, so a frame never rebuilds a
+  // tree; pick() stays exact (the layer's own tree at the current t).
   mutable std::unique_ptr<TriangleBvh> startBvh;
   mutable std::unique_ptr<TriangleBvh> endBvh;
 };
@@ -60,9 +61,9 @@ struct SurfaceLayer {
   // same inwards (front faces culled), 0: anything else (nothing culled). Culling halves what Mesa's
   // llvmpipe rasterizes for a closed surface and changes no pixel.
   int closedOrientation = 0;
-  // The tree pick() or the label occlusion test uses: the layer's own, or during a GPU morph the
-  // nearer endpoint's for occlusion.
-  const TriangleBvh& occluderTree() const;
+  // The trees the label occlusion test uses: the layer's own, or during a GPU morph the two
+  // endpoints'.
+  std::vector<const TriangleBvh*> occluderTrees() const;
   const TriangleBvh& pickTree() const;
 };
 

@@ -180,8 +180,13 @@ struct SceneView::Impl {
     if (!(distance > tolerance)) return true;
     for (const auto& [id, layer] : content.surfaces) {
       if (!layer.visible || layer.style.opacity <= 0.0 || layer.mesh.triangles.empty()) continue;
-      const auto hit = layer.occluderTree().firstHit(origin, toPoint / distance);
-      if (hit && hit->distance() < distance - tolerance) return false;
+      // During a GPU morph: hidden only when the surface hides the point at both endpoints.
+      bool hidden = true;
+      for (const TriangleBvh* tree : layer.occluderTrees()) {
+        const auto hit = tree->firstHit(origin, toPoint / distance);
+        hidden = hidden && hit && hit->distance() < distance - tolerance;
+      }
+      if (hidden) return false;
     }
     return true;
   }
