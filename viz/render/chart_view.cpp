@@ -15,12 +15,14 @@
 #include <vtkPlotPoints.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -47,6 +49,33 @@ struct ChartSizes {
 };
 
 // Data -> scene pixels (origin bottom-left) through the chart's laid-out bottom and left axes.
+// Ticks at multiples of a 1-2-5 step giving 4 to 8 ticks over [low, high] (VTK's own choice put
+// a tick at every 0.5 on a PCA axis: 21 crowded labels), labelled with the step's decimals.
+void placeNiceTicks(vtkAxis& axis, double low, double high) {
+  const double span = high - low;
+  if (!(span > 0.0) || !std::isfinite(span)) return;
+  const double raw = span / 6.0;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10.0 * magnitude;
+  for (double factor : {1.0, 2.0, 5.0}) {
+    if (factor * magnitude >= raw) {
+      step = factor * magnitude;
+      break;
+    }
+  }
+  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  vtkNew<vtkDoubleArray> positions;
+  vtkNew<vtkStringArray> labels;
+  char text[64];
+  for (double k = std::ceil(low / step - 1e-9); k * step <= high + 1e-9 * span; k += 1.0) {
+    const double value = k * step == 0.0 ? 0.0 : k * step;  // no "-0"
+    positions->InsertNextValue(value);
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    labels->InsertNextValue(text);
+  }
+  axis.SetCustomTickPositions(positions, labels);
+}
+
 struct AxisMapping {
   double x0 = 0, x1 = 1, px0 = 0, px1 = 1, y0 = 0, y1 = 1, py0 = 0, py1 = 1;
   explicit AxisMapping(vtkChartXY& chart) {
@@ -245,6 +274,7 @@ struct ChartTarget {
         vtkAxis* target = chart->GetAxis(axis == 0 ? vtkAxis::BOTTOM : vtkAxis::LEFT);
         target->SetBehavior(vtkAxis::FIXED);
         target->SetRange(lo[axis] - margin, hi[axis] + margin);
+        placeNiceTicks(*target, lo[axis] - margin, hi[axis] + margin);
       }
     }
     version = newVersion;
