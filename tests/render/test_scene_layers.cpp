@@ -379,6 +379,42 @@ TEST(SceneLayers, LabelsOfLandmarksBehindTheSurfaceAreHidden) {
   EXPECT_EQ(changedBeside(back), 0);
 }
 
+// A label that would cross the image edge goes to the other side of its landmark: the whole label
+// box is drawn (as many changed pixels as for the same label in the middle), none at the edge.
+TEST(SceneLayers, LabelsAtTheImageEdgeAreNotClipped) {
+  REQUIRE_DISPLAY();
+  auto labelPixels = [](const Vec3& position, int* atEdge) {
+    SceneView view;
+    view.setBackground(kBackground);
+    view.setCamera({Vec3(0, 0, 10), Vec3::Zero(), Vec3(0, 1, 0), 30.0});
+    view.setViewportSize(300, 200);
+    const RgbImage bare = view.renderImage(300, 200);
+    ms::viz::LandmarkStyle style;
+    style.radiusRelative = 0.002;
+    view.setLandmarks({{"occipital_pole", position}}, style);
+    const RgbImage labelled = view.renderImage(300, 200);
+    int changed = 0;
+    *atEdge = 0;
+    for (int y = 0; y < 200; ++y) {
+      for (int x = 0; x < 300; ++x) {
+        const bool differs = difference(pixel(bare, x, y), pixel(labelled, x, y)) > 10;
+        changed += differs;
+        if (differs && (x == 0 || x == 299 || y == 0 || y == 199)) ++*atEdge;
+      }
+    }
+    return changed;
+  };
+  int edgeMiddle = 0, edgeRight = 0, edgeTop = 0;
+  const int middle = labelPixels(Vec3(0, 0, 0), &edgeMiddle);
+  // Near the top-right corner of the view (the half-height at the origin is 10 tan 15° = 2.68).
+  const int right = labelPixels(Vec3(3.9, 0, 0), &edgeRight);
+  const int top = labelPixels(Vec3(0, 2.6, 0), &edgeTop);
+  EXPECT_GT(middle, 200);
+  EXPECT_NEAR(right, middle, 0.1 * middle);
+  EXPECT_NEAR(top, middle, 0.1 * middle);
+  EXPECT_EQ(edgeRight + edgeTop, 0);
+}
+
 TEST(SceneLayers, LandmarkStatesAreDrawnInTheirColoursAndTheCurrentOneLarger) {
   REQUIRE_DISPLAY();
   SceneView view;

@@ -18,23 +18,25 @@ Vec3 toVec(const double* v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 
-void fitCamera(vtkCamera& camera, const BoundingBox& box) {
+void fitCamera(vtkCamera& camera, const BoundingBox& box, double aspect) {
+  const double narrow = aspect > 0.0 && aspect < 1.0 ? aspect : 1.0;  // horizontal extent / vertical
   const Vec3 centre = 0.5 * (box.min + box.max);
   const double radius = std::max(0.5 * box.diagonal(), 1e-9);
   Vec3 direction = toVec(camera.GetDirectionOfProjection());  // from camera to focal point
   if (!(direction.norm() > 0.0)) direction = Vec3(0, 0, -1);
   direction.normalize();
-  // Distance at which a sphere of `radius` fills the vertical view angle, with a small margin.
-  const double halfAngle = vtkMath::RadiansFromDegrees(camera.GetViewAngle()) / 2.0;
+  // Distance at which a sphere of `radius` fills the vertical view angle (or the horizontal one of a
+  // narrow view), with a small margin.
+  const double halfAngle = std::atan(std::tan(vtkMath::RadiansFromDegrees(camera.GetViewAngle()) / 2.0) * narrow);
   const double distance = 1.08 * radius / std::sin(halfAngle);
   const Vec3 position = centre - distance * direction;
   camera.SetFocalPoint(centre.data());
   camera.SetPosition(position.data());
-  camera.SetParallelScale(radius);
+  camera.SetParallelScale(radius / narrow);
   camera.SetClippingRange(std::max(distance - 2 * radius, 1e-3 * distance), distance + 2 * radius);
 }
 
-void placeCamera(vtkCamera& camera, const BoundingBox& box, StandardView view) {
+void placeCamera(vtkCamera& camera, const BoundingBox& box, StandardView view, double aspect) {
   Vec3 fromCentre(0, 0, 1);
   Vec3 up(0, 1, 0);
   switch (view) {
@@ -46,17 +48,17 @@ void placeCamera(vtkCamera& camera, const BoundingBox& box, StandardView view) {
     case StandardView::MinusZ: fromCentre = {0, 0, -1}; up = {0, 1, 0}; break;
     case StandardView::Isometric: fromCentre = Vec3(1, -1, 1).normalized(); up = {0, 0, 1}; break;
   }
-  placeCamera(camera, box, fromCentre, up);
+  placeCamera(camera, box, fromCentre, up, aspect);
 }
 
-void placeCamera(vtkCamera& camera, const BoundingBox& box, const Vec3& fromCentre, const Vec3& up) {
+void placeCamera(vtkCamera& camera, const BoundingBox& box, const Vec3& fromCentre, const Vec3& up, double aspect) {
   const Vec3 centre = 0.5 * (box.min + box.max);
   const Vec3 position = centre + fromCentre;
   const Vec3 orthogonalUp = (up - up.dot(fromCentre) * fromCentre).normalized();
   camera.SetFocalPoint(centre.data());
   camera.SetPosition(position.data());
   camera.SetViewUp(orthogonalUp.data());
-  fitCamera(camera, box);
+  fitCamera(camera, box, aspect);
 }
 
 void rotateCamera(vtkCamera& camera, int dx, int dy, int width, int height) {

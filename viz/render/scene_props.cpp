@@ -27,7 +27,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "core/common/errors.h"
@@ -600,7 +602,6 @@ void RendererProps::sync(const SceneContent& content) {
 }
 
 void RendererProps::adaptToImage(const SceneContent& content, int width, int height) {
-  (void)width;
   // Sizes are stated for a 1000-pixel-high image and scale with the height, never below legible.
   const double scale = std::max(1.0, height / 1000.0);
   for (auto& [id, built] : lines_) {
@@ -624,7 +625,16 @@ void RendererProps::adaptToImage(const SceneContent& content, int width, int hei
     if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
       bar->GetLabelTextProperty()->SetFontSize(tickSize);
     } else if (auto* title = vtkTextActor::SafeDownCast(prop)) {
+      // A long title in a narrow view (a split window) gets a smaller font rather than being cut at
+      // the left edge: it must fit in 95 % of the width (measured at the height's size).
       title->GetTextProperty()->SetFontSize(titleSize);
+      double box[4] = {0, 0, 0, 0};
+      title->GetBoundingBox(&renderer_, box);
+      const double textWidth = box[1] - box[0];
+      const double available = 0.95 * width;
+      if (textWidth > available && textWidth > 0.0) {
+        title->GetTextProperty()->SetFontSize(std::max(9, static_cast<int>(titleSize * available / textWidth)));
+      }
     }
   }
 }
@@ -638,13 +648,15 @@ std::size_t RendererProps::labelCount(vtkProp* label) const {
   return index;
 }
 
-void RendererProps::placeLabels(const SceneContent& content, const std::vector<std::optional<Vec2>>& anchors, int x0, int y0) {
+void RendererProps::placeLabels(const SceneContent& content, const std::vector<std::optional<Vec2>>& anchors, int fullWidth,
+                                int fullHeight, int x0, int y0) {
   labelShown_.clear();
   std::size_t next = 0;  // label actors follow the landmarks with labels, in order
   std::vector<vtkTextActor*> labels;
   for (const auto& prop : landmarks_.props) {
     if (auto* label = vtkTextActor::SafeDownCast(prop)) labels.push_back(label);
   }
+  std::vector<std::pair<Vec2, Vec2>> placed;  // boxes (lower left, upper right) of the labels so far
   for (std::size_t i = 0; i < content.landmarks.size() && i < anchors.size(); ++i) {
     if (!content.landmarkStyle.showLabels || content.landmarks[i].label.empty()) continue;
     if (next >= labels.size()) break;
@@ -652,7 +664,36 @@ void RendererProps::placeLabels(const SceneContent& content, const std::vector<s
     const bool shown = anchors[i].has_value();
     labelShown_.push_back(shown);
     label->SetVisibility(shown);
-    if (shown) label->SetPosition(anchors[i]->x() + labelOffset_ - x0, anchors[i]->y() + labelOffset_ - y0);
+    if (!shown) continue;
+    double box[4] = {0, 0, 0, 0};  // the text's extent at its current font, relative to its position
+    label->SetPosition(0, 0);
+    label->GetBoundingBox(&renderer_, box);
+    const double w = box[1] - box[0], h = box[3] - box[2];
+    // Above right, above left, below right, below left of the anchor: the first that lies inside the
+    // image and over no label placed before; else the one overlapping least (clamped into the image).
+    const double margin = 2.0;
+    const Vec2 a = *anchors[i];
+    const double o = labelOffset_;
+    const std::array<Vec2, 4> candidates{Vec2(a.x() + o, a.y() + o), Vec2(a.x() - o - w, a.y() + o),
+                                         Vec2(a.x() + o, a.y() - o - h), Vec2(a.x() - o - w, a.y() - o - h)};
+    double bestCost = std::numeric_limits<double>::infinity();
+    Vec2 best = candidates[0];
+    for (const Vec2& c : candidates) {
+      const Vec2 lo(std::clamp(c.x(), margin, std::max(margin, fullWidth - margin - w)),
+                    std::clamp(c.y(), margin, std::max(margin, fullHeight - margin - h)));
+      double cost = (lo - c).norm() * h;  // moved by the clamp: would sit off its anchor
+      for (const auto& [pLo, pHi] : placed) {
+        const double ox = std::min(lo.x() + w, pHi.x()) - std::max(lo.x(), pLo.x());
+        const double oy = std::min(lo.y() + h, pHi.y()) - std::max(lo.y(), pLo.y());
+        if (ox > 0 && oy > 0) cost += ox * oy;
+      }
+      if (cost < bestCost - 1e-9) {
+        bestCost = cost;
+        best = lo;
+      }
+    }
+    placed.emplace_back(best, best + Vec2(w, h));
+    label->SetPosition(best.x() - x0, best.y() - y0);
   }
 }
 

@@ -135,7 +135,10 @@ public:
   // whose lower-left pixel is (x0, y0) (the whole image: 0, 0, fullWidth, fullHeight).
   // Puts each landmark's label beside its anchor (pixels of the full image, origin bottom-left;
   // nullopt: hidden, e.g. the landmark is behind a surface), for the tile at (x0, y0).
-  void placeLabels(const SceneContent& content, const std::vector<std::optional<Vec2>>& anchors, int x0, int y0);
+  // A label goes above right of its anchor, or above left / below where that would cross the edge of
+  // the fullWidth x fullHeight image or cover a label placed before, so no label is clipped.
+  void placeLabels(const SceneContent& content, const std::vector<std::optional<Vec2>>& anchors, int fullWidth,
+                   int fullHeight, int x0, int y0);
   // Shows or hides every text (landmark labels, scalar bar title and tick labels).
   void setTextVisible(bool visible);
   void placeOverlays(int fullWidth, int fullHeight, int x0, int y0, int tileWidth, int tileHeight);

@@ -10,11 +10,11 @@ namespace ms::viz {
 using detail::toVec;
 
 void SceneView::resetCamera() {
-  if (const auto bounds = detail::sceneBounds(impl_->content)) detail::fitCamera(*impl_->camera, *bounds);
+  if (const auto bounds = detail::sceneBounds(impl_->content)) detail::fitCamera(*impl_->camera, *bounds, impl_->aspect());
 }
 
 void SceneView::setStandardView(StandardView view) {
-  if (const auto bounds = detail::sceneBounds(impl_->content)) detail::placeCamera(*impl_->camera, *bounds, view);
+  if (const auto bounds = detail::sceneBounds(impl_->content)) detail::placeCamera(*impl_->camera, *bounds, view, impl_->aspect());
 }
 
 CameraPose SceneView::camera() const {
@@ -49,7 +49,7 @@ void SceneView::setCameraFitting(const Vec3& direction, const Vec3& up) {
   }
   const auto bounds = detail::sceneBounds(impl_->content);
   const BoundingBox box = bounds ? *bounds : BoundingBox{Vec3::Constant(-1), Vec3::Constant(1)};
-  detail::placeCamera(*impl_->camera, box, direction.normalized(), up);
+  detail::placeCamera(*impl_->camera, box, direction.normalized(), up, impl_->aspect());
   impl_->cameraPlaced = true;
 }
 

@@ -132,6 +132,7 @@ struct SceneView::Impl {
       for (int j = 0; j < 3; ++j) r(i, j) = view->GetElement(i, j);
     return r;
   }
+  double aspect() const { return static_cast<double>(width) / height; }
   double tanHalfAngle() const { return std::tan(camera->GetViewAngle() * M_PI / 360.0); }
 
   // Normalized device coordinates [-1, 1] (y up) of a logical position, and back.

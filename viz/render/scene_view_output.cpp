@@ -58,7 +58,7 @@ std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int i
         resetClippingRange(*target.renderer);
       }
       target.props->placeOverlays(imageWidth, imageHeight, x0, y0, tileWidth, tileHeight);
-      target.props->placeLabels(content, anchors, x0, y0);
+      target.props->placeLabels(content, anchors, imageWidth, imageHeight, x0, y0);
       if (target.axes && showAxes) {
         // The corner triad belongs to the lower-left tile only.
         target.axes->SetDraw(x0 == 0 && y0 == 0);
@@ -113,7 +113,7 @@ void SceneView::render() {
   if (!target.window) return;
   impl_->syncTarget(target, impl_->width, impl_->height);
   target.props->placeOverlays(impl_->width, impl_->height, 0, 0, impl_->width, impl_->height);
-  target.props->placeLabels(impl_->content, impl_->labelAnchors(impl_->width, impl_->height), 0, 0);
+  target.props->placeLabels(impl_->content, impl_->labelAnchors(impl_->width, impl_->height), impl_->width, impl_->height, 0, 0);
   target.axes->SetDraw(impl_->showAxes);
   if (impl_->showAxes) detail::updateOrientationAxes(*target.axes, *impl_->camera, impl_->width, impl_->height);
   target.window->Render();
@@ -184,7 +184,7 @@ void SceneView::exportFigure(const FigureOutput& out) const {
   target.window->SetSize(out.width, out.height);
   impl_->syncTarget(target, out.width, out.height);
   target.props->placeOverlays(out.width, out.height, 0, 0, out.width, out.height);
-  target.props->placeLabels(impl_->content, impl_->labelAnchors(out.width, out.height), 0, 0);
+  target.props->placeLabels(impl_->content, impl_->labelAnchors(out.width, out.height), out.width, out.height, 0, 0);
   if (target.axes) target.axes->SetDraw(false);
   target.window->Render();
   detail::writeVectorFigure(out, *target.window, underlay.empty() ? nullptr : &underlay);
