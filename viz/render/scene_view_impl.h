@@ -132,6 +132,7 @@ struct SceneView::Impl {
       for (int j = 0; j < 3; ++j) r(i, j) = view->GetElement(i, j);
     return r;
   }
+  double aspect() const { return static_cast<double>(width) / height; }
   double tanHalfAngle() const { return std::tan(camera->GetViewAngle() * M_PI / 360.0); }
 
   // Normalized device coordinates [-1, 1] (y up) of a logical position, and back.
@@ -180,8 +181,13 @@ struct SceneView::Impl {
     if (!(distance > tolerance)) return true;
     for (const auto& [id, layer] : content.surfaces) {
       if (!layer.visible || layer.style.opacity <= 0.0 || layer.mesh.triangles.empty()) continue;
-      const auto hit = layer.occluderTree().firstHit(origin, toPoint / distance);
-      if (hit && hit->distance() < distance - tolerance) return false;
+      // During a GPU morph: hidden only when the surface hides the point at both endpoints.
+      bool hidden = true;
+      for (const TriangleBvh* tree : layer.occluderTrees()) {
+        const auto hit = tree->firstHit(origin, toPoint / distance);
+        hidden = hidden && hit && hit->distance() < distance - tolerance;
+      }
+      if (hidden) return false;
     }
     return true;
   }
