@@ -33,22 +33,56 @@ void BM_CameraFixedUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_CameraFixedUpdate)->Unit(benchmark::kMillisecond);
 
-void BM_CameraFixedUpdateAndUpload(benchmark::State& state) {
-  if (!ms::viz::renderingUnavailableReason().empty()) {
-    state.SkipWithError("no X display (run under xvfb-run)");
-    return;
-  }
+// The camera-fixed grid's update as drawn: the frame A·F is a uniform of the fragment shader
+// (SceneView::setSphericalTexture), so an update is the camera rotation read and one uniform set
+// (pushed at the next render); the whole frame with its render is BM_CameraFixedFrame1280x800.
+// The graticule as the camera-fixed grid on the level-7 surface, in a 1280 x 800 view.
+struct CameraFixedScene {
   ms::viz::SceneView view;
-  view.setViewportSize(1280, 800);
-  ms::viz::CameraFixedGridView grid(level7(), level7().vertices, Eigen::Matrix3d::Identity(), ms::viz::graticuleTexture());
-  grid.apply(view);
+  ms::viz::CameraFixedGridView grid{level7(), level7().vertices, Eigen::Matrix3d::Identity(), ms::viz::graticuleTexture()};
+  CameraFixedScene() {
+    view.setViewportSize(1280, 800);
+    grid.apply(view);
+  }
+};
+
+bool displayOrSkip(benchmark::State& state) {
+  if (ms::viz::renderingUnavailableReason().empty()) return true;
+  state.SkipWithError("no X display (run under xvfb-run)");
+  return false;
+}
+
+void BM_CameraFixedGridViewUpdate(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  CameraFixedScene scene;
+  ms::viz::SceneView& view = scene.view;
+  ms::viz::CameraFixedGridView& grid = scene.grid;
+  int frame = 0;
+  for (auto _ : state) {
+    state.PauseTiming();  // the camera turn itself (a bounds pass over the surface) is not the grid's
+    view.setCameraFitting(rotationFor(frame++) * ms::Vec3(0, 0, 1), ms::Vec3(0, 1, 0));
+    state.ResumeTiming();
+    grid.update(view);
+  }
+}
+BENCHMARK(BM_CameraFixedGridViewUpdate)->Unit(benchmark::kMicrosecond)->Iterations(300);
+
+// A whole camera-fixed frame: camera turned, grid frame updated, rendered at 1280 x 800 and read back.
+void BM_CameraFixedFrame1280x800(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  CameraFixedScene scene;
+  ms::viz::SceneView& view = scene.view;
+  ms::viz::CameraFixedGridView& grid = scene.grid;
+  view.renderImage(1280, 800);
   int frame = 0;
   for (auto _ : state) {
     view.setCameraFitting(rotationFor(frame++) * ms::Vec3(0, 0, 1), ms::Vec3(0, 1, 0));
     grid.update(view);
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
   }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_CameraFixedUpdateAndUpload)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CameraFixedFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 void BM_SphericalGridExtraction(benchmark::State& state) {
   ms::viz::SphericalGridOptions options;

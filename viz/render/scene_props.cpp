@@ -27,9 +27,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
+#include <cstdint>
+#include <limits>
 #include <string>
 
 #include "core/common/errors.h"
+#include "viz/render/gpu_shaders.h"
 
 namespace ms::viz::detail {
 namespace {
@@ -57,6 +61,33 @@ vtkSmartPointer<vtkDoubleArray> wrap(std::vector<Vec3>& values, const char* name
   array->SetArray(values.empty() ? nullptr : values.front().data(), 3 * static_cast<vtkIdType>(values.size()),
                   /*save=*/1);
   return array;
+}
+
+// See SurfaceLayer::closedOrientation. Every undirected edge must be used exactly twice, once in
+// each direction; then the sign of the enclosed volume (divergence theorem) tells outward from inward.
+int closedOrientation(const TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) return 0;
+  std::vector<std::uint64_t> edges;  // (min, max, direction bit)
+  edges.reserve(3 * mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const auto a = static_cast<std::uint64_t>(t[k]);
+      const auto b = static_cast<std::uint64_t>(t[(k + 1) % 3]);
+      if (a == b) return 0;
+      edges.push_back(((std::min(a, b) << 32 | std::max(a, b)) << 1) | (a < b ? 1u : 0u));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size(); i += 2) {
+    if (i + 1 >= edges.size() || (edges[i] >> 1) != (edges[i + 1] >> 1) || (edges[i] & 1u) != 0 || (edges[i + 1] & 1u) != 1) {
+      return 0;
+    }
+  }
+  double volume = 0.0;
+  for (const Triangle& t : mesh.triangles) {
+    volume += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
+  }
+  return volume > 0.0 ? 1 : (volume < 0.0 ? -1 : 0);
 }
 
 vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
@@ -108,6 +139,12 @@ vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
     texture->RepeatOff();
     texture->EdgeClampOn();
     actor->SetTexture(texture);
+    if (surface.sphericalFrame) addSphericalTextureShader(*actor, *mapper);
+  }
+  if (surface.morph) addMorphShader(*actor, *mapper, surface.style.lit);
+  if (surface.style.opacity >= 1.0 && !surface.style.showEdges) {
+    if (surface.closedOrientation > 0) property->BackfaceCullingOn();
+    if (surface.closedOrientation < 0) property->FrontfaceCullingOn();
   }
   return actor;
 }
@@ -126,6 +163,7 @@ vtkSmartPointer<vtkActor> lineActor(const LineLayer& lines) {
   property->SetRenderLinesAsTubes(lines.style.renderAsTubes);
   if (!lines.style.renderAsTubes) property->LightingOff();  // flat lines keep their exact colour
   property->SetLineWidth(static_cast<float>(lines.style.width));
+  if (lines.morph) addMorphShader(*actor, *mapper, false);
   return actor;
 }
 
@@ -273,9 +311,100 @@ void initializeSurface(SurfaceLayer& layer, TriangleMesh mesh) {
   layer.polyData->SetPolys(cells);
   layer.polyData->GetPointData()->SetNormals(wrap(layer.normals, "Normals"));
   layer.lookup = lookupTable(ColorMap::Viridis, 0.0, 1.0);
+  layer.closedOrientation = closedOrientation(layer.mesh);
+}
+
+namespace {
+void lerpInto(const GpuMorph& morph, double t, std::vector<Vec3>& out) {
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = (1.0 - t) * morph.start[i] + t * morph.end[i];
+}
+void requireMorphEnd(std::size_t expected, const std::vector<Vec3>& end, const char* what) {
+  if (end.size() != expected) {
+    throw InvalidInputError(std::string("Morph end of the ") + what + ": " + std::to_string(end.size()) +
+                            " positions given, but it has " + std::to_string(expected) + ".");
+  }
+  for (const Vec3& p : end) {
+    if (!p.allFinite()) throw InvalidInputError(std::string("The morph end of the ") + what + " has a non-finite position.");
+  }
+}
+}  // namespace
+
+void startSurfaceMorph(SurfaceLayer& layer, const std::vector<Vec3>& end) {
+  requireMorphEnd(layer.mesh.vertices.size(), end, "surface");
+  if (layer.morph) updateSurfacePositions(layer, layer.mesh.vertices);  // the current shape is the new start
+  auto morph = std::make_unique<GpuMorph>();
+  morph->start = layer.mesh.vertices;
+  morph->end = end;
+  TriangleMesh endMesh;
+  endMesh.vertices = end;
+  endMesh.triangles = layer.mesh.triangles;
+  morph->endNormals = vertexNormals(endMesh);
+  layer.polyData->GetPoints()->SetData(wrap(morph->start, "Points"));
+  vtkPointData* data = layer.polyData->GetPointData();
+  data->AddArray(wrap(morph->end, kMorphEndArray));
+  data->AddArray(wrap(morph->endNormals, kMorphEndNormalArray));
+  layer.polyData->Modified();
+  layer.morph = std::move(morph);
+  ++layer.version;  // the actor gets the morph shader
+}
+
+void setSurfaceMorphParameter(SurfaceLayer& layer, double t) {
+  if (!layer.morph) throw InvalidInputError("setSurfaceMorphT: the surface has no morph (setSurfaceMorph first).");
+  if (!(t >= 0.0 && t <= 1.0)) throw InvalidInputError("A morph parameter must lie in [0, 1]; got " + std::to_string(t) + ".");
+  layer.morph->t = t;
+  lerpInto(*layer.morph, t, layer.mesh.vertices);  // not wrapped by VTK during the morph: nothing uploads
+  layer.bvh.reset();
+}
+
+void startLineMorph(LineLayer& layer, const std::vector<Vec3>& end) {
+  requireMorphEnd(layer.points.size(), end, "line set");
+  if (layer.morph) endLineMorph(layer);
+  auto morph = std::make_unique<GpuMorph>();
+  morph->start = layer.points;
+  morph->end = end;
+  layer.polyData->GetPoints()->SetData(wrap(morph->start, "Points"));
+  layer.polyData->GetPointData()->AddArray(wrap(morph->end, kMorphEndArray));
+  layer.polyData->Modified();
+  layer.morph = std::move(morph);
+  ++layer.version;
+}
+
+void setLineMorphParameter(LineLayer& layer, double t) {
+  if (!layer.morph) throw InvalidInputError("setLineMorphT: the line set has no morph (setLineMorph first).");
+  if (!(t >= 0.0 && t <= 1.0)) throw InvalidInputError("A morph parameter must lie in [0, 1]; got " + std::to_string(t) + ".");
+  layer.morph->t = t;
+  lerpInto(*layer.morph, t, layer.points);
+}
+
+void endLineMorph(LineLayer& layer) {
+  if (!layer.morph) return;
+  layer.polyData->GetPoints()->SetData(wrap(layer.points, "Points"));
+  layer.polyData->GetPointData()->RemoveArray(kMorphEndArray);
+  layer.polyData->Modified();
+  layer.morph.reset();
+  ++layer.version;
+}
+
+const TriangleBvh& SurfaceLayer::pickTree() const {
+  if (!bvh) bvh = std::make_unique<TriangleBvh>(mesh);
+  return *bvh;
+}
+
+std::vector<const TriangleBvh*> SurfaceLayer::occluderTrees() const {
+  if (!morph) return {&pickTree()};
+  if (!morph->startBvh) morph->startBvh = std::make_unique<TriangleBvh>(morph->start, mesh.triangles);
+  if (!morph->endBvh) morph->endBvh = std::make_unique<TriangleBvh>(morph->end, mesh.triangles);
+  return {morph->startBvh.get(), morph->endBvh.get()};
 }
 
 void updateSurfacePositions(SurfaceLayer& layer, const std::vector<Vec3>& positions) {
+  if (layer.morph) {  // back to positions uploaded as they are
+    layer.polyData->GetPoints()->SetData(wrap(layer.mesh.vertices, "Points"));
+    layer.polyData->GetPointData()->RemoveArray(kMorphEndArray);
+    layer.polyData->GetPointData()->RemoveArray(kMorphEndNormalArray);
+    layer.morph.reset();
+    ++layer.version;
+  }
   std::copy(positions.begin(), positions.end(), layer.mesh.vertices.begin());  // same storage: still wrapped
   const std::vector<Vec3> normals = vertexNormals(layer.mesh);
   std::copy(normals.begin(), normals.end(), layer.normals.begin());
@@ -455,12 +584,24 @@ void RendererProps::sync(const SceneContent& content) {
   syncLayers(surfaces_, content.surfaces, [](const SurfaceLayer& l) -> vtkSmartPointer<vtkProp> { return surfaceActor(l); });
   syncLayers(lines_, content.lines, [](const LineLayer& l) -> vtkSmartPointer<vtkProp> { return lineActor(l); });
   syncLayers(arrows_, content.arrows, [](const ArrowLayer& l) -> vtkSmartPointer<vtkProp> { return arrowActor(l); });
+  // Shader parameters: a morph frame or a camera-fixed grid frame is a uniform, nothing uploads.
+  for (auto& [id, built] : surfaces_) {
+    const SurfaceLayer& layer = content.surfaces.at(id);
+    auto* actor = built.props.empty() ? nullptr : vtkActor::SafeDownCast(built.props.front());
+    if (!actor) continue;
+    if (layer.morph) setMorphParameter(*actor, layer.morph->t);
+    if (layer.sphericalFrame && layer.texture) setSphericalFrame(*actor, *layer.sphericalFrame);
+  }
+  for (auto& [id, built] : lines_) {
+    const LineLayer& layer = content.lines.at(id);
+    auto* actor = built.props.empty() ? nullptr : vtkActor::SafeDownCast(built.props.front());
+    if (actor && layer.morph) setMorphParameter(*actor, layer.morph->t);
+  }
   if (landmarks_.version != content.landmarkVersion) replace(landmarks_, landmarkProps(content), content.landmarkVersion);
   if (scalarBar_.version != content.scalarBarVersion) replace(scalarBar_, scalarBarProps(content), content.scalarBarVersion);
 }
 
 void RendererProps::adaptToImage(const SceneContent& content, int width, int height) {
-  (void)width;
   // Sizes are stated for a 1000-pixel-high image and scale with the height, never below legible.
   const double scale = std::max(1.0, height / 1000.0);
   for (auto& [id, built] : lines_) {
@@ -484,7 +625,16 @@ void RendererProps::adaptToImage(const SceneContent& content, int width, int hei
     if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
       bar->GetLabelTextProperty()->SetFontSize(tickSize);
     } else if (auto* title = vtkTextActor::SafeDownCast(prop)) {
+      // A long title in a narrow view (a split window) gets a smaller font rather than being cut at
+      // the left edge: it must fit in 95 % of the width (measured at the height's size).
       title->GetTextProperty()->SetFontSize(titleSize);
+      double box[4] = {0, 0, 0, 0};
+      title->GetBoundingBox(&renderer_, box);
+      const double textWidth = box[1] - box[0];
+      const double available = 0.95 * width;
+      if (textWidth > available && textWidth > 0.0) {
+        title->GetTextProperty()->SetFontSize(std::max(9, static_cast<int>(titleSize * available / textWidth)));
+      }
     }
   }
 }
@@ -498,13 +648,15 @@ std::size_t RendererProps::labelCount(vtkProp* label) const {
   return index;
 }
 
-void RendererProps::placeLabels(const SceneContent& content, const std::vector<std::optional<Vec2>>& anchors, int x0, int y0) {
+void RendererProps::placeLabels(const SceneContent& content, const std::vector<std::optional<Vec2>>& anchors, int fullWidth,
+                                int fullHeight, int x0, int y0) {
   labelShown_.clear();
   std::size_t next = 0;  // label actors follow the landmarks with labels, in order
   std::vector<vtkTextActor*> labels;
   for (const auto& prop : landmarks_.props) {
     if (auto* label = vtkTextActor::SafeDownCast(prop)) labels.push_back(label);
   }
+  std::vector<std::pair<Vec2, Vec2>> placed;  // boxes (lower left, upper right) of the labels so far
   for (std::size_t i = 0; i < content.landmarks.size() && i < anchors.size(); ++i) {
     if (!content.landmarkStyle.showLabels || content.landmarks[i].label.empty()) continue;
     if (next >= labels.size()) break;
@@ -512,7 +664,36 @@ void RendererProps::placeLabels(const SceneContent& content, const std::vector<s
     const bool shown = anchors[i].has_value();
     labelShown_.push_back(shown);
     label->SetVisibility(shown);
-    if (shown) label->SetPosition(anchors[i]->x() + labelOffset_ - x0, anchors[i]->y() + labelOffset_ - y0);
+    if (!shown) continue;
+    double box[4] = {0, 0, 0, 0};  // the text's extent at its current font, relative to its position
+    label->SetPosition(0, 0);
+    label->GetBoundingBox(&renderer_, box);
+    const double w = box[1] - box[0], h = box[3] - box[2];
+    // Above right, above left, below right, below left of the anchor: the first that lies inside the
+    // image and over no label placed before; else the one overlapping least (clamped into the image).
+    const double margin = 2.0;
+    const Vec2 a = *anchors[i];
+    const double o = labelOffset_;
+    const std::array<Vec2, 4> candidates{Vec2(a.x() + o, a.y() + o), Vec2(a.x() - o - w, a.y() + o),
+                                         Vec2(a.x() + o, a.y() - o - h), Vec2(a.x() - o - w, a.y() - o - h)};
+    double bestCost = std::numeric_limits<double>::infinity();
+    Vec2 best = candidates[0];
+    for (const Vec2& c : candidates) {
+      const Vec2 lo(std::clamp(c.x(), margin, std::max(margin, fullWidth - margin - w)),
+                    std::clamp(c.y(), margin, std::max(margin, fullHeight - margin - h)));
+      double cost = (lo - c).norm() * h;  // moved by the clamp: would sit off its anchor
+      for (const auto& [pLo, pHi] : placed) {
+        const double ox = std::min(lo.x() + w, pHi.x()) - std::max(lo.x(), pLo.x());
+        const double oy = std::min(lo.y() + h, pHi.y()) - std::max(lo.y(), pLo.y());
+        if (ox > 0 && oy > 0) cost += ox * oy;
+      }
+      if (cost < bestCost - 1e-9) {
+        bestCost = cost;
+        best = lo;
+      }
+    }
+    placed.emplace_back(best, best + Vec2(w, h));
+    label->SetPosition(best.x() - x0, best.y() - y0);
   }
 }
 

@@ -30,14 +30,7 @@ bool needsComparison(ViewKind kind) {
 
 const Rgb kPaperBackground{1.0, 1.0, 1.0};
 
-// What every surface view of one folder shares: the canonical pose (from the grand mean and its
-// landmarks) and the remesh's sphere image (the icosphere of the sampling level).
-struct FolderGeometry {
-  Pose pose;
-  TriangleMesh sphere;                   // icosphere: sphere position of remesh vertex k
-  Eigen::Matrix3d sphereToWorld;         // sphere image -> posed world (pose · Kabsch fit)
-  Eigen::Matrix3d gridFrame;             // sphere -> grid coordinates
-};
+}  // namespace
 
 FolderGeometry folderGeometry(const ResultsFolder& results, const FigureSpec& spec) {
   FolderGeometry g;
@@ -65,6 +58,8 @@ FolderGeometry folderGeometry(const ResultsFolder& results, const FigureSpec& sp
   g.gridFrame = gridFrame(g.pose, fit, poles);
   return g;
 }
+
+namespace {
 
 std::string defaultGroup(const ResultsFolder& results) {
   return results.comparison ? results.comparison->first : std::string("all");
@@ -260,6 +255,7 @@ void buildFigureScene(SceneView& view, const ResultsFolder& results, const Figur
         if (spec.view == ViewKind::Grid) {
           GridViewOptions options;
           options.spacingDegrees = spec.gridSpacingDegrees;
+          options.families = spec.gridFamilies;
           SphericalGridView(s.mesh, g.sphere.vertices, g.gridFrame, options).apply(view);
         } else {
           LodWireframeView(s.mesh).apply(view);
@@ -325,6 +321,7 @@ MorphView::MorphView(const ResultsFolder& results, const FigureSpec& spec) : spe
   toLandmarks_ = posed(g.pose, meanLandmarks(results, results.comparison->second));
   GridViewOptions options;
   options.spacingDegrees = spec.gridSpacingDegrees;
+  options.families = spec.gridFamilies;
   grid_ = std::make_unique<SphericalGridView>(from_, g.sphere.vertices, g.gridFrame, options);
   diagonal_ = boundingBox(from_).diagonal();
 }
@@ -333,22 +330,25 @@ MorphView::~MorphView() = default;
 
 std::vector<Vec3> MorphView::positions(double t) const { return morphPositions(from_.vertices, target_, t); }
 
+// Both endpoints (surface and grid) are uploaded once and the vertex shader draws the morph at t
+// (SceneView::setSurfaceMorph): a frame is one uniform per layer. The grid at t is the lerp of the
+// endpoints' lifted grid points, within the lift (0.15 % of the diagonal) of the grid lifted at t.
 void MorphView::apply(SceneView& view) {
-  TriangleMesh now = from_;
-  now.vertices = positions(spec_.t);
-  surface_ = view.addSurface(now);
-  grid_->apply(view);
-  grid_->update(view, now.vertices);
-  setDistanceColoring(view, now.vertices);
+  surface_ = view.addSurface(from_);
+  view.setSurfaceMorph(*surface_, target_);
+  gridLayer_ = grid_->apply(view);
+  view.setLineMorph(*gridLayer_, grid_->linePoints(target_));
+  view.setSurfaceMorphT(*surface_, spec_.t);
+  view.setLineMorphT(*gridLayer_, spec_.t);
+  setDistanceColoring(view, positions(spec_.t));
   finishScene(view, spec_, landmarksAt(spec_.t), diagonal_);
 }
 
 void MorphView::setT(SceneView& view, double t) {
   if (!surface_) return;
-  const std::vector<Vec3> now = positions(t);
-  view.setSurfacePositions(*surface_, now);
-  grid_->update(view, now);
-  setDistanceColoring(view, now);
+  view.setSurfaceMorphT(*surface_, t);
+  view.setLineMorphT(*gridLayer_, t);
+  if (tps_ && spec_.tpsDistanceColoring) setDistanceColoring(view, view.surfaceMesh(*surface_).vertices);
   showLiftedLandmarks(view, spec_, landmarksAt(t), diagonal_);
 }
 
