@@ -5,9 +5,11 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 #include "core/common/errors.h"
+#include "core/common/parallel_for.h"
 #include "core/conformal/linear_beltrami.h"
 #include "core/conformal/surface_laplacian.h"
 
@@ -89,25 +91,56 @@ NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const Closed
   Eigen::MatrixXd fixedValues(3, 2);
   fixedValues << 0.0, 0.0, 1.0, 0.0, scale * std::cos(angle), scale * std::sin(angle);
 
-  // Solves with the given weights; false when the matrix is not positive definite or the map is
-  // not finite. `requireEmbedding`: also false when a planar triangle is folded.
+  // Solves with the given weights on `system`; false when the matrix is not positive definite or
+  // the map is not finite. `requireEmbedding`: also false when a planar triangle is folded.
   Eigen::MatrixXd planar;
   std::vector<double> values;
-  const auto solveWith = [&](bool requireEmbedding) {
+  const auto solveOn = [&](SurfaceSpdSolver& system, std::vector<double>& weights, Eigen::MatrixXd& map,
+                           bool requireEmbedding) {
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
-    applyDirichlet(graph, fixed, fixedValues, values, rhs);
-    SurfaceSpdSolver& system = solver();
-    if (!system.factorize(values)) return false;
-    planar = system.solve(rhs);
-    if (!allFinite(planar)) return false;
-    return !requireEmbedding || countPlanarFolds(surface, result.bigTriangle, planar) == 0;
+    applyDirichlet(graph, fixed, fixedValues, weights, rhs);
+    if (!system.factorize(weights)) return false;
+    map = system.solve(rhs);
+    if (!allFinite(map)) return false;
+    return !requireEmbedding || countPlanarFolds(surface, result.bigTriangle, map) == 0;
   };
-  bool ok = cotangentLaplacianValues(surface, graph, values) && solveWith(true);
-  if (!ok && cotangentLaplacianValues(surface, graph, values)) {
+  const auto solveWith = [&](bool requireEmbedding) { return solveOn(solver(), values, planar, requireEmbedding); };
+  bool ok = false;
+  if (cotangentLaplacianValues(surface, graph, values)) {
     // Negative cotangent weights (non-Delaunay edges) can fold the harmonic map; with every weight
     // positive it is an embedding (Floater 2003).
-    result.clampedWeights = clampEdgeWeights(graph, kWeightFloor, values);
-    ok = solveWith(true);
+    std::vector<double> clamped = values;
+    const int raised = clampEdgeWeights(graph, kWeightFloor, clamped);
+    SurfaceSpdSolver& system = solver();
+    if (raised > 0 && system.solveThreads() >= 2) {
+      // With a second core, the clamped system is factorized beside the cotangent one (on a copy
+      // of the symbolic analysis), so a folded cotangent map costs no second factorization in
+      // sequence. The map chosen, and its bits, are those of the sequential order.
+      const std::unique_ptr<SurfaceSpdSolver> clampedSystem = system.cloneAnalysis();
+      clampedSystem->setSolveThreads(1);
+      Eigen::MatrixXd clampedPlanar;
+      bool clampedOk = false;
+      parallelFor(2, 2, [&](std::int64_t task) {
+        if (task == 0)
+          ok = solveOn(system, values, planar, true);
+        else
+          clampedOk = solveOn(*clampedSystem, clamped, clampedPlanar, true);
+      }, 1);
+      if (!ok && clampedOk) {
+        system.swap(*clampedSystem);  // the refinement preconditions with the factor of the map used
+        system.setSolveThreads(clampedSystem->solveThreads());
+        planar = std::move(clampedPlanar);
+        result.clampedWeights = raised;
+        ok = true;
+      }
+    } else {
+      ok = solveWith(true);
+      if (!ok && raised > 0) {  // with nothing raised the same system would fail again
+        values = std::move(clamped);
+        result.clampedWeights = raised;
+        ok = solveWith(true);
+      }
+    }
   }
   if (!ok) {
     // Tutte's theorem: uniform weights with a fixed convex boundary embed a 3-connected planar

@@ -27,8 +27,25 @@ public:
   bool factorize(const std::vector<double>& values);
   // Solves with the last successful factorization; one column per right-hand side.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& rightHandSides) const;
+  // Threads for the substitutions (default 1; 0 = the hardware's): with two or more, independent
+  // subtrees of the elimination tree are substituted side by side. The result is bit-identical to
+  // the sequential one (every entry gets the same operations in the same order).
+  void setSolveThreads(int threads);
+  int solveThreads() const;
+  // Share of the factor's entries that the two-thread schedule substitutes in parallel (0 when the
+  // elimination tree offers no balanced split and the substitutions always run sequentially).
+  double parallelSubstitutionShare() const;
+
+  // A second solver with this one's pattern and symbolic analysis (no new ordering), e.g. to
+  // factorize another matrix on the same pattern on another thread.
+  std::unique_ptr<SurfaceSpdSolver> cloneAnalysis() const;
+  // Exchanges the factorizations (and everything else) of two solvers of the same pattern.
+  void swap(SurfaceSpdSolver& other) noexcept;
 
 private:
+  SurfaceSpdSolver() = default;
+  void planSubstitutions();
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

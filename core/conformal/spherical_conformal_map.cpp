@@ -165,9 +165,10 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     VertexGraphPattern pattern;
     std::unique_ptr<SurfaceSpdSolver> solver;
   };
-  BackgroundTask<Analysis> analysis(options.threads != 1 && hardwareThreadCount() > 1, [&surface] {
+  BackgroundTask<Analysis> analysis(options.threads != 1 && hardwareThreadCount() > 1, [&surface, &options] {
     Analysis a{vertexGraphPattern(surface), nullptr};
     a.solver = std::make_unique<SurfaceSpdSolver>(a.pattern.vertexCount, a.pattern.columnStart, a.pattern.rowIndex);
+    a.solver->setSolveThreads(options.threads);  // same bits on any number
     return a;
   });
   const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(surface);
@@ -199,6 +200,7 @@ SphericalConformalMapper::SphericalConformalMapper(const TriangleMesh& connectiv
     : triangles_(connectivity.triangles), vertexCount_(connectivity.vertexCount()), options_(options) {
   auto graph = std::make_unique<ClosedSurfaceGraph>(buildClosedSurfaceGraph(connectivity));
   solver_ = std::make_unique<SurfaceSpdSolver>(*graph);  // the ordering: once for every map
+  solver_->setSolveThreads(options_.threads);
   graph_ = std::move(graph);
 }
 

@@ -16,14 +16,19 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 
+#include "core/conformal/closed_surface_graph.h"
+#include "core/conformal/sparse_spd_solver.h"
 #include "core/conformal/spherical_conformal_map.h"
+#include "core/conformal/surface_laplacian.h"
 #include "core/io/mesh_io.h"
 
 namespace {
 
 const std::filesystem::path kBenchmarkData = MORPHOSPHERE_SOURCE_DIR "/../shared/data/conformal-benchmark";
+const std::filesystem::path kCortexData = MORPHOSPHERE_SOURCE_DIR "/../shared/data/cortex-surfaces";
 const char* kCgalArchive = "/usr/share/doc/libcgal-demo/data.tar.gz";
 
 double maxResidentMegabytes() {
@@ -142,6 +147,73 @@ void BM_MapCortexLike150k(benchmark::State& state) {
   mapMesh(state, mesh);
 }
 
+void BM_MapCortexWhite(benchmark::State& state) {
+  const std::filesystem::path file = kCortexData / "S1_white_lh.ply";
+  if (!std::filesystem::exists(file)) {
+    state.SkipWithError(("missing " + file.string()).c_str());
+    return;
+  }
+  mapMesh(state, ms::readPly(file));
+}
+
+// The sparse solver's stages on the north-pole system of the white-matter cortex (152,893
+// vertices): the symbolic analysis (AMD ordering, supernodal structure, solve schedule), the
+// numeric factorization, and one substitution of three right-hand sides (as in each refinement
+// step) on state.range(0) threads.
+struct CortexSystem {
+  ms::TriangleMesh mesh;
+  ms::ClosedSurfaceGraph graph;
+  std::vector<double> values;
+  Eigen::MatrixXd rhs;
+};
+const CortexSystem* cortexSystem() {
+  static const std::unique_ptr<CortexSystem> system = []() -> std::unique_ptr<CortexSystem> {
+    const std::filesystem::path file = kCortexData / "S1_white_lh.ply";
+    if (!std::filesystem::exists(file)) return nullptr;
+    auto s = std::make_unique<CortexSystem>();
+    s->mesh = ms::readPly(file);
+    s->graph = ms::buildClosedSurfaceGraph(s->mesh);
+    if (!ms::cotangentLaplacianValues(s->mesh, s->graph, s->values)) return nullptr;
+    const ms::Triangle& first = s->mesh.triangles.front();
+    Eigen::MatrixXd fixedValues(3, 2);
+    fixedValues << 0.0, 0.0, 1.0, 0.0, 0.5, 0.8;
+    Eigen::MatrixXd dirichlet = Eigen::MatrixXd::Zero(s->mesh.vertexCount(), 2);
+    ms::applyDirichlet(s->graph, {first[0], first[1], first[2]}, fixedValues, s->values, dirichlet);
+    s->rhs = Eigen::MatrixXd::Random(s->mesh.vertexCount(), 3);
+    return s;
+  }();
+  return system.get();
+}
+void BM_CortexSolverAnalysis(benchmark::State& state) {
+  const CortexSystem* system = cortexSystem();
+  if (system == nullptr) return state.SkipWithError("the cortex surfaces (../shared/data) are absent");
+  for (auto _ : state) {
+    ms::SurfaceSpdSolver solver(system->graph);
+    benchmark::DoNotOptimize(&solver);
+  }
+}
+void BM_CortexFactorization(benchmark::State& state) {
+  const CortexSystem* system = cortexSystem();
+  if (system == nullptr) return state.SkipWithError("the cortex surfaces (../shared/data) are absent");
+  ms::SurfaceSpdSolver solver(system->graph);
+  for (auto _ : state) benchmark::DoNotOptimize(solver.factorize(system->values));
+}
+void BM_CortexSubstitution(benchmark::State& state) {
+  const CortexSystem* system = cortexSystem();
+  if (system == nullptr) return state.SkipWithError("the cortex surfaces (../shared/data) are absent");
+  ms::SurfaceSpdSolver solver(system->graph);
+  if (!solver.factorize(system->values)) return state.SkipWithError("the cortex system is not positive definite");
+  solver.setSolveThreads(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    Eigen::MatrixXd x = solver.solve(system->rhs);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+
+BENCHMARK(BM_CortexSolverAnalysis)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_CortexFactorization)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_CortexSubstitution)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_MapCortexWhite)->Unit(benchmark::kMillisecond)->Iterations(3)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_MapDavid)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MapBrain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MapLion)->Unit(benchmark::kMillisecond);

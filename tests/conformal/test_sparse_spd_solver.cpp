@@ -5,10 +5,13 @@
 #include "core/common/errors.h"
 #include "core/conformal/blas_policy.h"
 #include "core/conformal/closed_surface_graph.h"
+#include "core/conformal/flash_steps.h"
 #include "core/runtime_tuning/runtime_tuning.h"
 #include "core/conformal/sparse_spd_solver.h"
 #include "core/conformal/surface_laplacian.h"
 #include "core/mesh/icosphere.h"
+
+#include <cstring>
 
 namespace ms {
 namespace {
@@ -53,6 +56,74 @@ TEST(SurfaceSpdSolver, SolutionHasATinyResidual) {
   ASSERT_TRUE(solver.factorize(scaled));
   const Eigen::MatrixXd b = Eigen::MatrixXd::Ones(graph.vertexCount, 2);
   EXPECT_LT((multiply(graph, scaled, solver.solve(b)) - b).norm(), 1e-10 * b.norm());
+}
+
+bool sameBits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+TEST(SurfaceSpdSolver, SubstitutionIsBitIdenticalOnTwoThreads) {
+  const TriangleMesh mesh = test::bumpySphere(5, 0.2);
+  const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(mesh);
+  const std::vector<double> values = northStepMatrix(mesh, graph);
+  SurfaceSpdSolver solver(graph);
+  ASSERT_TRUE(solver.factorize(values));
+  // The schedule really shares the work (else both runs would be the sequential sweep).
+  EXPECT_GT(solver.parallelSubstitutionShare(), 0.5);
+  for (int columns : {3, 6}) {
+    Eigen::MatrixXd b(graph.vertexCount, columns);
+    for (int v = 0; v < graph.vertexCount; ++v)
+      for (int j = 0; j < columns; ++j) b(v, j) = std::sin(3.0 * mesh.vertices[v][j % 3] + j);
+    solver.setSolveThreads(1);
+    const Eigen::MatrixXd sequential = solver.solve(b);
+    solver.setSolveThreads(2);
+    const Eigen::MatrixXd parallel = solver.solve(b);
+    EXPECT_TRUE(sameBits(sequential, parallel)) << columns << " right-hand sides";
+    EXPECT_LT((multiply(graph, values, parallel) - b).norm(), 1e-10 * b.norm());
+  }
+}
+
+TEST(SurfaceSpdSolver, ClonedAnalysisFactorizesAndSwapsLikeTheOriginal) {
+  const TriangleMesh mesh = test::bumpySphere(4, 0.2);
+  const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(mesh);
+  const std::vector<double> values = northStepMatrix(mesh, graph);
+  std::vector<double> scaled = values;
+  for (double& value : scaled) value *= 3.0;
+  SurfaceSpdSolver solver(graph);
+  ASSERT_TRUE(solver.factorize(values));
+  const std::unique_ptr<SurfaceSpdSolver> clone = solver.cloneAnalysis();
+  ASSERT_TRUE(clone->factorize(values));
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Ones(graph.vertexCount, 2);
+  EXPECT_TRUE(sameBits(solver.solve(b), clone->solve(b)));
+  ASSERT_TRUE(clone->factorize(scaled));
+  solver.swap(*clone);
+  EXPECT_LT((multiply(graph, scaled, solver.solve(b)) - b).norm(), 1e-10 * b.norm());
+  EXPECT_LT((multiply(graph, values, clone->solve(b)) - b).norm(), 1e-10 * b.norm());
+}
+
+// The north-pole step factorizes the clamped fallback system beside the cotangent one when the
+// solver may use two threads; the map, the weights used and the factor left for the refinement
+// must be those of the one-thread order, bit for bit.
+TEST(FlashNorthPoleStep, SameResultWhenTheFallbackIsFactorizedBeside) {
+  for (const double amplitude : {0.5, 0.9}) {  // 0.9: the cotangent map folds, the clamped one is used
+    const TriangleMesh mesh = test::bumpySphere(5, amplitude);
+    const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(mesh);
+    SurfaceSpdSolver one(graph), two(graph);
+    one.setSolveThreads(1);
+    two.setSolveThreads(2);
+    const NorthPoleStepResult a = flashNorthPoleStep(mesh, graph, [&]() -> SurfaceSpdSolver& { return one; });
+    const NorthPoleStepResult b = flashNorthPoleStep(mesh, graph, [&]() -> SurfaceSpdSolver& { return two; });
+    EXPECT_EQ(a.clampedWeights, b.clampedWeights);
+    if (amplitude > 0.8) {
+      EXPECT_GT(b.clampedWeights, 0);
+    }
+    ASSERT_EQ(a.sphere.size(), b.sphere.size());
+    EXPECT_EQ(std::memcmp(a.sphere.data(), b.sphere.data(), a.sphere.size() * sizeof(Vec3)), 0) << amplitude;
+    const Eigen::MatrixXd rhs = Eigen::MatrixXd::Ones(graph.vertexCount, 3);
+    EXPECT_TRUE(sameBits(one.solve(rhs), two.solve(rhs))) << "the factor kept for the refinement, " << amplitude;
+    EXPECT_EQ(two.solveThreads(), 2);
+  }
 }
 
 TEST(VertexGraphPattern, IsTheCheckedGraphsPattern) {
