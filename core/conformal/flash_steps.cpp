@@ -112,7 +112,7 @@ NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const Closed
     std::vector<double> clamped = values;
     const int raised = clampEdgeWeights(graph, kWeightFloor, clamped);
     SurfaceSpdSolver& system = solver();
-    if (raised > 0 && system.solveThreads() >= 2) {
+    if (raised > 0 && system.mayUseSecondThread()) {
       // With a second core, the clamped system is factorized beside the cotangent one (on a copy
       // of the symbolic analysis), so a folded cotangent map costs no second factorization in
       // sequence. The map chosen, and its bits, are those of the sequential order.
@@ -128,7 +128,6 @@ NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const Closed
       }, 1);
       if (!ok && clampedOk) {
         system.swap(*clampedSystem);  // the refinement preconditions with the factor of the map used
-        system.setSolveThreads(clampedSystem->solveThreads());
         planar = std::move(clampedPlanar);
         result.clampedWeights = raised;
         ok = true;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
+#include <thread>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -23,6 +25,7 @@ struct SurfaceSpdSolver::Impl {
   cholmod_factor* factor = nullptr;
   bool factorized = false;
   int solveThreads = 1;
+  bool evenWhenLoaded = false;
   std::shared_ptr<const SubstitutionSchedule> schedule;  // null: the substitutions run sequentially
 
   Impl() {
@@ -274,8 +277,16 @@ void SurfaceSpdSolver::planSubstitutions() {
     impl_->schedule = std::make_shared<const SubstitutionSchedule>(std::move(*planned));
 }
 
-void SurfaceSpdSolver::setSolveThreads(int threads) {
+void SurfaceSpdSolver::setSolveThreads(int threads, bool evenWhenLoaded) {
   impl_->solveThreads = threads > 0 ? threads : hardwareThreadCount();
+  impl_->evenWhenLoaded = evenWhenLoaded;
+}
+
+bool SurfaceSpdSolver::mayUseSecondThread() const {
+  if (impl_->solveThreads < 2) return false;
+  if (impl_->evenWhenLoaded) return true;
+  double load = 0.0;
+  return getloadavg(&load, 1) == 1 && load < static_cast<double>(std::thread::hardware_concurrency()) - 0.5;
 }
 
 int SurfaceSpdSolver::solveThreads() const { return impl_->solveThreads; }
@@ -298,11 +309,16 @@ std::unique_ptr<SurfaceSpdSolver> SurfaceSpdSolver::cloneAnalysis() const {
     throw NumericalError("CHOLMOD could not copy the symbolic analysis of the surface graph.");
   copy.factorized = impl_->factorized;
   copy.solveThreads = impl_->solveThreads;
+  copy.evenWhenLoaded = impl_->evenWhenLoaded;
   copy.schedule = impl_->schedule;
   return clone;
 }
 
-void SurfaceSpdSolver::swap(SurfaceSpdSolver& other) noexcept { std::swap(impl_, other.impl_); }
+void SurfaceSpdSolver::swap(SurfaceSpdSolver& other) noexcept {
+  std::swap(impl_, other.impl_);
+  std::swap(impl_->solveThreads, other.impl_->solveThreads);  // the thread settings stay with each solver
+  std::swap(impl_->evenWhenLoaded, other.impl_->evenWhenLoaded);
+}
 
 Eigen::MatrixXd SurfaceSpdSolver::solve(const Eigen::MatrixXd& rightHandSides) const {
   if (!impl_->factorized) throw NumericalError("A sparse solve was requested without a valid factorization.");
@@ -315,7 +331,7 @@ Eigen::MatrixXd SurfaceSpdSolver::solve(const Eigen::MatrixXd& rightHandSides) c
   Eigen::MatrixXd x(n, rightHandSides.cols());
   FourColumns y(static_cast<std::size_t>(n));
   std::array<FourColumns, 2> below;  // rows below a supernode's columns, one buffer per thread
-  const bool twoThreads = impl_->schedule != nullptr && impl_->solveThreads >= 2;
+  const bool twoThreads = impl_->schedule != nullptr && mayUseSecondThread();
   for (int t = 0; t < (twoThreads ? 2 : 1); ++t) below[t].resize(factor.maxesize);
   for (Eigen::Index first = 0; first < rightHandSides.cols(); first += 4) {
     const Eigen::Index width = std::min<Eigen::Index>(4, rightHandSides.cols() - first);

@@ -27,10 +27,17 @@ public:
   bool factorize(const std::vector<double>& values);
   // Solves with the last successful factorization; one column per right-hand side.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& rightHandSides) const;
-  // Threads for the substitutions (default 1; 0 = the hardware's): with two or more, independent
-  // subtrees of the elimination tree are substituted side by side. The result is bit-identical to
-  // the sequential one (every entry gets the same operations in the same order).
-  void setSolveThreads(int threads);
+  // Threads for the substitutions and the north-pole step's side-by-side factorization (default 1;
+  // 0 = the hardware's). With two or more, independent subtrees of the elimination tree are
+  // substituted side by side; the result is bit-identical to the sequential one (every entry gets
+  // the same operations in the same order). The second thread is used while the machine has a
+  // spare core (1-minute load average below the core count minus a half), or always with
+  // `evenWhenLoaded`: on an oversubscribed machine the waits for a time slice between the
+  // parallel phases cost more than the phases save (S1_white_lh at load 16: 142 ms sequential,
+  // 197 ms on two threads).
+  void setSolveThreads(int threads, bool evenWhenLoaded = false);
+  // Whether the next solve may use a second thread (the setting above and the machine's load).
+  bool mayUseSecondThread() const;
   int solveThreads() const;
   // Share of the factor's entries that the two-thread schedule substitutes in parallel (0 when the
   // elimination tree offers no balanced split and the substitutions always run sequentially).
@@ -39,7 +46,7 @@ public:
   // A second solver with this one's pattern and symbolic analysis (no new ordering), e.g. to
   // factorize another matrix on the same pattern on another thread.
   std::unique_ptr<SurfaceSpdSolver> cloneAnalysis() const;
-  // Exchanges the factorizations (and everything else) of two solvers of the same pattern.
+  // Exchanges the factorizations of two solvers of the same pattern (each keeps its thread settings).
   void swap(SurfaceSpdSolver& other) noexcept;
 
 private:

@@ -27,8 +27,12 @@
 
 namespace {
 
-const std::filesystem::path kBenchmarkData = MORPHOSPHERE_SOURCE_DIR "/../shared/data/conformal-benchmark";
-const std::filesystem::path kCortexData = MORPHOSPHERE_SOURCE_DIR "/../shared/data/cortex-surfaces";
+// ../shared/data next to the source tree, or MORPHOSPHERE_SHARED_DATA (e.g. from a git worktree).
+const std::filesystem::path kSharedData = std::getenv("MORPHOSPHERE_SHARED_DATA") != nullptr
+                                              ? std::filesystem::path(std::getenv("MORPHOSPHERE_SHARED_DATA"))
+                                              : std::filesystem::path(MORPHOSPHERE_SOURCE_DIR "/../shared/data");
+const std::filesystem::path kBenchmarkData = kSharedData / "conformal-benchmark";
+const std::filesystem::path kCortexData = kSharedData / "cortex-surfaces";
 const char* kCgalArchive = "/usr/share/doc/libcgal-demo/data.tar.gz";
 
 double maxResidentMegabytes() {
@@ -203,7 +207,7 @@ void BM_CortexSubstitution(benchmark::State& state) {
   if (system == nullptr) return state.SkipWithError("the cortex surfaces (../shared/data) are absent");
   ms::SurfaceSpdSolver solver(system->graph);
   if (!solver.factorize(system->values)) return state.SkipWithError("the cortex system is not positive definite");
-  solver.setSolveThreads(static_cast<int>(state.range(0)));
+  solver.setSolveThreads(static_cast<int>(state.range(0)), true);  // even on a loaded machine
   for (auto _ : state) {
     Eigen::MatrixXd x = solver.solve(system->rhs);
     benchmark::DoNotOptimize(x.data());

@@ -77,7 +77,8 @@ TEST(SurfaceSpdSolver, SubstitutionIsBitIdenticalOnTwoThreads) {
       for (int j = 0; j < columns; ++j) b(v, j) = std::sin(3.0 * mesh.vertices[v][j % 3] + j);
     solver.setSolveThreads(1);
     const Eigen::MatrixXd sequential = solver.solve(b);
-    solver.setSolveThreads(2);
+    solver.setSolveThreads(2, true);
+    ASSERT_TRUE(solver.mayUseSecondThread());
     const Eigen::MatrixXd parallel = solver.solve(b);
     EXPECT_TRUE(sameBits(sequential, parallel)) << columns << " right-hand sides";
     EXPECT_LT((multiply(graph, values, parallel) - b).norm(), 1e-10 * b.norm());
@@ -111,7 +112,7 @@ TEST(FlashNorthPoleStep, SameResultWhenTheFallbackIsFactorizedBeside) {
     const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(mesh);
     SurfaceSpdSolver one(graph), two(graph);
     one.setSolveThreads(1);
-    two.setSolveThreads(2);
+    two.setSolveThreads(2, true);
     const NorthPoleStepResult a = flashNorthPoleStep(mesh, graph, [&]() -> SurfaceSpdSolver& { return one; });
     const NorthPoleStepResult b = flashNorthPoleStep(mesh, graph, [&]() -> SurfaceSpdSolver& { return two; });
     EXPECT_EQ(a.clampedWeights, b.clampedWeights);
