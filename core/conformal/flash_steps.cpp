@@ -77,7 +77,8 @@ constexpr double kMaxBeltramiNorm = 0.999;
 }  // namespace
 
 NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
-                                       const std::function<SurfaceSpdSolver&()>& solver) {
+                                       const std::function<SurfaceSpdSolver&()>& solver,
+                                       const NorthPoleStepOptions& options) {
   NorthPoleStepResult result;
   const int n = surface.vertexCount();
   result.bigTriangle = mostRegularTriangle(surface);
@@ -108,11 +109,14 @@ NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const Closed
   bool ok = false;
   if (cotangentLaplacianValues(surface, graph, values)) {
     // Negative cotangent weights (non-Delaunay edges) can fold the harmonic map; with every weight
-    // positive it is an embedding (Floater 2003).
+    // positive it is an embedding (Floater 2003). The fallback for a folded map (with
+    // clampWeightsWhenFolded) or for a cotangent system that cannot be solved.
     std::vector<double> clamped = values;
-    const int raised = clampEdgeWeights(graph, kWeightFloor, clamped);
+    int raised = 0;
     SurfaceSpdSolver& system = solver();
-    if (raised > 0 && system.mayUseSecondThread()) {
+    if (options.clampWeightsWhenFolded && system.mayUseSecondThread())
+      raised = clampEdgeWeights(graph, kWeightFloor, clamped);
+    if (raised > 0) {
       // With a second core, the clamped system is factorized beside the cotangent one (on a copy
       // of the symbolic analysis), so a folded cotangent map costs no second factorization in
       // sequence. The map chosen, and its bits, are those of the sequential order.
@@ -133,8 +137,9 @@ NorthPoleStepResult flashNorthPoleStep(const TriangleMesh& surface, const Closed
         ok = true;
       }
     } else {
-      ok = solveWith(true);
-      if (!ok && raised > 0) {  // with nothing raised the same system would fail again
+      ok = solveWith(options.clampWeightsWhenFolded);
+      if (!ok && (raised = clampEdgeWeights(graph, kWeightFloor, clamped)) > 0) {
+        // (with nothing raised the same system would fail again)
         values = std::move(clamped);
         result.clampedWeights = raised;
         ok = solveWith(true);

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
-#include <thread>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -25,7 +23,6 @@ struct SurfaceSpdSolver::Impl {
   cholmod_factor* factor = nullptr;
   bool factorized = false;
   int solveThreads = 1;
-  bool evenWhenLoaded = false;
   std::shared_ptr<const SubstitutionSchedule> schedule;  // null: the substitutions run sequentially
 
   Impl() {
@@ -277,17 +274,11 @@ void SurfaceSpdSolver::planSubstitutions() {
     impl_->schedule = std::make_shared<const SubstitutionSchedule>(std::move(*planned));
 }
 
-void SurfaceSpdSolver::setSolveThreads(int threads, bool evenWhenLoaded) {
+void SurfaceSpdSolver::setSolveThreads(int threads) {
   impl_->solveThreads = threads > 0 ? threads : hardwareThreadCount();
-  impl_->evenWhenLoaded = evenWhenLoaded;
 }
 
-bool SurfaceSpdSolver::mayUseSecondThread() const {
-  if (impl_->solveThreads < 2) return false;
-  if (impl_->evenWhenLoaded) return true;
-  double load = 0.0;
-  return getloadavg(&load, 1) == 1 && load < static_cast<double>(std::thread::hardware_concurrency()) - 0.5;
-}
+bool SurfaceSpdSolver::mayUseSecondThread() const { return impl_->solveThreads >= 2; }
 
 int SurfaceSpdSolver::solveThreads() const { return impl_->solveThreads; }
 
@@ -309,15 +300,13 @@ std::unique_ptr<SurfaceSpdSolver> SurfaceSpdSolver::cloneAnalysis() const {
     throw NumericalError("CHOLMOD could not copy the symbolic analysis of the surface graph.");
   copy.factorized = impl_->factorized;
   copy.solveThreads = impl_->solveThreads;
-  copy.evenWhenLoaded = impl_->evenWhenLoaded;
   copy.schedule = impl_->schedule;
   return clone;
 }
 
 void SurfaceSpdSolver::swap(SurfaceSpdSolver& other) noexcept {
   std::swap(impl_, other.impl_);
-  std::swap(impl_->solveThreads, other.impl_->solveThreads);  // the thread settings stay with each solver
-  std::swap(impl_->evenWhenLoaded, other.impl_->evenWhenLoaded);
+  std::swap(impl_->solveThreads, other.impl_->solveThreads);  // the thread setting stays with each solver
 }
 
 Eigen::MatrixXd SurfaceSpdSolver::solve(const Eigen::MatrixXd& rightHandSides) const {

@@ -30,13 +30,9 @@ public:
   // Threads for the substitutions and the north-pole step's side-by-side factorization (default 1;
   // 0 = the hardware's). With two or more, independent subtrees of the elimination tree are
   // substituted side by side; the result is bit-identical to the sequential one (every entry gets
-  // the same operations in the same order). The second thread is used while the machine has a
-  // spare core (1-minute load average below the core count minus a half), or always with
-  // `evenWhenLoaded`: on an oversubscribed machine the waits for a time slice between the
-  // parallel phases cost more than the phases save (S1_white_lh at load 16: 142 ms sequential,
-  // 197 ms on two threads).
-  void setSolveThreads(int threads, bool evenWhenLoaded = false);
-  // Whether the next solve may use a second thread (the setting above and the machine's load).
+  // the same operations in the same order).
+  void setSolveThreads(int threads);
+  // Whether a solve may use a second thread.
   bool mayUseSecondThread() const;
   int solveThreads() const;
   // Share of the factor's entries that the two-thread schedule substitutes in parallel (0 when the

@@ -207,7 +207,7 @@ void BM_CortexSubstitution(benchmark::State& state) {
   if (system == nullptr) return state.SkipWithError("the cortex surfaces (../shared/data) are absent");
   ms::SurfaceSpdSolver solver(system->graph);
   if (!solver.factorize(system->values)) return state.SkipWithError("the cortex system is not positive definite");
-  solver.setSolveThreads(static_cast<int>(state.range(0)), true);  // even on a loaded machine
+  solver.setSolveThreads(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     Eigen::MatrixXd x = solver.solve(system->rhs);
     benchmark::DoNotOptimize(x.data());

@@ -77,7 +77,7 @@ TEST(SurfaceSpdSolver, SubstitutionIsBitIdenticalOnTwoThreads) {
       for (int j = 0; j < columns; ++j) b(v, j) = std::sin(3.0 * mesh.vertices[v][j % 3] + j);
     solver.setSolveThreads(1);
     const Eigen::MatrixXd sequential = solver.solve(b);
-    solver.setSolveThreads(2, true);
+    solver.setSolveThreads(2);
     ASSERT_TRUE(solver.mayUseSecondThread());
     const Eigen::MatrixXd parallel = solver.solve(b);
     EXPECT_TRUE(sameBits(sequential, parallel)) << columns << " right-hand sides";
@@ -112,7 +112,7 @@ TEST(FlashNorthPoleStep, SameResultWhenTheFallbackIsFactorizedBeside) {
     const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(mesh);
     SurfaceSpdSolver one(graph), two(graph);
     one.setSolveThreads(1);
-    two.setSolveThreads(2, true);
+    two.setSolveThreads(2);
     const NorthPoleStepResult a = flashNorthPoleStep(mesh, graph, [&]() -> SurfaceSpdSolver& { return one; });
     const NorthPoleStepResult b = flashNorthPoleStep(mesh, graph, [&]() -> SurfaceSpdSolver& { return two; });
     EXPECT_EQ(a.clampedWeights, b.clampedWeights);
