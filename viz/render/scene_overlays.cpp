@@ -80,6 +80,7 @@ void RendererProps::placeLabels(const SceneContent& content, const std::vector<s
     if (auto* label = vtkTextActor::SafeDownCast(prop)) labels.push_back(label);
   }
   std::vector<std::pair<Vec2, Vec2>> placed;  // boxes (lower left, upper right) of the labels so far
+  if (barBox_) placed.push_back(*barBox_);     // and the scalar bar with its tick labels
   for (std::size_t i = 0; i < content.landmarks.size() && i < anchors.size(); ++i) {
     if (!content.landmarkStyle.showLabels || content.landmarks[i].label.empty()) continue;
     if (next >= labels.size()) break;
@@ -137,6 +138,7 @@ void RendererProps::placeOverlays(int fullWidth, int fullHeight, int x0, int y0,
   // Normalized positions of the full image, re-expressed in the tile's normalized viewport.
   const auto toTileX = [&](double u) { return (u * fullWidth - x0) / tileWidth; };
   const auto toTileY = [&](double v) { return (v * fullHeight - y0) / tileHeight; };
+  barBox_.reset();
   for (const auto& prop : scalarBar_.props) {
     if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
       // The box holds the colour bar and the tick labels left of it, sized from the font so that
@@ -148,6 +150,8 @@ void RendererProps::placeOverlays(int fullWidth, int fullHeight, int x0, int y0,
       bar->SetWidth(boxPixels / tileWidth);
       bar->SetHeight(kBarHeight * fullHeight / tileHeight);
       bar->SetBarRatio(barPixels / boxPixels);
+      barBox_ = std::make_pair(Vec2(left * fullWidth, kBarBottom * fullHeight),
+                               Vec2(kTitleRight * fullWidth, (kBarBottom + kBarHeight) * fullHeight));
     } else if (auto* title = vtkTextActor::SafeDownCast(prop)) {
       title->GetPositionCoordinate()->SetValue(toTileX(kTitleRight), toTileY(kBarBottom + kBarHeight + 0.02));
     }

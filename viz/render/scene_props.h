@@ -164,6 +164,7 @@ private:
   int tickFontSize_ = 12;
   int labelOffset_ = 8;
   std::vector<bool> labelShown_;  // per label actor, from the last placeLabels
+  std::optional<std::pair<Vec2, Vec2>> barBox_;  // the scalar bar's box in the full image (placeOverlays)
   std::size_t labelCount(vtkProp* label) const;  // of the scalar bar's labels at the current image size
 };
 

@@ -3,6 +3,9 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkOggTheoraWriter.h>
+#include <vtkStdString.h>
+#include <vtkTextRenderer.h>
+#include <vtkTextProperty.h>
 
 #include <algorithm>
 #include <cmath>
@@ -184,6 +187,47 @@ struct Canvas {
     }
   }
   void pasteImage(const TextureImage& tile, int x0, int y0) { paste(tile.rgba, tile.width, tile.height, x0, y0); }
+  // Dark text of font size `pixelHeight` (smaller when wider than maxWidth) with its top-left corner
+  // at (x0, y0), blended over the canvas (VTK's FreeType text renderer, the fonts of every other label).
+  void text(const std::string& line, int pixelHeight, int maxWidth, int x0, int y0) {
+    vtkNew<vtkTextProperty> style;
+    style->SetFontFamilyToArial();
+    style->SetBold(true);
+    style->SetFontSize(pixelHeight);
+    style->SetColor(0.08, 0.08, 0.10);
+    vtkNew<vtkImageData> rendered;
+    int dims[2] = {0, 0};
+    vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
+    if (renderer == nullptr || !renderer->RenderString(style.Get(), vtkStdString(line), rendered.Get(), dims, 72)) return;
+    if (dims[0] > maxWidth && dims[0] > 0) {
+      style->SetFontSize(std::max(8, pixelHeight * maxWidth / dims[0]));
+      if (!renderer->RenderString(style.Get(), vtkStdString(line), rendered.Get(), dims, 72)) return;
+    }
+    int extent[6];
+    rendered->GetExtent(extent);
+    const int w = extent[1] - extent[0] + 1, h = extent[3] - extent[2] + 1;
+    const auto* texels = static_cast<const std::uint8_t*>(rendered->GetScalarPointer());
+    const int components = rendered->GetNumberOfScalarComponents();
+    if (texels == nullptr || components != 4) return;
+    // The text's tight box within the (padded) image: the rows and columns with any ink.
+    int top = h, bottom = -1, left = w, right = -1;
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        if (texels[4 * (static_cast<std::size_t>(y) * w + x) + 3] == 0) continue;
+        top = std::min(top, y), bottom = std::max(bottom, y), left = std::min(left, x), right = std::max(right, x);
+      }
+    }
+    for (int y = top; y <= bottom; ++y) {
+      for (int x = left; x <= right; ++x) {
+        const int cx = x0 + (x - left), cy = y0 + (bottom - y);  // VTK's rows start at the bottom
+        if (cx < 0 || cy < 0 || cx >= image.width || cy >= image.height) continue;
+        const std::uint8_t* t = &texels[4 * (static_cast<std::size_t>(y) * w + x)];
+        std::uint8_t* d = &image.rgba[4 * (static_cast<std::size_t>(cy) * image.width + cx)];
+        const double a = t[3] / 255.0;
+        for (int c = 0; c < 3; ++c) d[c] = static_cast<std::uint8_t>(std::lround(a * t[c] + (1.0 - a) * d[c]));
+      }
+    }
+  }
 };
 
 // A PNG scaled down by an integer-free box filter to fit (w, h) keeping its aspect ratio.
@@ -456,14 +500,25 @@ std::vector<fs::path> renderPaperFigures(const ResultsFolder& results, const fs:
   writeTexturePng(row.image, staged.path() / "morph_row.png");
   names.push_back("morph_row.png");
 
-  // Contact sheet: every figure on a 3 x 2 grid.
+  // Contact sheet: every figure on a 3 x 2 grid, each under a lettered caption.
   const int sheetW = width, sheetH = height, cellW = sheetW / 3, cellH = sheetH / 2;
+  const int captionH = std::max(11, sheetH / 55);
   Canvas sheet(sheetW, sheetH);
-  const std::vector<std::string> order{"pca.png", "source_grid.png", "target_grid.png", "morph_row.png", "normal_arrows.png", "growth.png"};
+  const std::string& from = results.comparison->first;
+  const std::string& to = results.comparison->second;
+  const std::vector<std::pair<std::string, std::string>> order{
+      {"pca.png", "a  PCA: PC1 against PC2"},
+      {"source_grid.png", "b  Mean of " + from + " with its grid"},
+      {"target_grid.png", "c  Mean of " + to + " with its grid"},
+      {"morph_row.png", "d  Morph " + from + " to " + to + ", t = 0 to 1: consistent above, TPS below"},
+      {"normal_arrows.png", "e  Normal displacement, tangential arrows"},
+      {"growth.png", "f  Local growth log(A / A_ref)"}};
   for (std::size_t i = 0; i < order.size(); ++i) {
-    const TextureImage tile = fitted(readPngImage(staged.path() / order[i]), cellW, cellH);
-    sheet.pasteImage(tile, static_cast<int>(i % 3) * cellW + (cellW - tile.width) / 2,
-                     static_cast<int>(i / 3) * cellH + (cellH - tile.height) / 2);
+    const int x0 = static_cast<int>(i % 3) * cellW, y0 = static_cast<int>(i / 3) * cellH;
+    const int imageTop = y0 + captionH * 2;
+    const TextureImage tile = fitted(readPngImage(staged.path() / order[i].first), cellW, cellH - captionH * 2);
+    sheet.pasteImage(tile, x0 + (cellW - tile.width) / 2, imageTop + (cellH - captionH * 2 - tile.height) / 2);
+    sheet.text(order[i].second, captionH, cellW - captionH, x0 + captionH / 2, y0 + captionH / 2);
   }
   writeTexturePng(sheet.image, staged.path() / "contact_sheet.png");
   names.push_back("contact_sheet.png");
