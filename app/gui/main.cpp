@@ -124,17 +124,24 @@ int main(int argc, char** argv) {
 
   if (batch) {
     const QString path = parser.value(screenshot);
-    // Runs `then` once the background tasks are done.
-    auto afterTasks = [&window](std::function<void()> then) {
+    // Runs `then` once the background tasks are done. A task can queue the next one through the
+    // event loop (the topology check starts once the read surfaces are added), so idle is
+    // confirmed one event-loop turn later.
+    std::function<void(std::function<void()>)> afterTasks;
+    afterTasks = [&window, &afterTasks](std::function<void()> then) {
       if (window.tasks().busy()) {
-        QObject::connect(&window.tasks(), &ms::gui::TaskRunner::idle, &window, then, Qt::SingleShotConnection);
-      } else {
-        then();
+        QObject::connect(&window.tasks(), &ms::gui::TaskRunner::idle, &window,
+                         [&afterTasks, then] { afterTasks(then); }, Qt::SingleShotConnection);
+        return;
       }
+      QTimer::singleShot(0, &window, [&window, &afterTasks, then] {
+        if (window.tasks().busy()) afterTasks(then);
+        else then();
+      });
     };
     auto grab = [&window, path] { QTimer::singleShot(300, &window, [&window, path] { takeScreenshotAndQuit(window, path); }); };
     if (parser.isSet(prepare)) {
-      afterTasks([&window, afterTasks, grab] {
+      afterTasks([&window, &afterTasks, grab] {
         QAction* action = window.findChild<QAction*>(QStringLiteral("actionPrepare"));
         if (action == nullptr || !action->isEnabled()) {
           std::fprintf(stderr, "morphosphere: --prepare: the current specimen does not need preparation.\n");

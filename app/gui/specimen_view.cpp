@@ -1,5 +1,6 @@
 #include "app/gui/specimen_view.h"
 
+#include <QEvent>
 #include <QLabel>
 #include <QLocale>
 #include <QTextBrowser>
@@ -15,7 +16,22 @@ namespace ms::gui {
 
 SpecimenView::SpecimenView(ProjectDocument& document, AnnotationSelection& selection, SceneWidget& scene,
                            QTextBrowser& report, QLabel& meshInfo, QObject* parent)
-    : QObject(parent), document_(document), selection_(selection), scene_(scene), report_(report), meshInfo_(meshInfo) {}
+    : QObject(parent), document_(document), selection_(selection), scene_(scene), report_(report), meshInfo_(meshInfo) {
+  scene_.installEventFilter(this);
+}
+
+bool SpecimenView::eventFilter(QObject* watched, QEvent* event) {
+  const QEvent::Type type = event->type();
+  if (watched == &scene_ && (type == QEvent::MouseButtonPress || type == QEvent::Wheel)) cameraTouched_ = true;
+  // After the widget has taken its new size, so that the fit uses the new aspect.
+  if (watched == &scene_ && type == QEvent::Resize && !cameraTouched_)
+    QMetaObject::invokeMethod(this, [this] {
+      if (cameraTouched_) return;
+      fitCamera();
+      scene_.refresh();
+    }, Qt::QueuedConnection);
+  return QObject::eventFilter(watched, event);
+}
 
 namespace {
 
@@ -59,6 +75,7 @@ void SpecimenView::show(bool fitCamera) {
 }
 
 void SpecimenView::fitCamera() {
+  cameraTouched_ = false;
   const Specimen* s = currentSpecimen(document_, selection_);
   if (s == nullptr || !s->mesh || s->mesh->vertices.empty()) {
     scene_.view().resetCamera();

@@ -31,7 +31,8 @@ public:
   void showReport();
   // A surface that is not (yet) in the list, e.g. a prepared one, with its report.
   void showPreview(const QString& reportHtml, const TriangleMesh& mesh, const viz::ScalarColoring& coloring);
-  // The current specimen's canonical lateral view (View > Reset Camera).
+  // The current specimen's canonical lateral view (View > Reset Camera). It stays framed as the
+  // view changes size (docks opening, the window resized) until the user turns or zooms.
   void fitCamera();
 
   bool showEdges() const { return showEdges_; }
@@ -45,6 +46,9 @@ signals:
   void shown(int row);     // the current specimen (-1: none) was shown anew
   void reportShown(int row);  // its check report was shown anew (e.g. the topology check ended)
 
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
   ProjectDocument& document_;
   AnnotationSelection& selection_;
@@ -52,6 +56,7 @@ private:
   QTextBrowser& report_;
   QLabel& meshInfo_;
   bool showEdges_ = false;
+  bool cameraTouched_ = false;
   std::string colorBy_;
 };
 

@@ -124,7 +124,10 @@ TEST(GuiScreenshot, ShowsTheOpenedSphereInsideThe3DView) {
   EXPECT_LT(corner.red(), corner.blue()) << "the view corner does not show the background";
   // The camera fits the bounding sphere (radius sqrt 3) into 1/1.08 of the 30 degree view angle:
   // the unit sphere's silhouette then spans an independently known share of the view height.
-  const double distance = 1.08 * std::sqrt(3.0) / std::sin(15.0 * M_PI / 180.0);
+  // A view narrower than it is tall fits the horizontal angle instead (viz fitCamera).
+  const double narrow = std::min(1.0, static_cast<double>(w) / h);
+  const double halfAngle = std::atan(std::tan(15.0 * M_PI / 180.0) * narrow);
+  const double distance = 1.08 * std::sqrt(3.0) / std::sin(halfAngle);
   const double diameter = h * std::tan(std::asin(1.0 / distance)) / std::tan(15.0 * M_PI / 180.0);
   EXPECT_NEAR(warmInMiddleRow, diameter, 0.05 * diameter + 3);
   fs::remove_all(folder);
