@@ -49,7 +49,7 @@ CorrespondenceRun runCorrespondencePipeline(const Project& project, const std::f
     SpecimenCorrespondence c;
     c.id = s.entry.id;
     c.group = s.entry.group;
-    c.remesh = std::move(s.remesh->remesh);
+    c.remesh = s.refinement ? std::move(s.refinement->remesh.remesh) : std::move(s.remesh->remesh);
     c.landmarks = s.input.landmarkPositions;
     c.rotation = s.flow->rotation;
     run.specimens.push_back(std::move(c));

@@ -8,6 +8,7 @@
 #include "core/correspondence/spherical_procrustes.h"
 #include "core/mesh/icosphere.h"
 #include "core/pipeline/parallel_specimens.h"
+#include "core/pipeline/sample_stages.h"
 #include "core/pipeline/shape_analysis_stage.h"
 #include "core/pipeline/specimen_stages.h"
 
@@ -82,6 +83,8 @@ struct ProjectAnalysis::State {
   bool alignment = true;
   bool analysis = true;
   int remeshLevel = -1;  // the level the remeshes were made at
+  bool refinement = true;     // the refinement must be re-run (a remesh changed)
+  int refinedIterations = 0;  // the settings.refinement it was made with
   TriangleMesh samplingSphere;
   int samplingSphereLevel = -1;
   bool released = false;  // a batch update released the surfaces (keepSurfaces == false)
@@ -102,9 +105,9 @@ ShapeAnalysisInput ProjectResults::shapeAnalysisInput(const ProjectSettings& set
     input.groups.push_back(specimen->entry.group);
     input.landmarks.push_back(specimen->input.landmarkPositions);
     TriangleMesh remesh;
-    remesh.vertices = specimen->remesh->remesh.vertices;
+    remesh.vertices = specimen->outputRemesh().remesh.vertices;
     // Every remesh shares the icosphere's triangles: keep one copy (see ShapeAnalysisInput).
-    if (input.remeshes.empty()) remesh.triangles = specimen->remesh->remesh.triangles;
+    if (input.remeshes.empty()) remesh.triangles = specimen->outputRemesh().remesh.triangles;
     input.remeshes.push_back(std::move(remesh));
   }
   setComparison(input, settings);
@@ -130,8 +133,10 @@ ProjectAnalysis::~ProjectAnalysis() = default;
 bool ProjectAnalysis::upToDate() const {
   for (const State::Stale& s : state_->stale)
     if (s.load || s.images) return false;
+  const int refinement = project_.settings.refinementIterations;
+  const bool refinementCurrent = refinement == 0 || (!state_->refinement && state_->refinedIterations == refinement);
   return !state_->alignment && !(options_.shapeAnalysis && state_->analysis) &&
-         state_->remeshLevel == project_.settings.samplingLevel;
+         state_->remeshLevel == project_.settings.samplingLevel && refinementCurrent;
 }
 
 void ProjectAnalysis::setLandmarks(const std::string& specimenId, const std::vector<std::optional<SurfacePoint>>& points) {
@@ -195,7 +200,9 @@ void ProjectAnalysis::removeSpecimen(const std::string& specimenId) {
 
 void ProjectAnalysis::setSettings(const ProjectSettings& settings) {
   requireSamplingLevel(project_, settings.samplingLevel);
-  if (settings.kernelWidth != project_.settings.kernelWidth) state_->alignment = true;
+  if (settings.kernelWidth != project_.settings.kernelWidth ||
+      settings.kernelSelection != project_.settings.kernelSelection)
+    state_->alignment = true;
   state_->analysis = true;
   project_.settings = settings;
 }
@@ -375,12 +382,10 @@ struct ProjectAnalysis::Update {
       SampleAlignment alignment;
       alignment.procrustes = alignSphericalLandmarks(sets, gpaOptions, progress.sub(0.55, 0.56));
       alignment.specimenIds = gpaOptions.specimenNames;
-      alignment.kernelWidthFromSettings = project_.settings.kernelWidth.has_value();
-      alignment.kernelWidth = project_.settings.kernelWidth ? *project_.settings.kernelWidth
-                              : options_.lddmm.kernelWidth
-                                  ? *options_.lddmm.kernelWidth
-                                  : defaultSphereKernelWidth(alignment.procrustes.consensus,
-                                                             options_.lddmm.kernelWidthFactor);
+      std::vector<const SpecimenResults*> mappedSpecimens;
+      for (int i : mapped) mappedSpecimens.push_back(&specimens[i]);
+      pipeline::chooseSampleKernelWidth(alignment, mappedSpecimens, project_.settings, options_.lddmm, workers,
+                                        progress.sub(0.56, 0.58));
       results_.alignment = std::move(alignment);
       for (size_t k = 0; k < mapped.size(); ++k)
         specimens[mapped[k]].procrustesResidual = results_.alignment->procrustes.specimenResidual[k];
@@ -422,7 +427,7 @@ struct ProjectAnalysis::Update {
     }
     std::vector<char> flowed(jobs.size(), 0);
     pipeline::forEachSpecimen(
-        static_cast<int>(jobs.size()), workers, progress.sub(0.56, analysisEnd), "correspondence",
+        static_cast<int>(jobs.size()), workers, progress.sub(0.58, refineBegin()), "correspondence",
         [&](int k, const Progress& p) {
           SpecimenResults& s = specimens[jobs[k].specimen];
           pipeline::isolateSpecimenFailure(s, [&](std::string& stage) {
@@ -450,13 +455,7 @@ struct ProjectAnalysis::Update {
             s.remesh.reset();
             return;
           }
-          if (options_.onSpecimenRemeshed) options_.onSpecimenRemeshed(s);
-          if (!options_.keepSurfaces) {
-            // Bounded memory on large samples: only what the report and the analysis need stays.
-            s.input.surface = {};
-            s.map->sphere = {};
-            s.flow->mapped = {};
-          }
+          if (!refining()) finishSpecimen(s);
           p.step(1.0, "done " + s.entry.id);
         },
         jobBytes, options_.memoryBudgetBytes);
@@ -464,9 +463,47 @@ struct ProjectAnalysis::Update {
       counts.flows += flowed[k];
       counts.remeshes += specimens[jobs[k].specimen].remesh.has_value();
       state.analysis = true;
+      state.refinement = true;
     }
     state.remeshLevel = samplingLevel;
     if (!options_.keepSurfaces && !jobs.empty()) state.released = true;
+  }
+
+  bool refining() const { return project_.settings.refinementIterations > 0; }
+  double refineBegin() const { return refining() ? 0.58 + 0.6 * (analysisEnd - 0.58) : analysisEnd; }
+
+  // The specimen is final: the batch run writes its files, then only what the report and the
+  // analysis need stays (bounded memory on large samples).
+  void finishSpecimen(SpecimenResults& s) {
+    if (options_.onSpecimenRemeshed) options_.onSpecimenRemeshed(s);
+    if (!options_.keepSurfaces) {
+      s.input.surface = {};
+      s.map->sphere = {};
+      s.flow->mapped = {};
+      if (s.refinement) s.refinement->mapped = {};
+    }
+  }
+
+  // Step 6b (settings.refinement): the group-wise sliding of every corresponded specimen, from
+  // its unrefined flow and remesh, whenever one of them changed; then the specimens are final.
+  void refineChangedSample() {
+    std::vector<SpecimenResults*> corresponded;
+    for (SpecimenResults& s : specimens)
+      if (s.corresponded()) corresponded.push_back(&s);
+      else s.refinement.reset();
+    if (!refining()) {
+      for (SpecimenResults* s : corresponded) s->refinement.reset();
+      state.refinement = false;
+      return;
+    }
+    if (!state.refinement && state.refinedIterations == project_.settings.refinementIterations) return;
+    pipeline::refineSample(corresponded, state.samplingSphere, results_.alignment->procrustes.consensus,
+                           project_.settings.refinementIterations, workers, progress.sub(refineBegin(), analysisEnd));
+    for (SpecimenResults* s : corresponded) finishSpecimen(*s);
+    state.refinement = false;
+    state.refinedIterations = project_.settings.refinementIterations;
+    state.analysis = true;
+    if (!options_.keepSurfaces) state.released = true;
   }
 
   // Step 7: the shape analysis of the corresponded remeshes, when they or the settings changed.
@@ -499,6 +536,7 @@ void ProjectAnalysis::update(const Progress& progress) {
   results_.landmarkNames = project_.landmarks.names;
   results_.landmarkTemplate = project_.landmarks;
   results_.workers = std::max(1, options_.workers);
+  results_.refinementIterations = project_.settings.refinementIterations;
 
   Update step(*this, progress, counts, stageSeconds);
   step.timed("load_and_check", [&] {
@@ -516,6 +554,8 @@ void ProjectAnalysis::update(const Progress& progress) {
     step.correspondChangedSpecimens(mapped);
     step.requireTwoSurvivors();
   });
+  if (step.refining()) step.timed("refinement", [&] { step.refineChangedSample(); });
+  else step.refineChangedSample();  // drops refinements of an earlier setting
   if (step.analysisStale()) step.timed("analysis", [&] { step.analyseShapes(); });
   stageSeconds.emplace_back("wall", since(updateStart));
   results_.stageSeconds = std::move(stageSeconds);

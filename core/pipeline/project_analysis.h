@@ -75,6 +75,7 @@ struct ProjectResults {
   int samplingLevel = 7;
   int samplingVertices = 0;
   int workers = 1;
+  int refinementIterations = 0;                // settings.refinement of these results (0: off)
   std::vector<SpecimenResults> specimens;      // every specimen of the project, project order
   std::vector<SkippedSpecimen> skipped;        // invalid ones left out (skip_invalid)
   std::vector<FailedSpecimen> failed;          // valid ones whose computation failed, project order

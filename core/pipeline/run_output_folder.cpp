@@ -34,14 +34,14 @@ void writeSpecimenFiles(const fs::path& staging, const SpecimenResults& specimen
   auto start = Clock::now();
   TriangleMesh sphereMesh;
   sphereMesh.triangles = specimen.input.surface.triangles;
-  sphereMesh.vertices = specimen.flow->mapped;
+  sphereMesh.vertices = specimen.outputSphere();
   if (sphereMesh.vertices.size() != static_cast<size_t>(specimen.input.vertexCount) || sphereMesh.triangles.empty())
     throw InvalidInputError("Specimen '" + id + "': its surface on the sphere was not kept (keepSurfaces), so " +
                             "spheres/" + id + ".ply cannot be written.");
   writePly(staging / "spheres" / (id + ".ply"), sphereMesh);
   if (seconds) seconds->emplace_back("write_sphere", since(start));
   start = Clock::now();
-  writePly(staging / "remesh" / (id + ".ply"), specimen.remesh->remesh);
+  writePly(staging / "remesh" / (id + ".ply"), specimen.outputRemesh().remesh);
   if (seconds) seconds->emplace_back("write_remesh", since(start));
 }
 

@@ -1,6 +1,7 @@
 #include "core/pipeline/run_report.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/common/version.h"
 #include "core/landmarks/landmark_template_io.h"
@@ -39,9 +40,25 @@ nlohmann::json buildRunReport(const ProjectResults& results) {
   report["remesh_vertices"] = results.samplingVertices;
   report["kernel"] = {{"type", "Wendland phi_3,2 of the chordal distance"},
                       {"width", alignment.kernelWidth},
-                      {"width_source", alignment.kernelWidthFromSettings
-                                           ? "settings.kernel_width"
-                                           : "default: 2 x median nearest-neighbour chordal distance of the consensus"}};
+                      {"width_source", alignment.kernelWidthSource}};
+  if (const auto& selection = alignment.kernelSelection) {
+    json rms = json::array();
+    for (double e : selection->rmsError) rms.push_back(std::isfinite(e) ? json(e) : json(nullptr));
+    report["kernel"]["selection"] = {{"method", "hold-out prediction of the landmarks on the sphere (K-fold)"},
+                                     {"candidate_widths", selection->widths},
+                                     {"rms_error_rad", rms},
+                                     {"failed_shootings", selection->failedShootings},
+                                     {"chosen_index", selection->chosen},
+                                     {"specimens", selection->specimens},
+                                     {"folds", selection->folds},
+                                     {"predictions_per_width", selection->predictions},
+                                     {"shootings", selection->shootings},
+                                     {"seconds", selection->seconds}};
+  }
+  report["refinement"] = results.refinementIterations > 0
+                             ? json{{"method", "group-wise sliding on the sphere to the Procrustes mean"},
+                                    {"iterations", results.refinementIterations}}
+                             : json(nullptr);
   const SphericalProcrustesResult& gpa = alignment.procrustes;
   report["gpa"] = {{"residual_mean_rad", gpa.residual},
                    {"residual_max_rad", gpa.maxResidual},
@@ -58,7 +75,8 @@ nlohmann::json buildRunReport(const ProjectResults& results) {
   for (size_t i = 0; i < specimens.size(); ++i) {
     const SpecimenResults& s = *specimens[i];
     const SpecimenFlow& flow = *s.flow;
-    const SpecimenRemesh& remesh = *s.remesh;
+    const SpecimenRemesh& remesh = s.outputRemesh();
+    const SphereFoldReport& folds = s.refinement ? s.refinement->folds : flow.folds;
     int present = 0;
     for (const auto& p : s.input.landmarkPositions) present += p.has_value();
     const ConformalQuality& q = s.map->quality;
@@ -94,11 +112,21 @@ nlohmann::json buildRunReport(const ProjectResults& results) {
           {"max_fallback_distance_rad", remesh.maxFallbackDistance},
           {"skipped_sphere_triangles", remesh.skippedSphereTriangles}}},
         {"seconds", secondsObject(s.seconds)}};
+    if (const auto& r = s.refinement)
+      entry["refinement"] = {{"distance_to_mean", r->distanceToMean},
+                             {"distance_to_mean_before", r->distanceToMean.front()},
+                             {"distance_to_mean_after", r->distanceToMean.back()},
+                             {"accepted_steps", r->acceptedSteps},
+                             {"landmark_residual_rad", r->landmarkResidual},
+                             {"mesh_landmark_residual_rad", r->meshLandmarkResidual},
+                             {"folded_triangles", r->folds.foldedTriangles},
+                             {"min_area_ratio", r->folds.minAreaRatio}};
     list.push_back(entry);
-    maxResidual = std::max(maxResidual, flow.lddmm.landmarkResidual);
-    maxMeshResidual = std::max(maxMeshResidual, flow.meshLandmarkResidual);
-    minAreaRatio = std::min(minAreaRatio, flow.folds.minAreaRatio);
-    folded += flow.folds.foldedTriangles;
+    maxResidual = std::max({maxResidual, flow.lddmm.landmarkResidual, s.refinement ? s.refinement->landmarkResidual : 0.0});
+    maxMeshResidual = std::max({maxMeshResidual, flow.meshLandmarkResidual,
+                                s.refinement ? s.refinement->meshLandmarkResidual : 0.0});
+    minAreaRatio = std::min(minAreaRatio, folds.minAreaRatio);
+    folded += folds.foldedTriangles;
     fallbacks += remesh.fallbackPoints;
   }
   report["specimens"] = list;

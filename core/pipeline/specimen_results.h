@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "core/conformal/spherical_conformal_map.h"
+#include "core/correspondence/kernel_selection.h"
 #include "core/correspondence/sphere_lddmm.h"
 #include "core/correspondence/spherical_procrustes.h"
 #include "core/mesh/sphere_folds.h"
@@ -70,6 +71,8 @@ struct SampleAlignment {
   std::vector<std::string> specimenIds;  // the specimens the consensus was computed from
   double kernelWidth = 0.0;              // the one LDDMM kernel width of every specimen
   bool kernelWidthFromSettings = false;
+  std::string kernelWidthSource;         // report.json kernel.width_source
+  std::optional<KernelSelection> kernelSelection;  // when chosen from the data
 };
 
 // Step 4-5: the landmark-matching diffeomorphism d_i and the specimen's surface on the sphere.
@@ -93,6 +96,19 @@ struct SpecimenRemesh {
   int skippedSphereTriangles = 0;
 };
 
+// Optional step 6b (settings.refinement): the group-wise sliding of the remesh vertices on the
+// specimen's sphere (groupwise_refinement.h). The flow and remesh above stay the unrefined ones,
+// so the refinement can be re-run from them; the output uses these.
+struct SpecimenRefinement {
+  std::vector<Vec3> mapped;          // h_i'(M_i) = psi_i^-1(h_i(M_i)); emptied by a batch run
+  SpecimenRemesh remesh;             // resampled from `mapped`
+  SphereFoldReport folds;            // of h_i' against g_i(f_i(M_i)), as SpecimenFlow::folds
+  double landmarkResidual = 0.0;     // the exact landmark images moved by the refinement vs c_j (rad)
+  double meshLandmarkResidual = 0.0; // as SpecimenFlow::meshLandmarkResidual, on h_i'(M_i)
+  std::vector<double> distanceToMean;  // per iteration before its step, then after the last (specimen units)
+  int acceptedSteps = 0;
+};
+
 // Everything known about one specimen of the project. Steps that have not run (or whose inputs
 // changed since) are empty; `failure` is set when one of its steps failed.
 struct SpecimenResults {
@@ -103,6 +119,7 @@ struct SpecimenResults {
   std::vector<std::optional<Vec3>> sphereLandmarks;  // f_i(l_ij), template order (with the map)
   std::optional<SpecimenFlow> flow;
   std::optional<SpecimenRemesh> remesh;
+  std::optional<SpecimenRefinement> refinement;  // settings.refinement only
   double procrustesResidual = 0.0;  // this specimen's mean geodesic distance to the consensus (rad)
   std::optional<FailedSpecimen> failure;
   StageSeconds seconds;  // stage -> wall time of the last time each step ran
@@ -110,6 +127,9 @@ struct SpecimenResults {
   bool valid() const { return input.problems.empty(); }
   // In the output: valid, not failed, and remeshed.
   bool corresponded() const { return valid() && !failure && remesh.has_value(); }
+  // What the output holds: the refined remesh and h_i(M_i) when refined, the flow's otherwise.
+  const SpecimenRemesh& outputRemesh() const { return refinement ? refinement->remesh : *remesh; }
+  const std::vector<Vec3>& outputSphere() const { return refinement ? refinement->mapped : flow->mapped; }
 };
 
 }  // namespace ms

@@ -64,6 +64,28 @@ bool fileExists(const fs::path& path) {
   return fs::is_regular_file(path, error);
 }
 
+// "refinement": false / null (off), true (3 iterations) or {"iterations": 0..20}.
+void readRefinement(const nlohmann::json& value, ProjectSettings& settings, std::vector<std::string>& problems) {
+  constexpr int kDefaultIterations = 3, kMaxIterations = 20;
+  if (value.is_null() || value == false) settings.refinementIterations = 0;
+  else if (value == true) settings.refinementIterations = kDefaultIterations;
+  else if (value.is_object()) {
+    settings.refinementIterations = kDefaultIterations;
+    for (const auto& [key, item] : value.items()) {
+      if (key != "iterations") {
+        problems.push_back("setting \"refinement\" has the unknown key \"" + key + "\" (expected \"iterations\")");
+      } else if (item.is_number_integer() && item.get<std::int64_t>() >= 0 && item.get<std::int64_t>() <= kMaxIterations) {
+        settings.refinementIterations = item.get<int>();
+      } else {
+        problems.push_back("setting \"refinement\"/\"iterations\" must be an integer 0.." + std::to_string(kMaxIterations) +
+                           ", found " + item.dump());
+      }
+    }
+  } else {
+    problems.push_back("setting \"refinement\" must be true, false or {\"iterations\": n}, found " + jsonTypeName(value));
+  }
+}
+
 // Reads one settings object into `settings` and `extra`; type problems go to `problems`.
 void readSettings(const nlohmann::json& json, ProjectSettings& settings, nlohmann::json& extra,
                   std::vector<std::string>& problems, bool& compareTypeReported) {
@@ -86,6 +108,14 @@ void readSettings(const nlohmann::json& json, ProjectSettings& settings, nlohman
     } else if (key == "kernel_width") {
       if (value.is_number()) settings.kernelWidth = value.get<double>();
       else if (!value.is_null()) problems.push_back("setting \"kernel_width\" must be a number, found " + jsonTypeName(value));
+    } else if (key == "kernel_selection") {
+      if (value == "cross_validation") settings.kernelSelection = ProjectSettings::KernelSelection::CrossValidation;
+      else if (value == "nearest_neighbour_rule")
+        settings.kernelSelection = ProjectSettings::KernelSelection::NearestNeighbourRule;
+      else problems.push_back("setting \"kernel_selection\" must be \"cross_validation\" or \"nearest_neighbour_rule\", found " +
+                              value.dump());
+    } else if (key == "refinement") {
+      readRefinement(value, settings, problems);
     } else if (key == "compare") {
       if (!value.is_object()) {
         problems.push_back("setting \"compare\" must be an object {\"from\": group, \"to\": group}, found " +
@@ -179,6 +209,9 @@ std::vector<std::string> validate(const Project& project, bool checkFiles, const
                        ", outside 0.." + std::to_string(kMaxIcosphereLevel));
   if (settings.kernelWidth && !(std::isfinite(*settings.kernelWidth) && *settings.kernelWidth > 0.0))
     problems.push_back("setting \"kernel_width\" must be a positive number");
+  if (settings.refinementIterations < 0 || settings.refinementIterations > 20)
+    problems.push_back("setting \"refinement\"/\"iterations\" is " + std::to_string(settings.refinementIterations) +
+                       ", outside 0..20");
   for (const auto* side : {&settings.compareFrom, &settings.compareTo}) {
     if (*side && groups.count(**side) == 0)
       problems.push_back("setting \"compare\" names the group " + quoted(**side) + ", which no specimen belongs to");
@@ -289,6 +322,10 @@ nlohmann::ordered_json orderedProjectJson(const Project& project, const fs::path
   nlohmann::ordered_json settings = nlohmann::ordered_json::object();
   settings["sampling_level"] = project.settings.samplingLevel;
   if (project.settings.kernelWidth) settings["kernel_width"] = *project.settings.kernelWidth;
+  if (project.settings.kernelSelection == ProjectSettings::KernelSelection::NearestNeighbourRule)
+    settings["kernel_selection"] = "nearest_neighbour_rule";
+  if (project.settings.refinementIterations > 0)
+    settings["refinement"] = {{"iterations", project.settings.refinementIterations}};
   if (project.settings.compareFrom || project.settings.compareTo) {
     nlohmann::ordered_json compare;
     if (project.settings.compareFrom) compare["from"] = *project.settings.compareFrom;

@@ -25,6 +25,11 @@ struct SpecimenEntry {
 struct ProjectSettings {
   int samplingLevel = 7;                    // "sampling_level": icosphere level 0..8
   std::optional<double> kernelWidth;        // "kernel_width": > 0, LDDMM kernel width as a chordal distance on the unit sphere
+  // "kernel_selection", used when kernel_width is unset: chosen from the data by hold-out
+  // prediction (default), or the former fixed rule (2 x median nearest-neighbour distance).
+  enum class KernelSelection { CrossValidation, NearestNeighbourRule };
+  KernelSelection kernelSelection = KernelSelection::CrossValidation;
+  int refinementIterations = 0;             // "refinement": 0 = off (default); {"iterations": n} / true (3)
   std::optional<std::string> compareFrom;   // "compare": {"from": group, "to": group}
   std::optional<std::string> compareTo;
   bool skipInvalid = false;                 // "skip_invalid": analyse the valid specimens only

@@ -1,5 +1,5 @@
 morphosphere_test(test_pipeline
-  SOURCES test_pipeline.cpp test_shape_analysis_stage.cpp test_failure_isolation.cpp
+  SOURCES test_pipeline.cpp test_shape_analysis_stage.cpp test_failure_isolation.cpp test_sample_stages.cpp
   LIBS ms_core_pipeline ms_core_analysis ms_core_sample ms_core_correspondence ms_core_conformal ms_core_project ms_core_landmarks
        ms_core_topology ms_core_io ms_core_mesh ms_core_common
   LABELS "core;pipeline")

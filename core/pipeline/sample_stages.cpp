@@ -1,0 +1,106 @@
+#include "core/pipeline/sample_stages.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "core/correspondence/sphere_geometry.h"
+#include "core/mesh/surface_point.h"
+#include "core/pipeline/parallel_specimens.h"
+#include "core/pipeline/specimen_stages.h"
+
+namespace ms::pipeline {
+
+void chooseSampleKernelWidth(SampleAlignment& alignment, const std::vector<const SpecimenResults*>& mapped,
+                             const ProjectSettings& settings, const SphereLddmmOptions& lddmm, int workers,
+                             const Progress& progress) {
+  const std::vector<Vec3>& consensus = alignment.procrustes.consensus;
+  alignment.kernelSelection.reset();
+  alignment.kernelWidthFromSettings = settings.kernelWidth.has_value();
+  if (settings.kernelWidth) {
+    alignment.kernelWidth = *settings.kernelWidth;
+    alignment.kernelWidthSource = "settings.kernel_width";
+    return;
+  }
+  if (lddmm.kernelWidth) {
+    alignment.kernelWidth = *lddmm.kernelWidth;
+    alignment.kernelWidthSource = "fixed by the caller";
+    return;
+  }
+  if (settings.kernelSelection == ProjectSettings::KernelSelection::NearestNeighbourRule) {
+    alignment.kernelWidth = defaultSphereKernelWidth(consensus, lddmm.kernelWidthFactor);
+    alignment.kernelWidthSource = "settings.kernel_selection nearest_neighbour_rule: 2 x median nearest-neighbour "
+                                  "chordal distance of the consensus";
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  KernelSelectionOptions options;
+  options.lddmm = lddmm;
+  const std::vector<double> widths = candidateKernelWidths(consensus, options);
+  const std::vector<int> used = kernelSelectionSpecimens(static_cast<int>(mapped.size()), options.maxSpecimens);
+  std::vector<KernelHoldOutErrors> errors(used.size());
+  forEachSpecimen(static_cast<int>(used.size()), workers, progress, "kernel selection", [&](int k, const Progress& p) {
+    const SpecimenFlow inputs = flowInputs(*mapped[used[k]], alignment.procrustes.rotations[used[k]], consensus, 0.0);
+    errors[k] = kernelHoldOutErrors(inputs.sources, inputs.targets, widths, options, p);
+  });
+  KernelSelection selection = chooseKernelWidth(widths, errors, options);
+  selection.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  alignment.kernelWidth = selection.width;
+  alignment.kernelWidthSource = "settings.kernel_selection cross_validation: the candidate width with the smallest "
+                                "hold-out prediction error of the landmarks on the sphere";
+  alignment.kernelSelection = std::move(selection);
+}
+
+void refineSample(const std::vector<SpecimenResults*>& specimens, const TriangleMesh& samplingSphere,
+                  const std::vector<Vec3>& consensus, int iterations, int workers, const Progress& progress) {
+  GroupwiseRefinementOptions options;
+  options.iterations = iterations;
+  const SlidingField basis = makeSlidingField(consensus, options);
+  const size_t n = specimens.size();
+  std::vector<SpecimenRefinement> refined(n);
+  std::vector<std::vector<Vec3>> reached(n);  // the exact landmark images, moved with every step
+  for (size_t i = 0; i < n; ++i) {
+    refined[i].mapped = specimens[i]->flow->mapped;
+    refined[i].remesh = *specimens[i]->remesh;
+    reached[i] = specimens[i]->flow->lddmm.reached;
+  }
+  std::vector<const std::vector<Vec3>*> remeshes(n);
+  for (size_t i = 0; i < n; ++i) remeshes[i] = &refined[i].remesh.remesh.vertices;
+  for (int iteration = 0; iteration < iterations; ++iteration) {
+    const Progress p = progress.sub(iteration / static_cast<double>(iterations), (iteration + 1.0) / iterations);
+    const RefinementMean mean = refinementMean(remeshes, options.procrustesIterations);
+    for (size_t i = 0; i < n; ++i) refined[i].distanceToMean.push_back(mean.distances[i]);
+    forEachSpecimen(static_cast<int>(n), workers, p, "refinement", [&](int i, const Progress& sp) {
+      const SpecimenResults& s = *specimens[i];
+      RefinementStep step = refineSpecimenStep(s.input.surface, refined[i].mapped, *remeshes[i], samplingSphere, mean,
+                                               i, basis, options, sp);
+      if (!step.accepted) return;
+      refined[i].mapped = std::move(step.sphere);
+      refined[i].remesh.remesh = std::move(step.resampled.remesh);
+      refined[i].remesh.fallbackPoints = step.resampled.fallbackPoints;
+      refined[i].remesh.maxFallbackDistance = step.resampled.maxFallbackDistance;
+      refined[i].remesh.skippedSphereTriangles = step.resampled.skippedTriangles;
+      flowSlidingField(step.field, -1.0, step.flowSteps, reached[i]);
+      ++refined[i].acceptedSteps;
+    });
+  }
+  const RefinementMean final = refinementMean(remeshes, options.procrustesIterations);
+  for (size_t i = 0; i < n; ++i) {
+    SpecimenResults& s = *specimens[i];
+    SpecimenRefinement& r = refined[i];
+    r.distanceToMean.push_back(final.distances[i]);
+    std::vector<Vec3> rotated(s.map->sphere.size());
+    for (size_t v = 0; v < rotated.size(); ++v) rotated[v] = (s.flow->rotation * s.map->sphere[v]).normalized();
+    r.folds = measureSphereFolds(s.input.surface.triangles, rotated, r.mapped);
+    for (size_t k = 0; k < reached[i].size(); ++k)
+      r.landmarkResidual = std::max(r.landmarkResidual, sphere::geodesicDistance(reached[i][k], s.flow->targets[k]));
+    for (size_t j = 0, k = 0; j < s.input.landmarkPoints.size(); ++j) {
+      const auto& point = s.input.landmarkPoints[j];
+      if (!point) continue;
+      const Vec3 image = evaluateSurfacePoint(s.input.surface, r.mapped, *point).normalized();
+      r.meshLandmarkResidual = std::max(r.meshLandmarkResidual, sphere::geodesicDistance(image, s.flow->targets[k++]));
+    }
+    s.refinement = std::move(r);
+  }
+}
+
+}  // namespace ms::pipeline
