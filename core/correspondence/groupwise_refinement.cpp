@@ -78,6 +78,41 @@ int levelOfIcosphere(int vertexCount) {
                           " vertices) is not an icosphere.");
 }
 
+// A smoothing thin-plate spline in 3D, U(r) = r (Bookstein 1989; with the smoothing term of
+// Wahba 1990, "Spline models for observational data", ch. 2): f(x) = a + A x + sum_i w_i |x - x_i|
+// with [K + lambda I, P; P^T, 0] [W; c] = [Y; 0]. lambda = 0 interpolates; larger lambda approaches
+// the least-squares affine map.
+struct SmoothingSpline {
+  std::vector<Vec3> sources;
+  Eigen::MatrixX3d weights;
+  Eigen::Matrix<double, 4, 3> affine = Eigen::Matrix<double, 4, 3>::Zero();
+  Vec3 operator()(const Vec3& x) const {
+    Vec3 y = affine.row(0).transpose() + affine.bottomRows<3>().transpose() * x;
+    for (size_t i = 0; i < sources.size(); ++i) y += (x - sources[i]).norm() * weights.row(i).transpose();
+    return y;
+  }
+};
+
+SmoothingSpline fitSmoothingSpline(const std::vector<Vec3>& sources, const std::vector<Vec3>& targets,
+                                   const std::vector<double>& lambda) {
+  const int n = static_cast<int>(sources.size());
+  Eigen::MatrixXd system = Eigen::MatrixXd::Zero(n + 4, n + 4);
+  Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(n + 4, 3);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) system(i, j) = (sources[i] - sources[j]).norm();
+    system(i, i) += lambda[i];
+    system(i, n) = system(n, i) = 1.0;
+    for (int d = 0; d < 3; ++d) system(i, n + 1 + d) = system(n + 1 + d, i) = sources[i][d];
+    rhs.row(i) = targets[i].transpose();
+  }
+  const Eigen::MatrixX3d solution = system.fullPivLu().solve(rhs);
+  SmoothingSpline spline;
+  spline.sources = sources;
+  spline.weights = solution.topRows(n);
+  spline.affine = solution.bottomRows<4>();
+  return spline;
+}
+
 }  // namespace
 
 RefinementMean refinementMean(const std::vector<const std::vector<Vec3>*>& remeshes, int procrustesIterations) {
@@ -154,17 +189,46 @@ void flowSlidingField(const SlidingField& field, double scale, int steps, std::v
     }
 }
 
+std::vector<Vec3> groupwiseTargets(const std::vector<const std::vector<Vec3>*>& remeshes,
+                                   const std::vector<const std::vector<std::optional<Vec3>>*>& landmarks, int index) {
+  const std::vector<std::optional<Vec3>>& own = *landmarks[index];
+  std::vector<Vec3> sum(remeshes[index]->size(), Vec3::Zero());
+  int used = 0;
+  for (size_t l = 0; l < remeshes.size(); ++l) {
+    if (static_cast<int>(l) == index) continue;
+    std::vector<Vec3> from, to;
+    for (size_t j = 0; j < std::min(own.size(), landmarks[l]->size()); ++j)
+      if (own[j] && (*landmarks[l])[j]) {
+        from.push_back(*(*landmarks[l])[j]);
+        to.push_back(*own[j]);
+      }
+    if (from.size() < 4) continue;
+    const SmoothingSpline spline = fitSmoothingSpline(from, to, std::vector<double>(from.size(), 0.0));
+    const std::vector<Vec3>& other = *remeshes[l];
+    for (size_t q = 0; q < sum.size(); ++q) sum[q] += spline(other[q]);
+    ++used;
+  }
+  if (used == 0) return *remeshes[index];
+  for (Vec3& p : sum) p /= used;
+  return sum;
+}
+
+double rmsDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double sum = 0.0;
+  for (size_t q = 0; q < a.size(); ++q) sum += (a[q] - b[q]).squaredNorm();
+  return std::sqrt(sum / std::max<size_t>(1, a.size()));
+}
+
 RefinementStep refineSpecimenStep(const TriangleMesh& surface, const std::vector<Vec3>& sphere,
-                                  const std::vector<Vec3>& remesh, const TriangleMesh& samplingSphere,
-                                  const RefinementMean& mean, int index, const SlidingField& basis,
+                                  const std::vector<Vec3>& remesh, const std::vector<Vec3>& wanted,
+                                  const TriangleMesh& samplingSphere, const SlidingField& basis,
                                   const GroupwiseRefinementOptions& options, const Progress& progress) {
   const int samplingLevel = levelOfIcosphere(samplingSphere.vertexCount());
   const int fitCount = icosphereVertexCount(std::min(options.fitLevel, samplingLevel));
   RefinementStep result;
   result.sphere = sphere;
   result.field = basis;
-  result.distanceBefore = distanceToMean(remesh, mean.mean);
-  result.distanceAfter = result.distanceBefore;
+  result.distanceBefore = result.distanceAfter = rmsDistance(remesh, wanted);
 
   // One-ring neighbours of the fit samples on the sampling sphere.
   std::vector<std::vector<int>> ring(fitCount);
@@ -174,11 +238,6 @@ RefinementStep refineSpecimenStep(const TriangleMesh& surface, const std::vector
         ring[t[e]].push_back(t[(e + 1) % 3]);
         ring[t[e]].push_back(t[(e + 2) % 3]);
       }
-  // The residual of each sample in the specimen's frame: where the mean, taken back through this
-  // specimen's similarity, wants the remesh vertex.
-  const Eigen::Matrix3d& rotation = mean.rotations[index];
-  const double scale = mean.scales[index];
-  const Vec3& centre = mean.centres[index];
   const size_t k = basis.centres.size();
   std::vector<Vec3> e1(k), e2(k);
   for (size_t c = 0; c < k; ++c) sphere::tangentBasis(basis.centres[c], e1[c], e2[c]);
@@ -205,7 +264,7 @@ RefinementStep refineSpecimenStep(const TriangleMesh& surface, const std::vector
     }
     if (!(std::abs(uu.determinant()) > 0.0)) continue;
     const Eigen::Matrix<double, 3, 2> jacobian = ru * uu.inverse();
-    const Vec3 r = rotation.transpose() * mean.mean[q] / scale - (remesh[q] - centre);
+    const Vec3 r = wanted[q] - remesh[q];
     near.clear();
     blocks.clear();
     for (size_t c = 0; c < k; ++c) {
@@ -249,7 +308,7 @@ RefinementStep refineSpecimenStep(const TriangleMesh& surface, const std::vector
     } catch (const NumericalError&) {
       continue;
     }
-    const double after = distanceToMean(resampled.remesh.vertices, mean.mean);
+    const double after = rmsDistance(resampled.remesh.vertices, wanted);
     if (!(after < result.distanceBefore)) continue;
     for (Vec3& b : result.field.coefficients) b *= stepScale;
     result.accepted = true;

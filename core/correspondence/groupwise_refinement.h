@@ -7,20 +7,22 @@
 // through a smooth diffeomorphism of the sphere instead of per point, so the remesh stays a
 // consistent, fold-free parameterization.
 //
-// One iteration (the caller loops; docs/correspondence.md "Group-wise refinement"):
-//  1. the mean of the remeshes by generalized Procrustes with scaling (refinementMean);
-//  2. per specimen (refineSpecimenStep): the residual of its aligned remesh to the mean, taken
-//     back into the specimen's frame, is explained by a tangent field on the sphere through the
-//     surface's differential at each sample (one Gauss-Newton step of the sliding, as the
-//     tangent-plane projection of the sliding semilandmark step): the field is
+// One iteration (the caller loops; docs/correspondence.md "Group-wise refinement"), per specimen:
+//  1. the target of its remesh vertices (groupwiseTargets): the average over the other specimens of
+//     the landmark thin-plate spline from them to it, applied to their remesh vertices;
+//  2. (refineSpecimenStep) the residual to the target is explained by a tangent field on the
+//     sphere through the surface's differential at each sample (one Gauss-Newton step of the
+//     sliding, the tangent-plane projection of the sliding semilandmark step): the field is
 //         v(y) = m(y) sum_k phi(|y - z_k|) P_y b_k,   m(y) = prod_j (1 - phi_rho(|y - c_j|)),
 //     with Wendland kernels at the vertices z_k of a coarse icosphere, and m vanishing exactly at
 //     every landmark c_j (so v(c_j) = 0 bit for bit, and v = O(|y - c_j|^2) near it); the
 //     coefficients b solve a ridge-regularized least-squares problem on a subset of the samples;
 //  3. the specimen's sphere h(M) flows through -v (RK4, stationary field), which moves every
 //     sampling point q to where the flow of v takes it: h' = psi^-1 o h; a step that folds a
-//     triangle (sphere_folds.h) or does not lower the distance to the mean is halved (and refused
-//     after `maxHalvings`).
+//     triangle (sphere_folds.h) or does not lower the distance to the target is halved (and
+//     refused after `maxHalvings`).
+// refinementMean gives the Procrustes mean and distances the report shows beside it.
+#include <optional>
 #include <vector>
 
 #include "core/common/progress.h"
@@ -55,6 +57,7 @@ struct RefinementMean {
 };
 RefinementMean refinementMean(const std::vector<const std::vector<Vec3>*>& remeshes, int procrustesIterations);
 
+
 // RMS distance of `remesh` to `mean` after its optimal similarity (centre, rotation, scale).
 double distanceToMean(const std::vector<Vec3>& remesh, const std::vector<Vec3>& mean);
 
@@ -85,11 +88,20 @@ struct RefinementStep {
   SphereFoldReport folds;            // of the step: h(M) -> h'(M)
 };
 
-// One step of specimen `index` of `mean` (steps 2-3 above). `sphere` is h(M) of `surface`,
+// Where the group wants the remesh vertices of specimen `index` (its own frame): the average over
+// every other specimen l of the thin-plate spline on their common landmarks from l to `index`
+// (Bookstein 1989), applied to l's remesh vertices. Needs 4 common landmarks (else l is left out).
+std::vector<Vec3> groupwiseTargets(const std::vector<const std::vector<Vec3>*>& remeshes,
+                                   const std::vector<const std::vector<std::optional<Vec3>>*>& landmarks, int index);
+
+// RMS distance between corresponding points.
+double rmsDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b);
+
+// One step of a specimen towards `wanted` (steps 2-3 above). `sphere` is h(M) of `surface`,
 // `remesh` its current remesh on `samplingSphere`; `basis` from makeSlidingField.
 RefinementStep refineSpecimenStep(const TriangleMesh& surface, const std::vector<Vec3>& sphere,
-                                  const std::vector<Vec3>& remesh, const TriangleMesh& samplingSphere,
-                                  const RefinementMean& mean, int index, const SlidingField& basis,
+                                  const std::vector<Vec3>& remesh, const std::vector<Vec3>& wanted,
+                                  const TriangleMesh& samplingSphere, const SlidingField& basis,
                                   const GroupwiseRefinementOptions& options, const Progress& progress = {});
 
 }  // namespace ms

@@ -32,72 +32,77 @@ std::vector<int> kernelSelectionSpecimens(int count, int maxSpecimens) {
 }
 
 KernelHoldOutErrors kernelHoldOutErrors(const std::vector<Vec3>& sources, const std::vector<Vec3>& targets,
-                                        const std::vector<double>& widths, const KernelSelectionOptions& options,
-                                        const Progress& progress) {
+                                        double width, const KernelSelectionOptions& options) {
   KernelHoldOutErrors errors;
-  errors.sumSquaredError.assign(widths.size(), 0.0);
-  errors.predictions.assign(widths.size(), 0);
-  errors.failedShootings.assign(widths.size(), 0);
   const int n = static_cast<int>(sources.size());
   if (n < 2) return errors;
   const int folds = std::min(std::max(2, options.folds), n);
-  for (size_t w = 0; w < widths.size(); ++w) {
-    SphereLddmmOptions lddmm = options.lddmm;
-    lddmm.kernelWidth = widths[w];
-    lddmm.landmarkNames.clear();
-    for (int fold = 0; fold < folds; ++fold) {
-      progress.step((w * folds + fold) / static_cast<double>(widths.size() * folds), "kernel selection");
-      std::vector<Vec3> trainSources, trainTargets, heldSources, heldTargets;
-      for (int k = 0; k < n; ++k) {
-        const bool held = k % folds == fold;
-        (held ? heldSources : trainSources).push_back(sources[k]);
-        (held ? heldTargets : trainTargets).push_back(targets[k]);
-      }
-      ++errors.shootings;
-      try {
-        const SphereLddmmResult shot = shootSphereLandmarks(trainSources, trainTargets, lddmm);
-        flowOnSphere(shot.flow, heldSources);
-      } catch (const NumericalError&) {
-        ++errors.failedShootings[w];
-        continue;
-      }
-      for (size_t h = 0; h < heldSources.size(); ++h) {
-        const double e = sphere::geodesicDistance(heldSources[h], heldTargets[h]);
-        errors.sumSquaredError[w] += e * e;
-        ++errors.predictions[w];
-      }
+  SphereLddmmOptions lddmm = options.lddmm;
+  lddmm.kernelWidth = width;
+  lddmm.landmarkNames.clear();
+  for (int fold = 0; fold < folds; ++fold) {
+    std::vector<Vec3> trainSources, trainTargets, heldSources, heldTargets;
+    for (int k = 0; k < n; ++k) {
+      const bool held = k % folds == fold;
+      (held ? heldSources : trainSources).push_back(sources[k]);
+      (held ? heldTargets : trainTargets).push_back(targets[k]);
+    }
+    ++errors.shootings;
+    try {
+      const SphereLddmmResult shot = shootSphereLandmarks(trainSources, trainTargets, lddmm);
+      flowOnSphere(shot.flow, heldSources);
+    } catch (const NumericalError&) {
+      ++errors.failedShootings;
+      continue;
+    }
+    for (size_t h = 0; h < heldSources.size(); ++h) {
+      const double e = sphere::geodesicDistance(heldSources[h], heldTargets[h]);
+      errors.sumSquaredError += e * e;
+      ++errors.predictions;
     }
   }
-  progress.step(1.0, "kernel selection");
   return errors;
 }
 
-KernelSelection chooseKernelWidth(const std::vector<double>& widths, const std::vector<KernelHoldOutErrors>& errors,
-                                  const KernelSelectionOptions& options) {
+KernelSelection selectKernelWidth(const std::vector<SpecimenLandmarkPairs>& specimens, const std::vector<Vec3>& consensus,
+                                  const KernelSelectionOptions& options, const ParallelFor& parallelFor,
+                                  const Progress& progress) {
   KernelSelection selection;
-  selection.widths = widths;
+  selection.widths = candidateKernelWidths(consensus, options);
   selection.folds = options.folds;
-  selection.rmsError.assign(widths.size(), std::numeric_limits<double>::quiet_NaN());
-  selection.failedShootings.assign(widths.size(), 0);
-  std::vector<double> sum(widths.size(), 0.0);
-  std::vector<int> count(widths.size(), 0);
-  for (const KernelHoldOutErrors& e : errors) {
-    if (e.predictions.empty() && e.shootings == 0) continue;
-    ++selection.specimens;
-    selection.shootings += e.shootings;
-    for (size_t w = 0; w < widths.size(); ++w) {
-      sum[w] += e.sumSquaredError[w];
-      count[w] += e.predictions[w];
-      selection.failedShootings[w] += e.failedShootings[w];
-    }
-  }
+  const size_t widths = selection.widths.size();
+  selection.rmsError.assign(widths, std::numeric_limits<double>::quiet_NaN());
+  selection.failedShootings.assign(widths, 0);
+  const std::vector<int> used = kernelSelectionSpecimens(static_cast<int>(specimens.size()), options.maxSpecimens);
+  selection.specimens = static_cast<int>(used.size());
+  const ParallelFor run = parallelFor ? parallelFor : [](int count, const std::function<void(int)>& job) {
+    for (int i = 0; i < count; ++i) job(i);
+  };
   double best = std::numeric_limits<double>::infinity();
-  for (size_t w = 0; w < widths.size(); ++w) {
-    if (count[w] > 0) selection.rmsError[w] = std::sqrt(sum[w] / count[w]);
-    selection.predictions = std::max(selection.predictions, count[w]);
-    if (selection.failedShootings[w] == 0 && count[w] > 0 && selection.rmsError[w] < best) {
+  int worse = 0;
+  for (size_t w = 0; w < widths && worse < std::max(1, options.stopAfterWorse); ++w) {
+    progress.step(static_cast<double>(w) / widths, "kernel selection");
+    std::vector<KernelHoldOutErrors> errors(used.size());
+    run(static_cast<int>(used.size()), [&](int k) {
+      const SpecimenLandmarkPairs& s = specimens[used[k]];
+      errors[k] = kernelHoldOutErrors(s.sources, s.targets, selection.widths[w], options);
+    });
+    double sum = 0.0;
+    int count = 0;
+    for (const KernelHoldOutErrors& e : errors) {  // specimen order: independent of the threads
+      sum += e.sumSquaredError;
+      count += e.predictions;
+      selection.failedShootings[w] += e.failedShootings;
+      selection.shootings += e.shootings;
+    }
+    if (count > 0) selection.rmsError[w] = std::sqrt(sum / count);
+    selection.predictions = std::max(selection.predictions, count);
+    if (selection.failedShootings[w] == 0 && count > 0 && selection.rmsError[w] < best) {
       best = selection.rmsError[w];
       selection.chosen = static_cast<int>(w);
+      worse = 0;
+    } else if (selection.chosen >= 0) {
+      ++worse;
     }
   }
   if (selection.chosen < 0) {
@@ -106,7 +111,8 @@ KernelSelection chooseKernelWidth(const std::vector<double>& widths, const std::
             << " specimens; every width had failed shootings or nothing to predict). Set settings.kernel_width by hand.";
     throw NumericalError(message.str());
   }
-  selection.width = widths[selection.chosen];
+  selection.width = selection.widths[selection.chosen];
+  progress.step(1.0, "kernel selection");
   return selection;
 }
 

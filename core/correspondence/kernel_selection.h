@@ -11,6 +11,7 @@
 // (specimen, held-out landmark) wins: the kernel that best predicts how the sphere moves between
 // the landmarks, which is what the remeshes depend on. A width at which any shooting fails is not
 // chosen. Deterministic: fixed folds, fixed specimen subset, sums in specimen order.
+#include <functional>
 #include <vector>
 
 #include "core/common/progress.h"
@@ -26,6 +27,7 @@ struct KernelSelectionOptions {
   double maxWidth = 4.0;  // chordal; 2 already spans the sphere
   int folds = 5;          // K (leave-one-out when a specimen has at most K landmarks)
   int maxSpecimens = 6;   // at most this many specimens, evenly spaced in the given order
+  int stopAfterWorse = 2; // stop after this many consecutive candidates worse than the best
   SphereLddmmOptions lddmm;  // tolerances and step limits of the hold-out shootings (width ignored)
 };
 
@@ -36,37 +38,47 @@ std::vector<double> candidateKernelWidths(const std::vector<Vec3>& consensus, co
 // last included).
 std::vector<int> kernelSelectionSpecimens(int count, int maxSpecimens);
 
-// One specimen's hold-out errors at every width.
+// One specimen's hold-out errors at one width.
 struct KernelHoldOutErrors {
-  std::vector<double> sumSquaredError;  // per width: sum of squared geodesic errors (rad^2)
-  std::vector<int> predictions;         // per width: held-out landmarks predicted
-  std::vector<int> failedShootings;     // per width: shootings that failed (NumericalError)
+  double sumSquaredError = 0.0;  // sum of squared geodesic errors (rad^2)
+  int predictions = 0;           // held-out landmarks predicted
+  int failedShootings = 0;       // shootings that failed (NumericalError)
   int shootings = 0;
 };
 
 // `sources` -> `targets` are one specimen's present landmarks (unit vectors). Fewer than two
 // landmarks: no prediction (all zero).
 KernelHoldOutErrors kernelHoldOutErrors(const std::vector<Vec3>& sources, const std::vector<Vec3>& targets,
-                                        const std::vector<double>& widths, const KernelSelectionOptions& options,
-                                        const Progress& progress = {});
+                                        double width, const KernelSelectionOptions& options);
 
 struct KernelSelection {
-  std::vector<double> widths;          // the candidates
-  std::vector<double> rmsError;        // per width: pooled RMS hold-out error (rad)
+  std::vector<double> widths;          // the candidates, ascending
+  std::vector<double> rmsError;        // per width: pooled RMS hold-out error (rad); NaN: not evaluated
   std::vector<int> failedShootings;    // per width
   double width = 0.0;                  // the chosen one
   int chosen = -1;                     // its index
   int specimens = 0;                   // specimens used
   int folds = 0;
-  int predictions = 0;                 // held-out landmarks per width, summed over specimens
+  int predictions = 0;                 // held-out landmarks per evaluated width, summed over specimens
   int shootings = 0;
-  double seconds = 0.0;                // filled by the caller that times it
+  double seconds = 0.0;
 };
 
-// Pools the per-specimen errors (in the given order) and picks the width with the smallest RMS
-// error among those without failed shootings (ties: the smaller width). NumericalError when every
-// width failed or nothing could be predicted.
-KernelSelection chooseKernelWidth(const std::vector<double>& widths, const std::vector<KernelHoldOutErrors>& errors,
-                                  const KernelSelectionOptions& options);
+// Runs job(i) for i in [0, count), possibly on several threads (each job writes only its slot).
+using ParallelFor = std::function<void(int count, const std::function<void(int index)>& job)>;
+
+struct SpecimenLandmarkPairs {
+  std::vector<Vec3> sources, targets;  // present landmarks: sphere images g_i(f_i(l_ij)) and c_j
+};
+
+// Evaluates the candidates in ascending order over the specimens of kernelSelectionSpecimens and
+// picks the one with the smallest pooled RMS error among those without failed shootings (ties: the
+// smaller width). The pooled error of a specimen sample is, in practice, unimodal in the width: once
+// `stopAfterWorse` consecutive candidates are worse than the best so far, the wider ones are not
+// evaluated (they cost the most: more landmarks in each kernel's support). NumericalError when no
+// candidate could be chosen.
+KernelSelection selectKernelWidth(const std::vector<SpecimenLandmarkPairs>& specimens, const std::vector<Vec3>& consensus,
+                                  const KernelSelectionOptions& options, const ParallelFor& parallelFor = {},
+                                  const Progress& progress = {});
 
 }  // namespace ms

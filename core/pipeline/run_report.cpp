@@ -116,6 +116,7 @@ nlohmann::json buildRunReport(const ProjectResults& results) {
       entry["refinement"] = {{"distance_to_mean", r->distanceToMean},
                              {"distance_to_mean_before", r->distanceToMean.front()},
                              {"distance_to_mean_after", r->distanceToMean.back()},
+                             {"distance_to_target", r->distanceToTarget},
                              {"accepted_steps", r->acceptedSteps},
                              {"landmark_residual_rad", r->landmarkResidual},
                              {"mesh_landmark_residual_rad", r->meshLandmarkResidual},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "core/correspondence/sphere_geometry.h"
 #include "core/mesh/surface_point.h"
@@ -35,14 +36,15 @@ void chooseSampleKernelWidth(SampleAlignment& alignment, const std::vector<const
   const auto start = std::chrono::steady_clock::now();
   KernelSelectionOptions options;
   options.lddmm = lddmm;
-  const std::vector<double> widths = candidateKernelWidths(consensus, options);
-  const std::vector<int> used = kernelSelectionSpecimens(static_cast<int>(mapped.size()), options.maxSpecimens);
-  std::vector<KernelHoldOutErrors> errors(used.size());
-  forEachSpecimen(static_cast<int>(used.size()), workers, progress, "kernel selection", [&](int k, const Progress& p) {
-    const SpecimenFlow inputs = flowInputs(*mapped[used[k]], alignment.procrustes.rotations[used[k]], consensus, 0.0);
-    errors[k] = kernelHoldOutErrors(inputs.sources, inputs.targets, widths, options, p);
-  });
-  KernelSelection selection = chooseKernelWidth(widths, errors, options);
+  std::vector<SpecimenLandmarkPairs> pairs;
+  for (size_t k = 0; k < mapped.size(); ++k) {
+    SpecimenFlow inputs = flowInputs(*mapped[k], alignment.procrustes.rotations[k], consensus, 0.0);
+    pairs.push_back({std::move(inputs.sources), std::move(inputs.targets)});
+  }
+  const ParallelFor onWorkers = [&](int count, const std::function<void(int)>& job) {
+    forEachSpecimen(count, workers, {}, "kernel selection", [&](int i, const Progress&) { job(i); });
+  };
+  KernelSelection selection = selectKernelWidth(pairs, consensus, options, onWorkers, progress);
   selection.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   alignment.kernelWidth = selection.width;
   alignment.kernelWidthSource = "settings.kernel_selection cross_validation: the candidate width with the smallest "
@@ -54,6 +56,9 @@ void refineSample(const std::vector<SpecimenResults*>& specimens, const Triangle
                   const std::vector<Vec3>& consensus, int iterations, int workers, const Progress& progress) {
   GroupwiseRefinementOptions options;
   options.iterations = iterations;
+  // The field's centres stay coarser than the samples it is fitted on (at least 4x fewer).
+  const int samplingLevel = static_cast<int>(std::lround(std::log((samplingSphere.vertexCount() - 2) / 10.0) / std::log(4.0)));
+  options.basisLevel = std::max(0, std::min(options.basisLevel, std::min(options.fitLevel, samplingLevel) - 1));
   const SlidingField basis = makeSlidingField(consensus, options);
   const size_t n = specimens.size();
   std::vector<SpecimenRefinement> refined(n);
@@ -63,6 +68,8 @@ void refineSample(const std::vector<SpecimenResults*>& specimens, const Triangle
     refined[i].remesh = *specimens[i]->remesh;
     reached[i] = specimens[i]->flow->lddmm.reached;
   }
+  std::vector<const std::vector<std::optional<Vec3>>*> landmarks(n);
+  for (size_t i = 0; i < n; ++i) landmarks[i] = &specimens[i]->input.landmarkPositions;
   std::vector<const std::vector<Vec3>*> remeshes(n);
   for (size_t i = 0; i < n; ++i) remeshes[i] = &refined[i].remesh.remesh.vertices;
   for (int iteration = 0; iteration < iterations; ++iteration) {
@@ -71,8 +78,10 @@ void refineSample(const std::vector<SpecimenResults*>& specimens, const Triangle
     for (size_t i = 0; i < n; ++i) refined[i].distanceToMean.push_back(mean.distances[i]);
     forEachSpecimen(static_cast<int>(n), workers, p, "refinement", [&](int i, const Progress& sp) {
       const SpecimenResults& s = *specimens[i];
-      RefinementStep step = refineSpecimenStep(s.input.surface, refined[i].mapped, *remeshes[i], samplingSphere, mean,
-                                               i, basis, options, sp);
+      const std::vector<Vec3> wanted = groupwiseTargets(remeshes, landmarks, i);
+      RefinementStep step =
+          refineSpecimenStep(s.input.surface, refined[i].mapped, *remeshes[i], wanted, samplingSphere, basis, options, sp);
+      refined[i].distanceToTarget.emplace_back(step.distanceBefore, step.distanceAfter);
       if (!step.accepted) return;
       refined[i].mapped = std::move(step.sphere);
       refined[i].remesh.remesh = std::move(step.resampled.remesh);

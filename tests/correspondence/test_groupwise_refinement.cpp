@@ -1,7 +1,9 @@
 // Group-wise refinement (groupwise_refinement.h): copies of one bumpy surface whose spherical maps
 // are distorted between the landmarks by known smooth diffeomorphisms. The refinement must bring
 // the remeshes closer to the truth (every copy's remesh equal to the undistorted one) and to their
-// mean, never move a landmark (bit for bit) and never fold a triangle, on every step.
+// mean, never move a landmark (bit for bit) and never fold a triangle, on every step. The copies are
+// congruent, so the landmark splines between them are the identity and the group's target is the
+// average of the other copies' remeshes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include "core/correspondence/sphere_geometry.h"
 #include "core/mesh/icosphere.h"
 #include "core/mesh/sphere_folds.h"
+#include "core/mesh/surface_point.h"
 
 namespace ms {
 namespace {
@@ -27,12 +30,6 @@ std::vector<Vec3> landmarkPoints() {
   std::vector<Vec3> points = {Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0),
                               Vec3(0, -1, 0)};
   return points;
-}
-
-double rmsDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  double sum = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]).squaredNorm();
-  return std::sqrt(sum / a.size());
 }
 
 TEST(GroupwiseRefinement, SlidesTowardsTheTruthWithoutMovingLandmarksOrFolding) {
@@ -69,14 +66,25 @@ TEST(GroupwiseRefinement, SlidesTowardsTheTruthWithoutMovingLandmarksOrFolding) 
   for (const auto& r : remeshes) truthBefore += rmsDistance(r, truthRemesh.vertices) / count;
   const std::vector<Vec3> start0 = spheres[0];
 
+  // The specimens' landmarks in 3D: the surface at the landmark directions (the distortions
+  // leave them in place) plus the surface points of a few more sphere directions per specimen.
+  std::vector<std::vector<std::optional<Vec3>>> landmarks3d(count);
+  for (int i = 0; i < count; ++i)
+    for (const Vec3& c : landmarks) {
+      const SphereLocation at = SpherePointLocator(spheres[i], surface.triangles).locate(c);
+      landmarks3d[i].push_back(evaluateSurfacePoint(surface, SurfacePoint{at.triangle, at.barycentric}));
+    }
+  std::vector<const std::vector<std::optional<Vec3>>*> landmarkPointers;
+  for (const auto& l : landmarks3d) landmarkPointers.push_back(&l);
+
   double meanBefore = 0.0, meanAfter = 0.0;
   int accepted = 0;
   for (int iteration = 0; iteration < 3; ++iteration) {
     const RefinementMean mean = refinementMean(pointers, options.procrustesIterations);
     for (int i = 0; i < count; ++i) {
       if (iteration == 0) meanBefore += mean.distances[i] / count;
-      const RefinementStep step =
-          refineSpecimenStep(surface, spheres[i], remeshes[i], sampling, mean, i, basis, options);
+      const std::vector<Vec3> wanted = groupwiseTargets(pointers, landmarkPointers, i);
+      const RefinementStep step = refineSpecimenStep(surface, spheres[i], remeshes[i], wanted, sampling, basis, options);
       if (!step.accepted) continue;
       ++accepted;
       EXPECT_LT(step.distanceAfter, step.distanceBefore);

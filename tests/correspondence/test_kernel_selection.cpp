@@ -43,22 +43,32 @@ std::vector<Vec3> shotTargets(const std::vector<Vec3>& sources, double w0, int c
   return landmark_hamiltonian::integrate(WendlandKernel{w0}, 128, sources, momenta).reached;
 }
 
+bool underAddressSanitizer() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#else
+  return false;
+#endif
+}
+
 TEST(KernelSelection, PicksTheWidthTheDisplacementsWereGeneratedWith) {
+  if (underAddressSanitizer()) GTEST_SKIP() << "about 150 LDDMM shootings: too slow under ASan";
   std::mt19937_64 random(17);
   const std::vector<Vec3> consensus = jitteredFibonacci(20, random);
   KernelSelectionOptions options;
+  options.stopAfterWorse = 99;  // every candidate, so that the comparison below covers them all
   const std::vector<double> widths = candidateKernelWidths(consensus, options);
   ASSERT_GE(widths.size(), 5u);
   for (int truth : {1, 3}) {
     const double w0 = widths[truth];
-    std::vector<KernelHoldOutErrors> errors;
+    std::vector<SpecimenLandmarkPairs> specimens;
     for (int specimen = 0; specimen < 2; ++specimen) {
-      // The specimen's sphere landmarks are the consensus moved back along a geodesic of width w0.
-      const std::vector<Vec3> sources = shotTargets(consensus, w0, 2, 0.12, random);
-      errors.push_back(kernelHoldOutErrors(sources, consensus, widths, options));
+      // The specimen's sphere landmarks are the consensus moved along a geodesic of width w0.
+      specimens.push_back({shotTargets(consensus, w0, 2, 0.12, random), consensus});
     }
-    const KernelSelection selection = chooseKernelWidth(widths, errors, options);
+    const KernelSelection selection = selectKernelWidth(specimens, consensus, options);
     EXPECT_LE(std::abs(selection.chosen - truth), 1) << "generated with width " << w0 << ", chose " << selection.width;
+    RecordProperty("chosen_for_" + std::to_string(truth), selection.chosen);
     EXPECT_EQ(selection.specimens, 2);
     EXPECT_EQ(selection.shootings, 2 * 5 * static_cast<int>(widths.size()));
     for (size_t w = 0; w < widths.size(); ++w) {
@@ -66,6 +76,20 @@ TEST(KernelSelection, PicksTheWidthTheDisplacementsWereGeneratedWith) {
       EXPECT_GE(selection.rmsError[w], selection.rmsError[selection.chosen]);
     }
   }
+}
+
+TEST(KernelSelection, StopsWhenWiderCandidatesKeepGettingWorse) {
+  std::mt19937_64 random(23);
+  const std::vector<Vec3> consensus = jitteredFibonacci(8, random);
+  KernelSelectionOptions options;
+  const std::vector<double> widths = candidateKernelWidths(consensus, options);
+  const std::vector<SpecimenLandmarkPairs> specimens = {{shotTargets(consensus, widths[0], 1, 0.1, random), consensus}};
+  const KernelSelection selection = selectKernelWidth(specimens, consensus, options);
+  int evaluated = 0;
+  for (double e : selection.rmsError) evaluated += std::isfinite(e) ? 1 : 0;
+  EXPECT_EQ(selection.shootings, 5 * evaluated);
+  // Not evaluated only after stopAfterWorse worse ones following the best.
+  EXPECT_TRUE(evaluated == static_cast<int>(widths.size()) || evaluated == selection.chosen + 1 + options.stopAfterWorse);
 }
 
 TEST(KernelSelection, CandidatesAreTheFactorsTimesTheLandmarkSpacingWithinTheLimit) {
@@ -91,11 +115,11 @@ TEST(KernelSelection, IdenticalLandmarksPredictExactlyAtEveryWidth) {
   std::mt19937_64 random(5);
   const std::vector<Vec3> consensus = jitteredFibonacci(8, random);
   KernelSelectionOptions options;
-  const std::vector<double> widths = candidateKernelWidths(consensus, options);
-  const KernelHoldOutErrors errors = kernelHoldOutErrors(consensus, consensus, widths, options);
-  for (size_t w = 0; w < widths.size(); ++w) {
-    EXPECT_EQ(errors.sumSquaredError[w], 0.0);
-    EXPECT_EQ(errors.predictions[w], 8);
+  for (double width : candidateKernelWidths(consensus, options)) {
+    const KernelHoldOutErrors errors = kernelHoldOutErrors(consensus, consensus, width, options);
+    EXPECT_EQ(errors.sumSquaredError, 0.0);
+    EXPECT_EQ(errors.predictions, 8);
+    EXPECT_EQ(errors.shootings, 5);
   }
 }
 

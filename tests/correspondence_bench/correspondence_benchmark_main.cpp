@@ -4,6 +4,7 @@
 //
 //   correspondence-benchmark [--base MESH] [--specimens N] [--base-vertices V] [--level L]
 //       [--landmarks 6,12,30,60] [--seed S] [--kernel-width W] [--workers N] [--keep DIR]
+//       [--kernel-selection cross_validation|nearest_neighbour_rule] [--refinement ITERATIONS]
 //       [--write-doc docs/correspondence.md]
 #include <chrono>
 #include <cstdio>
@@ -28,6 +29,7 @@ constexpr const char* kTableEnd = "<!-- /correspondence-benchmark-table -->";
 void usage() {
   std::cerr << "usage: correspondence-benchmark [--base MESH] [--specimens N] [--base-vertices V] [--level L]\n"
                "         [--landmarks 6,12,30,60] [--seed S] [--kernel-width W] [--workers N] [--keep DIR]\n"
+               "         [--kernel-selection cross_validation|nearest_neighbour_rule] [--refinement ITERATIONS]\n"
                "         [--write-doc docs/correspondence.md]\n";
 }
 
@@ -74,6 +76,11 @@ int main(int argc, char** argv) {
       else if (arg == "--landmarks") measure.landmarkCounts = parseCounts(value);
       else if (arg == "--seed") population.seed = std::stoull(value);
       else if (arg == "--kernel-width") measure.settings.kernelWidth = std::stod(value);
+      else if (arg == "--kernel-selection" && (value == "cross_validation" || value == "nearest_neighbour_rule"))
+        measure.settings.kernelSelection = value == "cross_validation"
+                                               ? ProjectSettings::KernelSelection::CrossValidation
+                                               : ProjectSettings::KernelSelection::NearestNeighbourRule;
+      else if (arg == "--refinement") measure.settings.refinementIterations = std::stoi(value);
       else if (arg == "--workers") measure.analysis.workers = std::stoi(value);
       else if (arg == "--keep") measure.workDir = value;
       else if (arg == "--write-doc") doc = value;

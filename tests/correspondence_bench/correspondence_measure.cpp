@@ -148,9 +148,13 @@ CorrespondenceBenchmarkResult measureCorrespondence(const CorrespondencePopulati
     for (std::size_t i = 0; i < results.specimens.size(); ++i) {
       const SpecimenResults& specimen = results.specimens[i];
       if (!specimen.corresponded()) continue;
-      remeshes[i] = &specimen.remesh->remesh;
+      remeshes[i] = &specimen.outputRemesh().remesh;  // the refined one with settings.refinement
       row.maxLandmarkResidualRad = std::max(row.maxLandmarkResidualRad, specimen.flow->lddmm.landmarkResidual);
       row.foldedTriangles += specimen.flow->folds.foldedTriangles;
+      if (const auto& refined = specimen.refinement) {
+        row.maxLandmarkResidualRad = std::max(row.maxLandmarkResidualRad, refined->landmarkResidual);
+        row.foldedTriangles += refined->folds.foldedTriangles;
+      }
     }
     forEachPair(remeshes, [&](int, int) { ++row.pairs; });
     row.run = summarize(runCorrespondenceErrors(population, remeshes), population.sizeDiagonal);

@@ -35,9 +35,10 @@ TEST(SampleStages, KernelWidthIsChosenByHoldOutPredictionAndReported) {
   ASSERT_GE(chosen, 0);
   EXPECT_EQ(kernel["width"].get<double>(), widths[chosen]);
   EXPECT_EQ(run.kernelWidth, widths[chosen]);
-  for (size_t w = 0; w < widths.size(); ++w)
-    if (!selection["rms_error_rad"][w].is_null())
-      EXPECT_GE(selection["rms_error_rad"][w].get<double>(), selection["rms_error_rad"][chosen].get<double>());
+  for (size_t w = 0; w < widths.size(); ++w) {
+    if (selection["rms_error_rad"][w].is_null()) continue;  // not evaluated (stopped early)
+    EXPECT_GE(selection["rms_error_rad"][w].get<double>(), selection["rms_error_rad"][chosen].get<double>());
+  }
   EXPECT_EQ(selection["specimens"].get<int>(), 4);
   EXPECT_GT(selection["shootings"].get<int>(), 0);
   EXPECT_LE(run.report["totals"]["max_landmark_residual_rad"].get<double>(), 1e-9);
