@@ -76,9 +76,13 @@ void refineSample(const std::vector<SpecimenResults*>& specimens, const Triangle
     const Progress p = progress.sub(iteration / static_cast<double>(iterations), (iteration + 1.0) / iterations);
     const RefinementMean mean = refinementMean(remeshes, options.procrustesIterations);
     for (size_t i = 0; i < n; ++i) refined[i].distanceToMean.push_back(mean.distances[i]);
+    // Every target from this iteration's remeshes, before any specimen moves.
+    std::vector<std::vector<Vec3>> targets(n);
+    forEachSpecimen(static_cast<int>(n), workers, {}, "refinement targets",
+                    [&](int i, const Progress&) { targets[i] = groupwiseTargets(remeshes, landmarks, i); });
     forEachSpecimen(static_cast<int>(n), workers, p, "refinement", [&](int i, const Progress& sp) {
       const SpecimenResults& s = *specimens[i];
-      const std::vector<Vec3> wanted = groupwiseTargets(remeshes, landmarks, i);
+      const std::vector<Vec3>& wanted = targets[i];
       RefinementStep step =
           refineSpecimenStep(s.input.surface, refined[i].mapped, *remeshes[i], wanted, samplingSphere, basis, options, sp);
       refined[i].distanceToTarget.emplace_back(step.distanceBefore, step.distanceAfter);

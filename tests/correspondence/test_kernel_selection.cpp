@@ -59,7 +59,7 @@ TEST(KernelSelection, PicksTheWidthTheDisplacementsWereGeneratedWith) {
   options.stopAfterWorse = 99;  // every candidate, so that the comparison below covers them all
   const std::vector<double> widths = candidateKernelWidths(consensus, options);
   ASSERT_GE(widths.size(), 5u);
-  for (int truth : {1, 3}) {
+  for (int truth : {2, 3}) {
     const double w0 = widths[truth];
     std::vector<SpecimenLandmarkPairs> specimens;
     for (int specimen = 0; specimen < 2; ++specimen) {

@@ -199,5 +199,40 @@ TEST(CorrespondenceBenchmark, MeasuresRunAndTheThinPlateSplineOnTheBrain) {
   // on this branch it does not yet hold (docs/correspondence.md, "Correspondence benchmark").
 }
 
+// Issue 17 on the smallest case: the group-wise refinement (settings.refinement) brings `run` far
+// closer to the truth at 6 and 30 landmarks, with every landmark exact and no fold. It does not
+// yet beat TPS + closest point on this population (docs/correspondence.md, "Correspondence
+// benchmark"), so that is recorded, not asserted. The kernel is the nearest-neighbour rule in both
+// runs (the selection's 30-landmark shootings would double the test's time; it is measured by the
+// benchmark program).
+TEST(CorrespondenceBenchmark, RefinementBringsRunCloserToTheTruthOnTheBrain) {
+  const fs::path brain = brainSurface();
+  if (brain.empty()) GTEST_SKIP() << "../shared/data/conformal-benchmark/brain.ply is absent";
+  if (underAddressSanitizer()) GTEST_SKIP() << "two whole `run`s of 3 specimens are too slow under ASan";
+  PopulationOptions options;
+  options.specimens = 3;
+  options.baseVertices = 2000;
+  options.landmarks = 30;
+  const CorrespondencePopulation population = makePopulation(readMesh(brain), options);
+  CorrespondenceMeasureOptions measure;
+  measure.landmarkCounts = {6, 30};
+  measure.settings.samplingLevel = 3;
+  measure.settings.kernelSelection = ProjectSettings::KernelSelection::NearestNeighbourRule;
+  const CorrespondenceBenchmarkResult plain = measureCorrespondence(population, measure);
+  measure.settings.refinementIterations = 3;
+  const CorrespondenceBenchmarkResult refined = measureCorrespondence(population, measure);
+  ASSERT_EQ(refined.rows.size(), 2u);
+  for (size_t r = 0; r < refined.rows.size(); ++r) {
+    const LandmarkCountResult& row = refined.rows[r];
+    SCOPED_TRACE(std::to_string(row.landmarks) + " landmarks");
+    EXPECT_TRUE(row.failed.empty());
+    EXPECT_LE(row.maxLandmarkResidualRad, 1e-9);
+    EXPECT_EQ(row.foldedTriangles, 0);
+    EXPECT_LT(row.run.millimetres.mean, 0.75 * plain.rows[r].run.millimetres.mean);
+    RecordProperty("run_over_tps_" + std::to_string(row.landmarks) + "_landmarks",
+                   std::to_string(row.run.millimetres.mean / row.thinPlateSpline.millimetres.mean));
+  }
+}
+
 }  // namespace
 }  // namespace ms::bench

@@ -1,7 +1,8 @@
 // The sample-wide steps of the run pipeline: the kernel width chosen by hold-out prediction (in
 // report.json, fixed by settings.kernel_width, the former rule by settings.kernel_selection), and
-// the group-wise refinement (settings.refinement): it lowers every specimen's distance to the mean,
-// moves no landmark and folds no triangle; the output folder holds the refined maps.
+// the group-wise refinement (settings.refinement): it lowers every specimen's distance to the group's
+// target, moves no landmark and folds no triangle; the output folder holds the refined maps, the
+// same as the analysis object's (the refinement does not depend on the threads).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -55,7 +56,7 @@ TEST(SampleStages, KernelWidthIsChosenByHoldOutPredictionAndReported) {
   EXPECT_EQ(rule.kernelWidth, defaultSphereKernelWidth(rule.consensus));
 }
 
-TEST(SampleStages, RefinementLowersTheDistanceToTheMeanWithoutMovingLandmarksOrFolding) {
+TEST(SampleStages, RefinementLowersTheDistanceToTheTargetWithoutMovingLandmarksOrFolding) {
   const fs::path root = freshFolder("refinement");
   Project project = test::smallSample(root / "project", 4);
   project.settings.kernelWidth = 1.0;  // the refinement is tested, not the selection
@@ -66,8 +67,12 @@ TEST(SampleStages, RefinementLowersTheDistanceToTheMeanWithoutMovingLandmarksOrF
   for (const nlohmann::json& s : run.report["specimens"]) {
     const nlohmann::json& r = s["refinement"];
     const std::vector<double> distances = r["distance_to_mean"].get<std::vector<double>>();
-    ASSERT_EQ(distances.size(), 3u);
-    EXPECT_LT(r["distance_to_mean_after"].get<double>(), r["distance_to_mean_before"].get<double>()) << s["id"];
+    ASSERT_EQ(distances.size(), 3u);  // the Procrustes distance to the mean, reported beside
+    // Every step lowers the distance to the group's target (refused otherwise).
+    const auto steps = r["distance_to_target"].get<std::vector<std::pair<double, double>>>();
+    ASSERT_EQ(steps.size(), 2u);
+    for (const auto& [before, after] : steps) EXPECT_LE(after, before) << s["id"];
+    EXPECT_LT(steps.back().second, steps.front().first) << s["id"];
     EXPECT_GE(r["accepted_steps"].get<int>(), 1) << s["id"];
     EXPECT_LE(r["landmark_residual_rad"].get<double>(), 1e-9) << s["id"];
     EXPECT_EQ(r["folded_triangles"].get<int>(), 0) << s["id"];
