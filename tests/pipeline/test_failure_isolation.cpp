@@ -104,7 +104,10 @@ CorrespondencePipelineOptions withNoStepBudget() {
 
 TEST(FailureIsolation, FewerThanTwoSurvivorsIsATypedErrorNamingEveryFailureAndWritesNothing) {
   const fs::path root = freshFolder("too_few");
-  const Project project = smallSample(root / "project");
+  Project project = smallSample(root / "project");
+  // The width by the fixed rule: the hold-out shootings of the selection would fail first, with the
+  // selection's own error (the failures of the specimens' own matching are what is tested here).
+  project.settings.kernelSelection = ProjectSettings::KernelSelection::NearestNeighbourRule;
   const fs::path out = root / "out";
   try {
     runCorrespondencePipeline(project, out, withNoStepBudget());

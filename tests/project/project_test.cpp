@@ -159,6 +159,43 @@ TEST(Project, EveryProblemIsReportedInOneError) {
   }
 }
 
+// The correspondence settings of issue 17: absent = the defaults of earlier projects' files (the
+// width chosen from the data, no refinement); set ones round-trip; bad ones are named.
+TEST(Project, KernelSelectionAndRefinementSettingsRoundTripAndAreChecked) {
+  const fs::path folder = scratchFolder();
+  const ms::Project defaults = ms::loadProject(writeValidProject(folder));
+  EXPECT_EQ(defaults.settings.kernelSelection, ms::ProjectSettings::KernelSelection::CrossValidation);
+  EXPECT_EQ(defaults.settings.refinementIterations, 0);
+  const nlohmann::json plain = ms::projectToJson(defaults, folder);
+  EXPECT_FALSE(plain["settings"].contains("kernel_selection"));
+  EXPECT_FALSE(plain["settings"].contains("refinement"));
+
+  nlohmann::json json = plain;
+  json["settings"]["kernel_selection"] = "nearest_neighbour_rule";
+  json["settings"]["refinement"] = {{"iterations", 5}};
+  const ms::Project set = ms::parseProject(json.dump(), folder / "project.json", false);
+  EXPECT_EQ(set.settings.kernelSelection, ms::ProjectSettings::KernelSelection::NearestNeighbourRule);
+  EXPECT_EQ(set.settings.refinementIterations, 5);
+  const nlohmann::json written = ms::projectToJson(set, folder);
+  EXPECT_EQ(written["settings"]["kernel_selection"], "nearest_neighbour_rule");
+  EXPECT_EQ(written["settings"]["refinement"]["iterations"], 5);
+  json["settings"]["refinement"] = true;
+  EXPECT_EQ(ms::parseProject(json.dump(), folder / "project.json", false).settings.refinementIterations, 3);
+
+  json["settings"]["kernel_selection"] = "widest";
+  json["settings"]["refinement"] = {{"iterations", 99}, {"speed", 1}};
+  try {
+    ms::parseProject(json.dump(), folder / "project.json", false);
+    FAIL() << "expected InvalidInputError";
+  } catch (const ms::InvalidInputError& e) {
+    const std::string message = e.what();
+    for (const char* expected : {"\"kernel_selection\" must be \"cross_validation\" or \"nearest_neighbour_rule\"",
+                                 "\"refinement\"/\"iterations\" must be an integer 0..20",
+                                 "\"refinement\" has the unknown key \"speed\""})
+      EXPECT_NE(message.find(expected), std::string::npos) << "missing '" << expected << "' in:\n" << message;
+  }
+}
+
 TEST(Project, BadJsonNamesLineAndColumn) {
   const fs::path folder = scratchFolder();
   const fs::path file = folder / "broken.json";
