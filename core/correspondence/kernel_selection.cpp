@@ -58,6 +58,7 @@ KernelHoldOutErrors kernelHoldOutErrors(const std::vector<Vec3>& sources, const 
     for (size_t h = 0; h < heldSources.size(); ++h) {
       const double e = sphere::geodesicDistance(heldSources[h], heldTargets[h]);
       errors.sumSquaredError += e * e;
+      errors.sumFourthPower += e * e * e * e;
       ++errors.predictions;
     }
   }
@@ -78,8 +79,15 @@ KernelSelection selectKernelWidth(const std::vector<SpecimenLandmarkPairs>& spec
   const ParallelFor run = parallelFor ? parallelFor : [](int count, const std::function<void(int)>& job) {
     for (int i = 0; i < count; ++i) job(i);
   };
-  double best = std::numeric_limits<double>::infinity();
-  int worse = 0;
+  // Mean squared error per width and its standard error; the least failed shootings first.
+  std::vector<double> mse(widths, std::numeric_limits<double>::infinity()), standardError(widths, 0.0);
+  int best = -1, worse = 0;
+  const auto better = [&](size_t w, int than) {
+    if (than < 0) return true;
+    if (selection.failedShootings[w] != selection.failedShootings[than])
+      return selection.failedShootings[w] < selection.failedShootings[than];
+    return mse[w] < mse[than];
+  };
   for (size_t w = 0; w < widths && worse < std::max(1, options.stopAfterWorse); ++w) {
     progress.step(static_cast<double>(w) / widths, "kernel selection");
     std::vector<KernelHoldOutErrors> errors(used.size());
@@ -87,30 +95,44 @@ KernelSelection selectKernelWidth(const std::vector<SpecimenLandmarkPairs>& spec
       const SpecimenLandmarkPairs& s = specimens[used[k]];
       errors[k] = kernelHoldOutErrors(s.sources, s.targets, selection.widths[w], options);
     });
-    double sum = 0.0;
+    double sum = 0.0, fourth = 0.0;
     int count = 0;
     for (const KernelHoldOutErrors& e : errors) {  // specimen order: independent of the threads
       sum += e.sumSquaredError;
+      fourth += e.sumFourthPower;
       count += e.predictions;
       selection.failedShootings[w] += e.failedShootings;
       selection.shootings += e.shootings;
     }
-    if (count > 0) selection.rmsError[w] = std::sqrt(sum / count);
     selection.predictions = std::max(selection.predictions, count);
-    if (selection.failedShootings[w] == 0 && count > 0 && selection.rmsError[w] < best) {
-      best = selection.rmsError[w];
-      selection.chosen = static_cast<int>(w);
+    if (count == 0) {
+      ++worse;
+      continue;
+    }
+    mse[w] = sum / count;
+    standardError[w] = std::sqrt(std::max(0.0, fourth / count - mse[w] * mse[w]) / count);
+    selection.rmsError[w] = std::sqrt(mse[w]);
+    if (better(w, best)) {
+      best = static_cast<int>(w);
       worse = 0;
-    } else if (selection.chosen >= 0) {
+    } else {
       ++worse;
     }
   }
-  if (selection.chosen < 0) {
+  if (best < 0) {
     std::ostringstream message;
-    message << "Kernel selection: no candidate width predicted the held-out landmarks (" << selection.specimens
-            << " specimens; every width had failed shootings or nothing to predict). Set settings.kernel_width by hand.";
+    message << "Kernel selection: no candidate width predicted a held-out landmark (" << selection.specimens
+            << " specimens; every hold-out shooting failed). Set settings.kernel_width by hand.";
     throw NumericalError(message.str());
   }
+  // The one-standard-error rule (Breiman, Friedman, Olshen & Stone 1984, Sec. 3.4.3): the widest
+  // candidate, as good as the best within the best's standard error and with no more failures, is
+  // the smoother map with a prediction error not distinguishable from the best.
+  selection.chosen = selection.best = best;
+  for (size_t w = best + 1; w < widths; ++w)
+    if (std::isfinite(mse[w]) && selection.failedShootings[w] <= selection.failedShootings[best] &&
+        mse[w] <= mse[best] + standardError[best])
+      selection.chosen = static_cast<int>(w);
   selection.width = selection.widths[selection.chosen];
   progress.step(1.0, "kernel selection");
   return selection;

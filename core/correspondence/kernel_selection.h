@@ -41,6 +41,7 @@ std::vector<int> kernelSelectionSpecimens(int count, int maxSpecimens);
 // One specimen's hold-out errors at one width.
 struct KernelHoldOutErrors {
   double sumSquaredError = 0.0;  // sum of squared geodesic errors (rad^2)
+  double sumFourthPower = 0.0;   // sum of their squares (the spread of the squared errors)
   int predictions = 0;           // held-out landmarks predicted
   int failedShootings = 0;       // shootings that failed (NumericalError)
   int shootings = 0;
@@ -57,6 +58,7 @@ struct KernelSelection {
   std::vector<int> failedShootings;    // per width
   double width = 0.0;                  // the chosen one
   int chosen = -1;                     // its index
+  int best = -1;                       // the index of the smallest error (chosen >= best)
   int specimens = 0;                   // specimens used
   int folds = 0;
   int predictions = 0;                 // held-out landmarks per evaluated width, summed over specimens
@@ -71,12 +73,14 @@ struct SpecimenLandmarkPairs {
   std::vector<Vec3> sources, targets;  // present landmarks: sphere images g_i(f_i(l_ij)) and c_j
 };
 
-// Evaluates the candidates in ascending order over the specimens of kernelSelectionSpecimens and
-// picks the one with the smallest pooled RMS error among those without failed shootings (ties: the
-// smaller width). The pooled error of a specimen sample is, in practice, unimodal in the width: once
-// `stopAfterWorse` consecutive candidates are worse than the best so far, the wider ones are not
-// evaluated (they cost the most: more landmarks in each kernel's support). NumericalError when no
-// candidate could be chosen.
+// Evaluates the candidates in ascending order over the specimens of kernelSelectionSpecimens. The
+// best is the one with the fewest failed hold-out shootings, then the smallest pooled mean squared
+// error; the chosen one is the widest candidate with no more failures whose mean squared error is
+// within one standard error of the best's (the one-standard-error rule: the smoothest map whose
+// prediction error cannot be told from the best). The pooled error is, in practice, unimodal in the
+// width: once `stopAfterWorse` consecutive candidates are worse than the best so far, the wider ones
+// are not evaluated (they cost the most: more landmarks in each kernel's support). NumericalError
+// when every hold-out shooting failed.
 KernelSelection selectKernelWidth(const std::vector<SpecimenLandmarkPairs>& specimens, const std::vector<Vec3>& consensus,
                                   const KernelSelectionOptions& options, const ParallelFor& parallelFor = {},
                                   const Progress& progress = {});

@@ -49,6 +49,8 @@ nlohmann::json buildRunReport(const ProjectResults& results) {
                                      {"rms_error_rad", rms},
                                      {"failed_shootings", selection->failedShootings},
                                      {"chosen_index", selection->chosen},
+                                     {"best_index", selection->best},
+                                     {"rule", "widest within one standard error of the best"},
                                      {"specimens", selection->specimens},
                                      {"folds", selection->folds},
                                      {"predictions_per_width", selection->predictions},

@@ -11,25 +11,13 @@
 #include <random>
 
 #include "core/correspondence/sphere_lddmm.h"
+#include "tests/correspondence/jittered_lattice.h"
 
 namespace {
 
 using ms::Vec3;
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::vector<Vec3> fibonacciLattice(int n, std::mt19937_64& random) {
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
-  const double golden = kPi * (3.0 - std::sqrt(5.0));
-  std::vector<Vec3> points;
-  for (int k = 0; k < n; ++k) {
-    const double z = 1.0 - 2.0 * (k + 0.5 + jitter(random)) / n;
-    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    const double angle = golden * k + jitter(random);
-    points.push_back(Vec3(r * std::cos(angle), r * std::sin(angle), z).normalized());
-  }
-  return points;
-}
 
 // The specimen: a twist by `twist` * z about the z axis, then every landmark moved by up to
 // `noise` rad in a random tangent direction.
@@ -52,7 +40,7 @@ std::vector<Vec3> farSpecimen(const std::vector<Vec3>& consensus, double twist, 
 void BM_ShootingFarFromConsensus(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   std::mt19937_64 random(11);
-  const std::vector<Vec3> consensus = fibonacciLattice(n, random);
+  const std::vector<Vec3> consensus = ms::test::jitteredFibonacciLattice(n, random);
   const double spacing = std::sqrt(4.0 * kPi / n);
   const std::vector<Vec3> specimen = farSpecimen(consensus, 30.0 * kPi / 180.0, 0.1 * spacing, random);
   ms::SphereLddmmResult result;

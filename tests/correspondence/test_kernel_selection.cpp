@@ -9,24 +9,10 @@
 #include "core/correspondence/kernel_selection.h"
 #include "core/correspondence/landmark_hamiltonian.h"
 #include "core/correspondence/sphere_geometry.h"
+#include "tests/correspondence/jittered_lattice.h"
 
 namespace ms {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-std::vector<Vec3> jitteredFibonacci(int n, std::mt19937_64& random) {
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
-  const double golden = kPi * (3.0 - std::sqrt(5.0));
-  std::vector<Vec3> points;
-  for (int k = 0; k < n; ++k) {
-    const double z = 1.0 - 2.0 * (k + 0.5 + jitter(random)) / n;
-    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    const double angle = golden * k + jitter(random);
-    points.push_back(Vec3(r * std::cos(angle), r * std::sin(angle), z).normalized());
-  }
-  return points;
-}
 
 // A specimen whose landmarks `sources` reach their targets along the geodesic of width w0 with
 // random momenta at every `controlEvery`-th landmark and none at the others: the others are
@@ -54,7 +40,7 @@ bool underAddressSanitizer() {
 TEST(KernelSelection, PicksTheWidthTheDisplacementsWereGeneratedWith) {
   if (underAddressSanitizer()) GTEST_SKIP() << "about 150 LDDMM shootings: too slow under ASan";
   std::mt19937_64 random(17);
-  const std::vector<Vec3> consensus = jitteredFibonacci(20, random);
+  const std::vector<Vec3> consensus = test::jitteredFibonacciLattice(20, random);
   KernelSelectionOptions options;
   options.stopAfterWorse = 99;  // every candidate, so that the comparison below covers them all
   const std::vector<double> widths = candidateKernelWidths(consensus, options);
@@ -68,19 +54,20 @@ TEST(KernelSelection, PicksTheWidthTheDisplacementsWereGeneratedWith) {
     }
     const KernelSelection selection = selectKernelWidth(specimens, consensus, options);
     EXPECT_LE(std::abs(selection.chosen - truth), 1) << "generated with width " << w0 << ", chose " << selection.width;
+    EXPECT_GE(selection.chosen, selection.best);
     RecordProperty("chosen_for_" + std::to_string(truth), selection.chosen);
     EXPECT_EQ(selection.specimens, 2);
     EXPECT_EQ(selection.shootings, 2 * 5 * static_cast<int>(widths.size()));
     for (size_t w = 0; w < widths.size(); ++w) {
       EXPECT_EQ(selection.failedShootings[w], 0);
-      EXPECT_GE(selection.rmsError[w], selection.rmsError[selection.chosen]);
+      EXPECT_GE(selection.rmsError[w], selection.rmsError[selection.best]);
     }
   }
 }
 
 TEST(KernelSelection, StopsWhenWiderCandidatesKeepGettingWorse) {
   std::mt19937_64 random(23);
-  const std::vector<Vec3> consensus = jitteredFibonacci(8, random);
+  const std::vector<Vec3> consensus = test::jitteredFibonacciLattice(8, random);
   KernelSelectionOptions options;
   const std::vector<double> widths = candidateKernelWidths(consensus, options);
   const std::vector<SpecimenLandmarkPairs> specimens = {{shotTargets(consensus, widths[0], 1, 0.1, random), consensus}};
@@ -89,12 +76,12 @@ TEST(KernelSelection, StopsWhenWiderCandidatesKeepGettingWorse) {
   for (double e : selection.rmsError) evaluated += std::isfinite(e) ? 1 : 0;
   EXPECT_EQ(selection.shootings, 5 * evaluated);
   // Not evaluated only after stopAfterWorse worse ones following the best.
-  EXPECT_TRUE(evaluated == static_cast<int>(widths.size()) || evaluated == selection.chosen + 1 + options.stopAfterWorse);
+  EXPECT_TRUE(evaluated == static_cast<int>(widths.size()) || evaluated == selection.best + 1 + options.stopAfterWorse);
 }
 
 TEST(KernelSelection, CandidatesAreTheFactorsTimesTheLandmarkSpacingWithinTheLimit) {
   std::mt19937_64 random(3);
-  const std::vector<Vec3> consensus = jitteredFibonacci(6, random);
+  const std::vector<Vec3> consensus = test::jitteredFibonacciLattice(6, random);
   KernelSelectionOptions options;
   const double spacing = defaultSphereKernelWidth(consensus, 1.0);
   const std::vector<double> widths = candidateKernelWidths(consensus, options);
@@ -113,7 +100,7 @@ TEST(KernelSelection, SpecimenSubsetIsEvenlySpacedAndKeepsTheEnds) {
 
 TEST(KernelSelection, IdenticalLandmarksPredictExactlyAtEveryWidth) {
   std::mt19937_64 random(5);
-  const std::vector<Vec3> consensus = jitteredFibonacci(8, random);
+  const std::vector<Vec3> consensus = test::jitteredFibonacciLattice(8, random);
   KernelSelectionOptions options;
   for (double width : candidateKernelWidths(consensus, options)) {
     const KernelHoldOutErrors errors = kernelHoldOutErrors(consensus, consensus, width, options);

@@ -163,19 +163,29 @@ TEST(CorrespondenceGenerator, PutsTheLandmarksAtFarthestPointSampledBaseVertices
     }
 }
 
-// The smallest real case: brain.ply simplified, a few specimens, low sampling level.
-TEST(CorrespondenceBenchmark, MeasuresRunAndTheThinPlateSplineOnTheBrain) {
-  const fs::path brain = brainSurface();
-  if (brain.empty()) GTEST_SKIP() << "../shared/data/conformal-benchmark/brain.ply is absent";
-  if (underAddressSanitizer()) GTEST_SKIP() << "a whole `run` of 3 specimens is too slow under ASan";
+// The smallest real case: brain.ply simplified to 2,000 vertices, 3 specimens, 30 landmarks.
+CorrespondencePopulation smallestBrainPopulation(const fs::path& brain) {
   PopulationOptions options;
   options.specimens = 3;
   options.baseVertices = 2000;
   options.landmarks = 30;
-  const CorrespondencePopulation population = makePopulation(readMesh(brain), options);
+  return makePopulation(readMesh(brain), options);
+}
+
+// ... measured at 6 and 30 landmarks at sampling level 3.
+CorrespondenceMeasureOptions smallestCaseMeasure() {
   CorrespondenceMeasureOptions measure;
   measure.landmarkCounts = {6, 30};
   measure.settings.samplingLevel = 3;
+  return measure;
+}
+
+TEST(CorrespondenceBenchmark, MeasuresRunAndTheThinPlateSplineOnTheBrain) {
+  const fs::path brain = brainSurface();
+  if (brain.empty()) GTEST_SKIP() << "../shared/data/conformal-benchmark/brain.ply is absent";
+  if (underAddressSanitizer()) GTEST_SKIP() << "a whole `run` of 3 specimens is too slow under ASan";
+  const CorrespondencePopulation population = smallestBrainPopulation(brain);
+  const CorrespondenceMeasureOptions measure = smallestCaseMeasure();
   const CorrespondenceBenchmarkResult result = measureCorrespondence(population, measure);
   ASSERT_EQ(result.rows.size(), 2u);
   EXPECT_EQ(result.samplingVertices, 642);
@@ -209,14 +219,8 @@ TEST(CorrespondenceBenchmark, RefinementBringsRunCloserToTheTruthOnTheBrain) {
   const fs::path brain = brainSurface();
   if (brain.empty()) GTEST_SKIP() << "../shared/data/conformal-benchmark/brain.ply is absent";
   if (underAddressSanitizer()) GTEST_SKIP() << "two whole `run`s of 3 specimens are too slow under ASan";
-  PopulationOptions options;
-  options.specimens = 3;
-  options.baseVertices = 2000;
-  options.landmarks = 30;
-  const CorrespondencePopulation population = makePopulation(readMesh(brain), options);
-  CorrespondenceMeasureOptions measure;
-  measure.landmarkCounts = {6, 30};
-  measure.settings.samplingLevel = 3;
+  const CorrespondencePopulation population = smallestBrainPopulation(brain);
+  CorrespondenceMeasureOptions measure = smallestCaseMeasure();
   measure.settings.kernelSelection = ProjectSettings::KernelSelection::NearestNeighbourRule;
   const CorrespondenceBenchmarkResult plain = measureCorrespondence(population, measure);
   measure.settings.refinementIterations = 3;

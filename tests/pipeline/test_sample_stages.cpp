@@ -33,12 +33,14 @@ TEST(SampleStages, KernelWidthIsChosenByHoldOutPredictionAndReported) {
   const nlohmann::json& selection = kernel["selection"];
   const std::vector<double> widths = selection["candidate_widths"].get<std::vector<double>>();
   const int chosen = selection["chosen_index"].get<int>();
-  ASSERT_GE(chosen, 0);
+  const int best = selection["best_index"].get<int>();
+  ASSERT_GE(chosen, best);
+  ASSERT_GE(best, 0);
   EXPECT_EQ(kernel["width"].get<double>(), widths[chosen]);
   EXPECT_EQ(run.kernelWidth, widths[chosen]);
   for (size_t w = 0; w < widths.size(); ++w) {
     if (selection["rms_error_rad"][w].is_null()) continue;  // not evaluated (stopped early)
-    EXPECT_GE(selection["rms_error_rad"][w].get<double>(), selection["rms_error_rad"][chosen].get<double>());
+    EXPECT_GE(selection["rms_error_rad"][w].get<double>(), selection["rms_error_rad"][best].get<double>());
   }
   EXPECT_EQ(selection["specimens"].get<int>(), 4);
   EXPECT_GT(selection["shootings"].get<int>(), 0);

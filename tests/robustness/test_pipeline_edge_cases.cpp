@@ -230,6 +230,9 @@ TEST(PipelineEdgeCases, ThreeLandmarksOnOneTriangle) {
   // (At most 256 RK4 steps instead of 4,096 keeps the failing attempt quick; with 4,096 the outcome
   // and the message are the same, only 30x slower.)
   Project project = projectOf(specimens, names, root / "project");
+  // The former fixed rule, whose too-wide kernel and its advice are what is tested (the selection
+  // from the data would try narrower widths itself).
+  project.settings.kernelSelection = ProjectSettings::KernelSelection::NearestNeighbourRule;
   double suggested = std::numeric_limits<double>::infinity();
   try {
     CorrespondencePipelineOptions quick;
