@@ -129,7 +129,7 @@ KernelSelection selectKernelWidth(const std::vector<SpecimenLandmarkPairs>& spec
   // candidate, as good as the best within the best's standard error and with no more failures, is
   // the smoother map with a prediction error not distinguishable from the best.
   selection.chosen = selection.best = best;
-  for (size_t w = best + 1; w < widths; ++w)
+  for (size_t w = best + 1; w < std::min(widths, static_cast<size_t>(best) + 1 + options.maxStepsWider); ++w)
     if (std::isfinite(mse[w]) && selection.failedShootings[w] <= selection.failedShootings[best] &&
         mse[w] <= mse[best] + standardError[best])
       selection.chosen = static_cast<int>(w);

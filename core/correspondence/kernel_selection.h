@@ -28,6 +28,7 @@ struct KernelSelectionOptions {
   int folds = 5;          // K (leave-one-out when a specimen has at most K landmarks)
   int maxSpecimens = 6;   // at most this many specimens, evenly spaced in the given order
   int stopAfterWorse = 2; // stop after this many consecutive candidates worse than the best
+  int maxStepsWider = 1;  // the one-standard-error rule moves at most this many candidates wider
   SphereLddmmOptions lddmm;  // tolerances and step limits of the hold-out shootings (width ignored)
 };
 
@@ -75,9 +76,9 @@ struct SpecimenLandmarkPairs {
 
 // Evaluates the candidates in ascending order over the specimens of kernelSelectionSpecimens. The
 // best is the one with the fewest failed hold-out shootings, then the smallest pooled mean squared
-// error; the chosen one is the widest candidate with no more failures whose mean squared error is
-// within one standard error of the best's (the one-standard-error rule: the smoothest map whose
-// prediction error cannot be told from the best). The pooled error is, in practice, unimodal in the
+// error; the chosen one is the widest candidate, at most `maxStepsWider` candidates wider, with no
+// more failures and a mean squared error within one standard error of the best's (the
+// one-standard-error rule: the smoothest map whose prediction error cannot be told from the best). The pooled error is, in practice, unimodal in the
 // width: once `stopAfterWorse` consecutive candidates are worse than the best so far, the wider ones
 // are not evaluated (they cost the most: more landmarks in each kernel's support). NumericalError
 // when every hold-out shooting failed.
