@@ -11,6 +11,7 @@
 #include "core/correspondence/landmark_hamiltonian.h"
 #include "core/correspondence/sphere_geometry.h"
 #include "tests/correspondence/jittered_lattice.h"
+#include "tests/common/sanitizers.h"
 
 namespace ms {
 namespace {
@@ -30,13 +31,7 @@ std::vector<Vec3> shotTargets(const std::vector<Vec3>& sources, double w0, int c
   return landmark_hamiltonian::integrate(WendlandKernel{w0}, 128, sources, momenta).reached;
 }
 
-bool underAddressSanitizer() {
-#if defined(__SANITIZE_ADDRESS__)
-  return true;
-#else
-  return false;
-#endif
-}
+using test::underAddressSanitizer;
 
 TEST(KernelSelection, PicksTheWidthTheDisplacementsWereGeneratedWith) {
   if (underAddressSanitizer()) GTEST_SKIP() << "about 150 LDDMM shootings: too slow under ASan";

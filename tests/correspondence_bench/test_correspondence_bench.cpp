@@ -13,6 +13,7 @@
 #include "core/topology/self_intersections.h"
 #include "core/topology/topology_check.h"
 #include "tests/correspondence_bench/correspondence_measure.h"
+#include "tests/common/sanitizers.h"
 
 namespace ms::bench {
 namespace {
@@ -28,13 +29,7 @@ fs::path brainSurface() {
   return {};
 }
 
-bool underAddressSanitizer() {
-#if defined(__SANITIZE_ADDRESS__)
-  return true;
-#else
-  return false;
-#endif
-}
+using test::underAddressSanitizer;
 
 // A braincase of the bundled sample (642 vertices): smooth, closed, genus 0, mm-sized.
 TriangleMesh smallBase() { return makeBraincase(BraincaseParameters{}, 3); }
