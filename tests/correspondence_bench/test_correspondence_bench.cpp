@@ -3,6 +3,7 @@
 // and the measurement of `run` and of the TPS baseline on a small real-data population.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -13,26 +14,30 @@
 #include "core/topology/self_intersections.h"
 #include "core/topology/topology_check.h"
 #include "tests/correspondence_bench/correspondence_measure.h"
-#include "tests/common/sanitizers.h"
 
 namespace ms::bench {
 namespace {
 namespace fs = std::filesystem;
 
-// brain.ply from ../shared/data beside the project (or $MORPHOSPHERE_SHARED_DATA, for worktrees
-// elsewhere); empty when neither has it.
-fs::path brainSurface() {
-  std::vector<fs::path> roots{fs::path(MORPHOSPHERE_SOURCE_DIR) / ".." / "shared" / "data"};
-  if (const char* shared = std::getenv("MORPHOSPHERE_SHARED_DATA")) roots.insert(roots.begin(), shared);
-  for (const fs::path& root : roots)
-    if (fs::exists(root / "conformal-benchmark" / "brain.ply")) return root / "conformal-benchmark" / "brain.ply";
-  return {};
+bool underAddressSanitizer() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#else
+  return false;
+#endif
 }
-
-using test::underAddressSanitizer;
 
 // A braincase of the bundled sample (642 vertices): smooth, closed, genus 0, mm-sized.
 TriangleMesh smallBase() { return makeBraincase(BraincaseParameters{}, 3); }
+
+// Two specimens of the small base (not simplified), with `landmarks` landmarks.
+PopulationOptions smallPopulationOptions(int landmarks) {
+  PopulationOptions options;
+  options.specimens = 2;
+  options.baseVertices = 0;
+  options.landmarks = landmarks;
+  return options;
+}
 
 Eigen::Isometry3d rigidMotion() {
   return Eigen::Translation3d(12.0, -4.0, 7.5) * Eigen::AngleAxisd(0.7, Vec3(1.0, -2.0, 0.5).normalized());
@@ -87,10 +92,7 @@ TEST(CorrespondenceTruth, FollowsTheBaseThroughAnIndependentRemesh) {
 
 TEST(CorrespondenceGenerator, IsADiffeomorphismThatKeepsTheSurfaceEmbeddedAndGenusZero) {
   const TriangleMesh base = smallBase();
-  PopulationOptions options;
-  options.specimens = 3;
-  options.baseVertices = 0;
-  options.landmarks = 12;
+  const PopulationOptions options = smallPopulationOptions(12);
   const CorrespondencePopulation population = makePopulation(base, options);
   const BoundingBox box = boundingBox(base);
   for (int k = 0; k < options.specimens; ++k) {
@@ -105,9 +107,12 @@ TEST(CorrespondenceGenerator, IsADiffeomorphismThatKeepsTheSurfaceEmbeddedAndGen
       EXPECT_EQ(findSelfIntersections(*mesh).intersectingPairs, 0);
     }
     EXPECT_GT(signedVolume(specimen.dense), 0.0);  // orientation kept
-    // Each factor's bound is the one stated, and the Jacobian of the whole map is positive
-    // (central differences at points throughout the box).
-    const SmoothDeformation deformation = randomDeformation(box, options.deformation, 0);
+    // The dense mesh is the deformation of the base, each factor's bound is the one stated, and
+    // the Jacobian of the whole map (central differences at points throughout the box) is positive.
+    ASSERT_TRUE(specimen.deformation.has_value());
+    const SmoothDeformation& deformation = *specimen.deformation;
+    for (int v = 0; v < base.vertexCount(); v += 13)
+      EXPECT_EQ(specimen.dense.vertices[static_cast<std::size_t>(v)], deformation(base.vertices[static_cast<std::size_t>(v)]));
     for (const GaussianBumpField& field : deformation.bumps)
       EXPECT_NEAR(field.lipschitzBound(), options.deformation.lipschitzPerScale, 1e-12);
     SplitMix64 random(99);
@@ -118,7 +123,10 @@ TEST(CorrespondenceGenerator, IsADiffeomorphismThatKeepsTheSurfaceEmbeddedAndGen
       Eigen::Matrix3d jacobian;
       for (int a = 0; a < 3; ++a)
         jacobian.col(a) = (deformation(x + h * Vec3::Unit(a)) - deformation(x - h * Vec3::Unit(a))) / (2.0 * h);
-      EXPECT_GT(jacobian.determinant(), 0.0);
+      // det(I + Du) >= (1 - Lip(u))^3 for every factor: a bound the map must respect.
+      const double lowest = deformation.linear.determinant() *
+                            std::pow(1.0 - options.deformation.lipschitzPerScale, 3.0 * double(deformation.bumps.size()));
+      EXPECT_GE(jacobian.determinant(), lowest * (1.0 - 1e-6));
     }
   }
   // The specimens differ from each other and from the base, and are not one triangulation.
@@ -126,15 +134,12 @@ TEST(CorrespondenceGenerator, IsADiffeomorphismThatKeepsTheSurfaceEmbeddedAndGen
   EXPECT_GT((population.specimens[0].dense.vertices[0] - population.specimens[1].dense.vertices[0]).norm(), 0.1);
   // Deterministic: the same options give the same bits.
   const CorrespondencePopulation again = makePopulation(base, options);
-  EXPECT_EQ(again.specimens[2].surface.vertices, population.specimens[2].surface.vertices);
+  EXPECT_EQ(again.specimens[1].surface.vertices, population.specimens[1].surface.vertices);
 }
 
 TEST(CorrespondenceGenerator, PutsTheLandmarksAtFarthestPointSampledBaseVertices) {
   const TriangleMesh base = smallBase();
-  PopulationOptions options;
-  options.specimens = 2;
-  options.baseVertices = 0;
-  options.landmarks = 30;
+  const PopulationOptions options = smallPopulationOptions(30);
   const CorrespondencePopulation population = makePopulation(base, options);
   ASSERT_EQ(population.landmarkVertices.size(), 30u);
   // Farthest-point order: each landmark is at least as far from the earlier ones as any later one.
@@ -158,30 +163,18 @@ TEST(CorrespondenceGenerator, PutsTheLandmarksAtFarthestPointSampledBaseVertices
     }
 }
 
-// The smallest real case: brain.ply simplified to 2,000 vertices, 3 specimens, 30 landmarks.
-CorrespondencePopulation smallestBrainPopulation(const fs::path& brain) {
-  PopulationOptions options;
-  options.specimens = 3;
-  options.baseVertices = 2000;
-  options.landmarks = 30;
-  return makePopulation(readMesh(brain), options);
-}
-
-// ... measured at 6 and 30 landmarks at sampling level 3.
-CorrespondenceMeasureOptions smallestCaseMeasure() {
-  CorrespondenceMeasureOptions measure;
-  measure.landmarkCounts = {6, 30};
-  measure.settings.samplingLevel = 3;
-  return measure;
-}
-
+// The smallest real case: brain.ply simplified, a few specimens, low sampling level.
 TEST(CorrespondenceBenchmark, MeasuresRunAndTheThinPlateSplineOnTheBrain) {
-  const fs::path brain = brainSurface();
+  const fs::path brain = sharedDataFile("conformal-benchmark/brain.ply", MORPHOSPHERE_SOURCE_DIR);
   if (brain.empty()) GTEST_SKIP() << "../shared/data/conformal-benchmark/brain.ply is absent";
   if (underAddressSanitizer()) GTEST_SKIP() << "a whole `run` of 3 specimens is too slow under ASan";
-  const CorrespondencePopulation population = smallestBrainPopulation(brain);
-  const CorrespondenceMeasureOptions measure = smallestCaseMeasure();
-  const CorrespondenceBenchmarkResult result = measureCorrespondence(population, measure);
+  const BenchmarkCase smallest = smallestBenchmarkCase();
+  const CorrespondencePopulation population = makePopulation(readMesh(brain), smallest.population);
+  for (const PopulationSpecimen& specimen : population.specimens) {
+    EXPECT_EQ(findSelfIntersections(specimen.surface).intersectingPairs, 0) << specimen.id;
+    EXPECT_EQ(checkTopology(specimen.surface).genus, std::optional<int>(0)) << specimen.id;
+  }
+  const CorrespondenceBenchmarkResult result = measureCorrespondence(population, smallest.measure);
   ASSERT_EQ(result.rows.size(), 2u);
   EXPECT_EQ(result.samplingVertices, 642);
   for (const LandmarkCountResult& row : result.rows) {
@@ -211,11 +204,12 @@ TEST(CorrespondenceBenchmark, MeasuresRunAndTheThinPlateSplineOnTheBrain) {
 // runs (the selection's 30-landmark shootings would double the test's time; it is measured by the
 // benchmark program).
 TEST(CorrespondenceBenchmark, RefinementBringsRunCloserToTheTruthOnTheBrain) {
-  const fs::path brain = brainSurface();
+  const fs::path brain = sharedDataFile("conformal-benchmark/brain.ply", MORPHOSPHERE_SOURCE_DIR);
   if (brain.empty()) GTEST_SKIP() << "../shared/data/conformal-benchmark/brain.ply is absent";
   if (underAddressSanitizer()) GTEST_SKIP() << "two whole `run`s of 3 specimens are too slow under ASan";
-  const CorrespondencePopulation population = smallestBrainPopulation(brain);
-  CorrespondenceMeasureOptions measure = smallestCaseMeasure();
+  const BenchmarkCase smallest = smallestBenchmarkCase();
+  const CorrespondencePopulation population = makePopulation(readMesh(brain), smallest.population);
+  CorrespondenceMeasureOptions measure = smallest.measure;
   measure.settings.kernelSelection = ProjectSettings::KernelSelection::NearestNeighbourRule;
   const CorrespondenceBenchmarkResult plain = measureCorrespondence(population, measure);
   measure.settings.refinementIterations = 3;
