@@ -5,6 +5,7 @@
 //   correspondence-benchmark [--base MESH] [--specimens N] [--base-vertices V] [--level L]
 //       [--landmarks 6,12,30,60] [--seed S] [--lipschitz X] [--affine A] [--kernel-width W]
 //       [--workers N] [--keep DIR] [--write-doc docs/correspondence.md]
+//       [--kernel-selection cross_validation|nearest_neighbour_rule] [--refinement ITERATIONS]
 // --lipschitz 0 --affine 0 gives specimens of one shape that differ only by their triangulation.
 #include <chrono>
 #include <cstdio>
@@ -29,7 +30,8 @@ constexpr const char* kTableEnd = "<!-- /correspondence-benchmark-table -->";
 void usage() {
   std::cerr << "usage: correspondence-benchmark [--base MESH] [--specimens N] [--base-vertices V] [--level L]\n"
                "         [--landmarks 6,12,30,60] [--seed S] [--lipschitz X] [--affine A] [--kernel-width W]\n"
-               "         [--workers N] [--keep DIR] [--write-doc docs/correspondence.md]\n";
+               "         [--workers N] [--keep DIR] [--write-doc docs/correspondence.md]\n"
+               "         [--kernel-selection cross_validation|nearest_neighbour_rule] [--refinement ITERATIONS]\n";
 }
 
 std::vector<int> parseCounts(const std::string& text) {
@@ -77,6 +79,11 @@ int main(int argc, char** argv) {
       else if (arg == "--lipschitz") population.deformation.lipschitzPerScale = std::stod(value);
       else if (arg == "--affine") population.deformation.affineStrength = std::stod(value);
       else if (arg == "--kernel-width") measure.settings.kernelWidth = std::stod(value);
+      else if (arg == "--kernel-selection" && (value == "cross_validation" || value == "nearest_neighbour_rule"))
+        measure.settings.kernelSelection = value == "cross_validation"
+                                               ? ProjectSettings::KernelSelection::CrossValidation
+                                               : ProjectSettings::KernelSelection::NearestNeighbourRule;
+      else if (arg == "--refinement") measure.settings.refinementIterations = std::stoi(value);
       else if (arg == "--workers") measure.analysis.workers = std::stoi(value);
       else if (arg == "--keep") measure.workDir = value;
       else if (arg == "--write-doc") doc = value;
