@@ -75,7 +75,10 @@ protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
-  void buildControls();
+  static constexpr int kSliderSteps = 1000;  // the morph slider's steps over t in [0, 1]
+  static constexpr int kSdSteps = 30;  // the PC shape slider: tenths of a standard deviation, ±3
+
+  void buildControls();  // results_window_controls.cpp
   void buildMenus();
   void optionsChanged();
   void showShape(bool rebuild);
