@@ -3,18 +3,36 @@
 // points at their projected pixels, line points where the projection puts them); the CPU positions
 // follow t (picking, bounds); back-face culling of closed surfaces keeps every pixel of an
 // outward and of an inward oriented sphere; the per-fragment spherical texture puts each texel
-// where the sphere direction's (θ, φ) in the frame says, and a new frame moves it.
+// where the sphere direction's (θ, φ) in the frame says, and a new frame moves it; the lit
+// surfaces' light-kit shader draws what VTK's own lighting code draws.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkDoubleArray.h>
+#include <vtkLightKit.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <cmath>
+#include <memory>
+#include <string>
 
 #include "core/common/errors.h"
 #include "core/mesh/icosphere.h"
 #include "tests/render/image_compare.h"
 #include "tests/render/require_display.h"
+#include "viz/render/gpu_shaders.h"
 #include "viz/render/scene_view.h"
+#include "viz/render/x_display.h"
 
 namespace {
 
@@ -293,6 +311,102 @@ TEST(SphericalTexture, EachFragmentShowsItsSphericalCoordinates) {
   }
   EXPECT_THROW(view.setSphericalTexture(surface, quadrantTexture(), std::vector<Vec3>(4, Vec3(0, 0, 1)), frame),
                ms::InvalidInputError);
+}
+
+
+// The light kit's shading as SceneView's lit surfaces draw it (detail::addDirectionalLightingShader:
+// the specular power as a chain of products) against VTK's own lighting code, in one bare VTK scene
+// rendered twice: a perspective camera (the view direction varies per fragment), a strong
+// specular so the highlights count, an integer and a non-integer specular power, solid and
+// colour-mapped (scalars interpolated through VTK's colour texture) surfaces.
+RgbImage renderLitSpheres(bool replacedLighting, double specularPower) {
+  std::string why;
+  const std::shared_ptr<void> display = ms::viz::detail::openXDisplay(&why);
+  EXPECT_TRUE(display) << why;
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  vtkNew<vtkLightKit> lights;
+  lights->AddLightsToRenderer(renderer);
+  for (int k = 0; k < 2; ++k) {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetCenter(1.2 * k - 0.6, 0.0, 0.0);
+    sphere->SetRadius(0.55);
+    sphere->SetThetaResolution(48);
+    sphere->SetPhiResolution(32);
+    sphere->Update();
+    vtkPolyData* poly = sphere->GetOutput();
+    vtkNew<vtkDoubleArray> height;
+    height->SetName("height");
+    for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p) height->InsertNextValue(poly->GetPoint(p)[1]);
+    poly->GetPointData()->SetScalars(height);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(poly);
+    mapper->SetScalarVisibility(k == 1);
+    mapper->SetScalarRange(-0.55, 0.55);
+    mapper->InterpolateScalarsBeforeMappingOn();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    vtkProperty* property = actor->GetProperty();
+    property->SetColor(0.85, 0.72, 0.55);
+    property->SetInterpolationToPhong();
+    property->SetAmbient(0.15);
+    property->SetDiffuse(0.68);
+    property->SetSpecular(0.5);
+    property->SetSpecularPower(specularPower);
+    if (replacedLighting) ms::viz::detail::addDirectionalLightingShader(*actor, 5);
+    renderer->AddActor(actor);
+  }
+  renderer->GetActiveCamera()->SetPosition(0.3, 0.6, 3.5);
+  renderer->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+  renderer->GetActiveCamera()->SetViewAngle(40);
+  vtkNew<vtkRenderWindow> window;
+  window->SetDisplayId(display.get());
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(240, 160);
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkUnsignedCharArray> pixels;
+  window->GetPixelData(0, 0, 239, 159, 0, pixels);
+  RgbImage image;
+  image.width = 240;
+  image.height = 160;
+  image.pixels.assign(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * 240 * 160);
+  window->Finalize();
+  return image;
+}
+
+TEST(DirectionalLighting, DrawsWhatVtksOwnLightingCodeDraws) {
+  REQUIRE_DISPLAY();
+  for (double power : {40.0, 12.5}) {
+    const RgbImage vtk = renderLitSpheres(false, power);
+    const RgbImage ours = renderLitSpheres(true, power);
+    const auto d = ms::test::compareImages(ours, vtk, 2);
+    EXPECT_TRUE(d.sameSize);
+    EXPECT_LE(d.maxDifference, 3) << "specular power " << power;
+    EXPECT_LT(d.fractionDifferent, 0.001) << "specular power " << power;
+    // Not a blank or unlit image: the highlight and the shading span a wide range of grey values.
+    int darkest = 255, brightest = 0;
+    for (std::size_t i = 0; i < ours.pixels.size(); i += 3) {
+      const int g = ours.pixels[i + 1];
+      if (ours.pixels[i] == 255 && g == 255) continue;  // background
+      darkest = std::min(darkest, g);
+      brightest = std::max(brightest, g);
+    }
+    EXPECT_GT(brightest - darkest, 100) << "specular power " << power;
+  }
+}
+
+TEST(DirectionalLighting, PowerCodeIsAChainOfProductsForIntegerPowers) {
+  EXPECT_EQ(ms::viz::detail::glslPowerCode("p", "x", 40.0).find("pow("), std::string::npos);
+  EXPECT_NE(ms::viz::detail::glslPowerCode("p", "x", 12.5).find("pow(x, 12.5"), std::string::npos);
+  // x^40 = x^8 · x^32: five squarings and two products after p = 1.
+  const std::string code = ms::viz::detail::glslPowerCode("p", "x", 40.0);
+  int squarings = 0, products = 0;
+  for (std::size_t at = 0; (at = code.find("pSquare *= pSquare", at)) != std::string::npos; ++at) ++squarings;
+  for (std::size_t at = 0; (at = code.find("p *= pSquare", at)) != std::string::npos; ++at) ++products;
+  EXPECT_EQ(squarings, 5);
+  EXPECT_EQ(products, 2);
 }
 
 }  // namespace

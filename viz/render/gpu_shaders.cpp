@@ -4,9 +4,11 @@
 #include <vtkDataObject.h>
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkOpenGLVertexBufferObject.h>
+#include <vtkProperty.h>
 #include <vtkShaderProperty.h>
 #include <vtkUniforms.h>
 
+#include <cmath>
 #include <string>
 
 namespace ms::viz::detail {
@@ -95,6 +97,43 @@ void setSphericalFrame(vtkActor& actor, const Eigen::Matrix3d& frame) {
                              static_cast<float>(frame(row, 2))};
     uniforms->SetUniform3f(kFrameRows[row], values);
   }
+}
+
+std::string glslPowerCode(const std::string& result, const std::string& base, double power) {
+  const bool integer = power >= 1.0 && power <= 256.0 && std::floor(power) == power;
+  if (!integer) return "float " + result + " = pow(" + base + ", " + std::to_string(power) + ");\n";
+  std::string code = "float " + result + " = 1.0;\nfloat " + result + "Square = " + base + ";\n";
+  for (int bits = static_cast<int>(power); bits > 0; bits >>= 1) {
+    if (bits & 1) code += result + " *= " + result + "Square;\n";
+    if (bits > 1) code += result + "Square *= " + result + "Square;\n";
+  }
+  return code;
+}
+
+void addDirectionalLightingShader(vtkActor& actor, int lightCount) {
+  // vtkOpenGLPolyDataMapper::ReplaceShaderLight, lighting complexity 2, term by term: VTK's
+  // uniforms lightColorI and lightDirectionVCI, and its normalVCVSOutput (already normalized and
+  // turned towards the viewer) and vertexVC.
+  std::string code =
+      "vec3 diffuse = vec3(0.0);\n"
+      "vec3 specular = vec3(0.0);\n"
+      "vec3 msViewDirectionVC = normalize(-vertexVC.xyz);\n";
+  for (int i = 0; i < lightCount; ++i) {
+    const std::string light = std::to_string(i);
+    const std::string df = "msDiffuse" + light;
+    const std::string sf = "msSpecular" + light;
+    code += "float " + df + " = max(0.0, dot(normalVCVSOutput, -lightDirectionVC" + light + "));\n";
+    code += "diffuse += " + df + " * lightColor" + light + ";\n";
+    code += "float " + sf + "Base = max(0.0, dot(reflect(lightDirectionVC" + light +
+            ", normalVCVSOutput), msViewDirectionVC));\n";
+    code += glslPowerCode(sf, sf + "Base", actor.GetProperty()->GetSpecularPower());
+    code += "specular += sign(" + df + ") * " + sf + " * lightColor" + light + ";\n";
+  }
+  code +=
+      "diffuse = diffuse * diffuseColor;\n"
+      "specular = specular * specularColor;\n"
+      "gl_FragData[0] = vec4(ambientColor + diffuse + specular, opacity);\n";
+  actor.GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Light::Impl", true, code, false);
 }
 
 }  // namespace ms::viz::detail

@@ -7,7 +7,12 @@
 // - Spherical texture: each vertex carries its sphere direction; the fragment shader computes the
 //   grid coordinates q = F·s/|s| and u = φ/2π, v = θ/π per fragment (no per-vertex φ, so no seam
 //   band), F a uniform (three rows).
+// - Directional lighting: VTK's own shading of camera-fixed directional lights (Lambert diffuse
+//   plus Phong specular per light), the same formula with the specular power as a chain of
+//   products and the view direction normalized once, which llvmpipe evaluates far faster than
+//   one pow() per light and fragment.
 #include <Eigen/Core>
+#include <string>
 
 class vtkActor;
 class vtkPolyDataMapper;
@@ -26,5 +31,14 @@ void setMorphParameter(vtkActor& actor, double t);
 // side (periodicTexture in scene_view.cpp), so bilinear filtering never meets the image edge at φ = 0.
 void addSphericalTextureShader(vtkActor& actor, vtkPolyDataMapper& mapper);
 void setSphericalFrame(vtkActor& actor, const Eigen::Matrix3d& frame);
+
+// Replaces VTK's fragment lighting of the actor for a renderer lit by exactly `lightCount`
+// switched-on directional camera lights (VTK's lighting complexity 2; the light kit's five).
+// The actor's specular power is read now: change it only before the first render.
+void addDirectionalLightingShader(vtkActor& actor, int lightCount);
+
+// GLSL statements that set `result` to `base` raised to `power`: a chain of squarings and products
+// for an integer power in [1, 256] (exact to float rounding), pow() otherwise.
+std::string glslPowerCode(const std::string& result, const std::string& base, double power);
 
 }  // namespace ms::viz::detail

@@ -11,6 +11,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkLightKit.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
@@ -30,6 +31,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "core/common/errors.h"
@@ -39,6 +41,9 @@ namespace ms::viz::detail {
 namespace {
 
 constexpr int kLookupTableColors = 256;
+// vtkLightKit's key, fill, head and two back lights, all directional and fixed to the camera:
+// the lit surfaces' fragment shader is written for exactly these (addDirectionalLightingShader).
+constexpr int kLightKitLights = 5;
 
 void styleText(vtkTextProperty& text, const Rgb& color, int size, bool bold) {
   text.SetColor(color.r, color.g, color.b);
@@ -117,6 +122,7 @@ vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
     property->SetDiffuse(0.68);
     property->SetSpecular(0.06);
     property->SetSpecularPower(40.0);
+    addDirectionalLightingShader(*actor, kLightKitLights);
   } else {
     property->LightingOff();
     property->SetAmbient(0.0);
@@ -569,12 +575,16 @@ void RendererProps::sync(const SceneContent& content) {
   }
   if (!lightsAdded_) {
     // A key/fill/back light kit that follows the camera reads shape better than one headlight; the
-    // key a little dimmer than VTK's default so light surfaces are not washed out.
+    // key brighter than VTK's 0.75 so light surfaces stay light, below the level where the lit
+    // side of a pale surface saturates to white and its shape no longer reads.
     vtkNew<vtkLightKit> lights;
-    lights->SetKeyLightIntensity(0.85);
+    lights->SetKeyLightIntensity(1.25);
     lights->SetKeyToFillRatio(2.5);
     lights->SetKeyToHeadRatio(3.5);
     lights->AddLightsToRenderer(&renderer_);
+    if (renderer_.GetLights()->GetNumberOfItems() != kLightKitLights) {
+      throw std::logic_error("the light kit did not add the five lights the surface shader is written for");
+    }
     lightsAdded_ = true;
   }
   syncLayers(surfaces_, content.surfaces, [](const SurfaceLayer& l) -> vtkSmartPointer<vtkProp> { return surfaceActor(l); });

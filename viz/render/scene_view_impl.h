@@ -47,6 +47,9 @@ struct Target {
     renderer = vtkSmartPointer<vtkRenderer>::New();
     // No frustum culling by prop bounds: a GPU morph's VTK bounds are its start shape's.
     renderer->GetCullers()->RemoveAllItems();
+    // Lit by the light kit alone (RendererProps::sync): without this, a render before the first
+    // sync (the offscreen context's creation) added VTK's automatic headlight at full intensity.
+    renderer->AutomaticLightCreationOff();
     window->AddRenderer(renderer);
     props = std::make_unique<detail::RendererProps>(*renderer);
   }
