@@ -6,9 +6,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "core/analysis/surface_comparison.h"
 #include "core/analysis/surface_distance.h"
@@ -363,6 +366,46 @@ TEST(ViewsRender, MorphVideoDecodesToThePngFrames) {
   for (std::size_t i = 0; i < video.luma.front().size(); ++i) change += std::abs(video.luma.front()[i] - video.luma.back()[i]);
   EXPECT_GT(change / static_cast<double>(video.luma.front().size()), 0.5) << "the morph moves between the first and the last frame";
 #endif
+}
+
+// The animation's progress: one step per frame, "frame k of N" at k / N, ending at 1; a cancel
+// requested during the first frame's step throws CancelledError there and leaves neither the
+// folder nor its staging folder (nor any frame) behind.
+TEST(ViewsRender, MorphFramesStepOncePerFrameAndCancelLeavesNothing) {
+  REQUIRE_DISPLAY();
+  const ms::ResultsFolder results = ms::openResultsFolder(sampleResults());
+  FigureSpec spec;
+  spec.view = ViewKind::Morph;
+  const fs::path root = scratch.fresh("progress");
+  std::vector<std::pair<double, std::string>> steps;
+  std::atomic<bool> cancel{false};
+  const ms::Progress recording([&](double f, const std::string& stage) { steps.emplace_back(f, stage); }, &cancel);
+  const auto written = renderMorphFrames(results, spec, root / "frames", 4, 96, 72, recording);
+  EXPECT_GE(written.size(), 5u);  // 4 frames and morph.ogv
+  ASSERT_EQ(steps.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_DOUBLE_EQ(steps[static_cast<std::size_t>(k)].first, (k + 1) / 4.0);
+    EXPECT_EQ(steps[static_cast<std::size_t>(k)].second, "frame " + std::to_string(k + 1) + " of 4");
+  }
+
+  steps.clear();
+  const ms::Progress cancelling(
+      [&](double f, const std::string& stage) {
+        steps.emplace_back(f, stage);
+        cancel = true;  // as the GUI's Cancel button during the first frame
+      },
+      &cancel);
+  cancel = false;
+  EXPECT_THROW(renderMorphFrames(results, spec, root / "cancelled", 4, 96, 72, cancelling), ms::CancelledError);
+  EXPECT_EQ(steps.size(), 1u);
+  EXPECT_FALSE(fs::exists(root / "cancelled"));
+  EXPECT_FALSE(fs::exists(root / ".cancelled.partial"));
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(root)) left.push_back(entry.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"frames"});
+  // Cancelled before it starts: nothing is created either.
+  EXPECT_THROW(renderMorphFrames(results, spec, root / "cancelled", 4, 96, 72, cancelling), ms::CancelledError);
+  EXPECT_FALSE(fs::exists(root / "cancelled"));
 }
 
 TEST(ViewsRender, DefaultPoseFromTheTemplatesMidplaneAndDirections) {

@@ -523,7 +523,7 @@ std::vector<fs::path> renderPaperFigures(const ResultsFolder& results, const fs:
 }
 
 std::vector<fs::path> renderMorphFrames(const ResultsFolder& results, const FigureSpec& spec, const fs::path& dir, int frames,
-                                        int width, int height) {
+                                        int width, int height, const Progress& progress) {
   if (frames < 2 || frames > 10000) throw InvalidInputError("The frame count must be 2 to 10000, got " + std::to_string(frames) + ".");
   FigureSpec morph = spec;
   morph.view = spec.view == ViewKind::Tps ? ViewKind::Tps : ViewKind::Morph;
@@ -533,6 +533,7 @@ std::vector<fs::path> renderMorphFrames(const ResultsFolder& results, const Figu
     throw InvalidInputError("The frame size must be 2 to " + std::to_string(kMaxFigureSide) + " pixels on each side.");
   }
   requireDisplay();
+  progress.throwIfCancelled();
   StagedFolder staged(dir);
   SceneView view;
   view.setViewportSize(width, height);
@@ -552,25 +553,32 @@ std::vector<fs::path> renderMorphFrames(const ResultsFolder& results, const Figu
   video->Start();
   std::vector<std::string> names;
   char name[32];
-  for (int k = 0; k < frames; ++k) {
-    const double t = k / static_cast<double>(frames - 1);
-    animation.setT(view, t);
-    std::snprintf(name, sizeof name, "frame_%04d.png", k);
-    const std::vector<std::uint8_t> rgba = view.renderRgba(width, height, false);
-    writeTexturePng(TextureImage{width, height, rgba}, staged.path() / name);
-    names.push_back(name);
-    auto* dst = static_cast<std::uint8_t*>(frameImage->GetScalarPointer());
-    for (int y = 0; y < videoH; ++y) {
-      for (int x = 0; x < videoW; ++x) {
-        const std::uint8_t* s = &rgba[4 * (static_cast<std::size_t>(videoH - 1 - y) * width + x)];  // VTK: bottom row first
-        std::uint8_t* d = dst + 3 * (static_cast<std::size_t>(y) * videoW + x);
-        d[0] = s[0];
-        d[1] = s[1];
-        d[2] = s[2];
+  // A cancel (or a failure) closes the video; the staging folder with every frame is then removed.
+  try {
+    for (int k = 0; k < frames; ++k) {
+      const double t = k / static_cast<double>(frames - 1);
+      animation.setT(view, t);
+      std::snprintf(name, sizeof name, "frame_%04d.png", k);
+      const std::vector<std::uint8_t> rgba = view.renderRgba(width, height, false);
+      writeTexturePng(TextureImage{width, height, rgba}, staged.path() / name);
+      names.push_back(name);
+      auto* dst = static_cast<std::uint8_t*>(frameImage->GetScalarPointer());
+      for (int y = 0; y < videoH; ++y) {
+        for (int x = 0; x < videoW; ++x) {
+          const std::uint8_t* s = &rgba[4 * (static_cast<std::size_t>(videoH - 1 - y) * width + x)];  // VTK: bottom row first
+          std::uint8_t* d = dst + 3 * (static_cast<std::size_t>(y) * videoW + x);
+          d[0] = s[0];
+          d[1] = s[1];
+          d[2] = s[2];
+        }
       }
+      frameImage->Modified();
+      video->Write();
+      progress.step((k + 1) / static_cast<double>(frames), "frame " + std::to_string(k + 1) + " of " + std::to_string(frames));
     }
-    frameImage->Modified();
-    video->Write();
+  } catch (...) {
+    video->End();
+    throw;
   }
   video->End();
   if (video->GetError() != 0 || !fs::is_regular_file(videoPath)) throw FileError(videoPath, "the Ogg Theora video could not be written.");

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/progress.h"
 #include "core/results/results_folder.h"
 #include "viz/render/figure_output.h"
 #include "viz/render/scene_view.h"
@@ -137,7 +138,10 @@ std::vector<std::filesystem::path> renderPaperFigures(const ResultsFolder& resul
 
 // A morph animation: frame_0000.png ... frame_<N-1>.png (t = k / (N-1)) and morph.ogv (Ogg Theora;
 // plus morph.mp4 when ffmpeg is on the PATH) into `dir`, all or nothing as renderPaperFigures.
+// `progress` steps once per frame written ("frame k of N", fraction k / N); a cancel throws
+// CancelledError at the next frame and leaves neither `dir` nor any partial file.
 std::vector<std::filesystem::path> renderMorphFrames(const ResultsFolder& results, const FigureSpec& spec,
-                                                     const std::filesystem::path& dir, int frames, int width, int height);
+                                                     const std::filesystem::path& dir, int frames, int width, int height,
+                                                     const Progress& progress = {});
 
 }  // namespace ms::viz
