@@ -13,14 +13,18 @@
 
 namespace ms::gui {
 
-ExportFigureDialog::ExportFigureDialog(const FigureRequest& initial, bool tpsAvailable, QWidget* parent)
+ExportFigureDialog::ExportFigureDialog(const FigureRequest& initial, bool tpsAvailable, bool pcaAvailable,
+                                       QWidget* parent)
     : QDialog(parent) {
   setWindowTitle(tr("Export Figure"));
   view_ = new QComboBox;
+  view_->setObjectName(QStringLiteral("figureView"));
   view_->addItem(tr("Consistent morph (main view)"), static_cast<int>(FigureRequest::View::Main));
   if (tpsAvailable) view_->addItem(tr("TPS morph (second view)"), static_cast<int>(FigureRequest::View::Tps));
+  if (pcaAvailable) view_->addItem(tr("PCA scatter plot"), static_cast<int>(FigureRequest::View::Pca));
   view_->setCurrentIndex(std::max(0, view_->findData(static_cast<int>(initial.view))));
   path_ = new QLineEdit(initial.path);
+  path_->setObjectName(QStringLiteral("figurePath"));
   auto* browse = new QPushButton(tr("Browse…"));
   auto* pathRow = new QHBoxLayout;
   pathRow->addWidget(path_, 1);
@@ -34,6 +38,7 @@ ExportFigureDialog::ExportFigureDialog(const FigureRequest& initial, bool tpsAva
   width_->setValue(initial.width);
   height_->setValue(initial.height);
   format_ = new QComboBox;
+  format_->setObjectName(QStringLiteral("figureFormat"));
   format_->addItem(tr("PNG (raster)"), QStringLiteral("png"));
   format_->addItem(tr("SVG (vector, text as text)"), QStringLiteral("svg"));
   format_->addItem(tr("PDF (vector)"), QStringLiteral("pdf"));

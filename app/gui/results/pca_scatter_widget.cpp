@@ -6,6 +6,7 @@
 #include <QMouseEvent>
 #include <QToolTip>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "core/common/errors.h"
@@ -168,6 +169,10 @@ void PcaScatterPanel::setResults(const ResultsFolder& results) {
   xCombo_->setCurrentIndex(0);
   yCombo_->setCurrentIndex(scores.componentCount() > 1 ? 1 : 0);
   showComponents();
+}
+
+std::pair<int, int> PcaScatterPanel::components() const {
+  return {std::max(0, xCombo_->currentIndex()) + 1, std::max(0, yCombo_->currentIndex()) + 1};
 }
 
 void PcaScatterPanel::showComponents() {

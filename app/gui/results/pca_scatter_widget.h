@@ -7,6 +7,7 @@
 #include <QWidget>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "app/gui/results/results_folder.h"
 #include "viz/render/chart_view.h"
@@ -58,6 +59,8 @@ public:
   void setResults(const ResultsFolder& results);
   PcaChartWidget& plot() { return *plot_; }
   bool hasScores() const { return results_.has_value(); }
+  // The components shown, 1-based (x, y), as viz::FigureSpec::principalComponents takes them.
+  std::pair<int, int> components() const;
 
 signals:
   void specimenClicked(const QString& id);

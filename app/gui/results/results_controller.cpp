@@ -1,6 +1,7 @@
 #include "app/gui/results/results_controller.h"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -9,9 +10,12 @@
 #include <QMainWindow>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QStatusBar>
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <cstdio>
 
 #include "app/gui/results/analysis_panel.h"
@@ -19,6 +23,7 @@
 #include "app/gui/results/results_window.h"
 #include "app/gui/scene_widget.h"
 #include "core/common/errors.h"
+#include "core/common/progress.h"
 
 namespace ms::gui {
 namespace {
@@ -150,7 +155,7 @@ void ResultsController::buildMenus() {
     initial.path = settings.value(kLastExportKey, QDir::homePath()).toString() + QStringLiteral("/figure.png");
     initial.width = settings.value(QStringLiteral("results/figureWidth"), 1600).toInt();
     initial.height = settings.value(QStringLiteral("results/figureHeight"), 1200).toInt();
-    ExportFigureDialog dialog(initial, results_->tpsView().isVisible(), results_);
+    ExportFigureDialog dialog(initial, results_->tpsView().isVisible(), results_->hasPca(), results_);
     if (dialog.exec() != QDialog::Accepted) return;
     const FigureRequest request = dialog.request();
     settings.setValue(kLastExportKey, QFileInfo(request.path).absolutePath());
@@ -173,12 +178,7 @@ void ResultsController::buildMenus() {
     const int frames = QInputDialog::getInt(results_, tr("Morph Animation"), tr("Frames from t = 0 to t = 1:"), 31, 2,
                                             1000, 1, &ok);
     if (!ok) return;
-    try {
-      const auto written = results_->exportMorphAnimation(dir, frames, 1280, 960);
-      results_->statusBar()->showMessage(tr("Wrote %1 files (%2 frames and the video) to %3").arg(written.size()).arg(frames).arg(dir), 5000);
-    } catch (const std::exception& e) {
-      report(tr("Cannot export the animation"), QString::fromStdString(e.what()));
-    }
+    exportMorphAnimation(dir, frames);
   });
   file->addSeparator();
   QAction* scores = file->addAction(tr("PCA &Scores (CSV)…"));
@@ -201,6 +201,45 @@ void ResultsController::buildMenus() {
       report(tr("Cannot export the surface"), QString::fromStdString(e.what()));
     }
   });
+}
+
+ResultsController::AnimationExport ResultsController::exportMorphAnimation(const QString& folder, int frames) {
+  QProgressDialog dialog(tr("Writing the morph animation…"), tr("Cancel"), 0, frames, results_);
+  dialog.setWindowTitle(tr("Morph Animation"));
+  dialog.setWindowModality(Qt::WindowModal);
+  dialog.setMinimumDuration(0);
+  dialog.setAutoClose(false);  // closed with the export, at "frame N of N"
+  dialog.setAutoReset(false);
+  std::atomic<bool> cancel{false};
+  connect(&dialog, &QProgressDialog::canceled, this, [&cancel] { cancel = true; });
+  dialog.setValue(0);
+  dialog.show();  // before the first frame, which also builds the scene
+  QCoreApplication::processEvents();
+  // Called on the GUI thread after each frame: show it, let the window repaint and Cancel be clicked.
+  const ms::Progress progress(
+      [&](double fraction, const std::string& stage) {
+        dialog.setLabelText(tr("Writing the morph animation: %1").arg(QString::fromStdString(stage)));
+        dialog.setValue(static_cast<int>(std::lround(fraction * frames)));
+        QCoreApplication::processEvents();
+      },
+      &cancel);
+  const bool wasPlaying = results_->playing();
+  results_->setPlaying(false);  // the window's own morph stands still while the frames are rendered
+  AnimationExport outcome = AnimationExport::Failed;
+  try {
+    const auto written = results_->exportMorphAnimation(folder, frames, 1280, 960, progress);
+    results_->statusBar()->showMessage(
+        tr("Wrote %1 files (%2 frames and the video) to %3").arg(written.size()).arg(frames).arg(folder), 5000);
+    outcome = AnimationExport::Written;
+  } catch (const CancelledError&) {
+    results_->statusBar()->showMessage(tr("Animation export cancelled"), 5000);
+    outcome = AnimationExport::Cancelled;
+  } catch (const std::exception& e) {
+    dialog.reset();
+    report(tr("Cannot export the animation"), QString::fromStdString(e.what()));
+  }
+  results_->setPlaying(wasPlaying);
+  return outcome;
 }
 
 void ResultsController::rebuildRecentMenu() {

@@ -29,6 +29,13 @@ public:
   bool openResults(const QString& folder);
   void setBatch(bool batch) { batch_ = batch; }
 
+  // Export > Morph Animation… after its questions: `frames` frames (1280 × 960) into `folder` with
+  // a window-modal progress dialog whose Cancel stops the export within a frame (nothing is left
+  // behind). Rendering stays on the GUI thread (OpenGL); the window repaints between frames.
+  // Reports the outcome in the status bar (an error also in a message box).
+  enum class AnimationExport { Written, Cancelled, Failed };
+  AnimationExport exportMorphAnimation(const QString& folder, int frames);
+
 public slots:
   void setProjectFile(const QString& path);
 

@@ -407,19 +407,30 @@ void ResultsWindow::advancePlayback() {
   }
 }
 
+bool ResultsWindow::hasPca() const { return model_ && model_->folder().pca.componentCount() > 0; }
+
 void ResultsWindow::exportFigure(const FigureRequest& request) {
-  const SceneWidget& widget = request.view == FigureRequest::View::Tps ? *tpsView_ : *mainView_;
   viz::FigureOutput out;
   out.path = request.path.toStdString();
   out.width = request.width;
   out.height = request.height;
   out.format = figureFormat(request.format);
   out.transparentBackground = request.transparentBackground;
-  const_cast<SceneWidget&>(widget).view().exportFigure(out);
+  if (request.view == FigureRequest::View::Pca) {
+    if (!hasPca()) throw InvalidInputError("These results have no PCA to plot.");
+    // render --view pca's own figure, of the components the panel shows.
+    viz::FigureSpec spec;
+    spec.view = viz::ViewKind::Pca;
+    spec.principalComponents = pcaPanel_->components();
+    viz::renderFigure(model_->folder().core, spec, out);
+    return;
+  }
+  SceneWidget& widget = request.view == FigureRequest::View::Tps ? *tpsView_ : *mainView_;
+  widget.view().exportFigure(out);
 }
 
 std::vector<std::filesystem::path> ResultsWindow::exportMorphAnimation(const QString& folder, int frames, int width,
-                                                                      int height) {
+                                                                      int height, const ms::Progress& progress) {
   if (!model_ || !model_->hasComparison()) throw InvalidInputError("These results have no group morph to export.");
   // render's own animation (viz::renderMorphFrames: the figures' pose and camera, all or nothing),
   // with the grid as the window shows it.
@@ -427,7 +438,7 @@ std::vector<std::filesystem::path> ResultsWindow::exportMorphAnimation(const QSt
   spec.view = viz::ViewKind::Morph;
   spec.gridSpacingDegrees = gridSpacingSpin_->value();
   spec.gridFamilies = static_cast<viz::GridFamilies>(gridFamilyCombo_->currentData().toInt());
-  return viz::renderMorphFrames(model_->folder().core, spec, folder.toStdString(), frames, width, height);
+  return viz::renderMorphFrames(model_->folder().core, spec, folder.toStdString(), frames, width, height, progress);
 }
 
 void ResultsWindow::exportScoresCsv(const QString& path) const {

@@ -15,6 +15,7 @@
 #include "app/gui/results/export_figure_dialog.h"
 #include "app/gui/results/results_scene.h"
 #include "app/gui/results/results_view_model.h"
+#include "core/common/progress.h"
 #include "viz/render/scene_view.h"
 
 class QCheckBox;
@@ -60,10 +61,15 @@ public:
   double lastRenderMs() const { return lastRenderMs_; }
 
   // Exports (also used by the menus and tests).
+  bool hasPca() const;  // the results have PCA scores (Export > Figure… offers the scatter plot)
+  // The main or TPS view as shown, or the PCA scatter of the components the PCA panel shows
+  // (viz::renderFigure, as `render --view pca`).
   void exportFigure(const FigureRequest& request);
   // frame_0000.png ... and morph.ogv (and morph.mp4 with ffmpeg) into `folder` (new or empty) through
-  // render's code; returns the files written.
-  std::vector<std::filesystem::path> exportMorphAnimation(const QString& folder, int frames, int width, int height);
+  // render's code; returns the files written. `progress` steps once per frame; a cancel throws
+  // CancelledError and leaves no folder or file behind.
+  std::vector<std::filesystem::path> exportMorphAnimation(const QString& folder, int frames, int width, int height,
+                                                          const ms::Progress& progress = {});
   void exportScoresCsv(const QString& path) const;
   void exportShownSurfacePly(const QString& path) const;
 
