@@ -635,6 +635,12 @@ TEST_F(ResultsGui, ExportsTheMorphAnimationWithProgressAndCancel) {
   for (const auto& entry : fs::directory_iterator(out.parent_path()))
     EXPECT_EQ(entry.path().filename().string().find("cancelled"), std::string::npos) << entry.path();
   EXPECT_EQ(results.findChild<QProgressDialog*>(), nullptr) << "the progress dialog outlived the export";
+
+  // A folder that is not empty: an error (stderr in batch mode, else a message box), nothing written.
+  EXPECT_EQ(controller_->exportMorphAnimation(QString::fromStdString(animation.string()), 4),
+            ResultsController::AnimationExport::Failed);
+  const long expectedFiles = 5 + (fs::exists(animation / "morph.mp4") ? 1 : 0);  // 4 frames, the video(s)
+  EXPECT_EQ(std::distance(fs::directory_iterator(animation), fs::directory_iterator()), expectedFiles);
 }
 
 TEST_F(ResultsGui, CancelStopsWithinASecondAndLeavesNoOutputFolder) {

@@ -235,7 +235,7 @@ ResultsController::AnimationExport ResultsController::exportMorphAnimation(const
     results_->statusBar()->showMessage(tr("Animation export cancelled"), 5000);
     outcome = AnimationExport::Cancelled;
   } catch (const std::exception& e) {
-    dialog.reset();
+    dialog.hide();  // the error box alone
     report(tr("Cannot export the animation"), QString::fromStdString(e.what()));
   }
   results_->setPlaying(wasPlaying);
