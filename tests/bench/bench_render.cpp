@@ -5,7 +5,8 @@
 //     a bare VTK offscreen render of the same surface written by vtkPNGWriter; counters split the
 //     time into first render, read-back and PNG compression;
 // (b) a morph frame at 1280 x 800, same surface and lines: new positions written and uploaded
-//     (CPU path), or a new t for the vertex shader (GPU path: both endpoints uploaded once);
+//     (CPU path), or a new t for the vertex shader (GPU path: both endpoints uploaded once); a
+//     camera turn; and the floor: bare VTK drawing the same surface unlit, nothing else;
 // (c) picking on a 2 M-triangle sphere-like mesh (no display needed), and the tree build apart.
 #include <benchmark/benchmark.h>
 #include <vtkActor.h>
@@ -19,6 +20,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
@@ -117,6 +119,8 @@ struct BareVtkScene {
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkRenderWindow> window;
 
+  vtkNew<vtkActor> actor;
+
   BareVtkScene(const ms::TriangleMesh& mesh, void* display, int width, int height) {
     const std::vector<ms::Vec3> normals = ms::vertexNormals(mesh);
     points->SetDataTypeToDouble();
@@ -137,7 +141,6 @@ struct BareVtkScene {
     poly->GetPointData()->SetNormals(normalArray);
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputData(poly);
-    vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     renderer->AddActor(actor);
     renderer->SetBackground(1, 1, 1);
@@ -305,6 +308,25 @@ void BM_MorphFrame1280x800_BareVtk(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The floor of any frame of this surface here: bare VTK, unlit (no lighting code at all), back
+// faces culled, no lines, nothing uploaded; the camera turns a degree per frame, pixels read back.
+void BM_CameraFrame1280x800_BareVtkUnlit(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  std::string why;
+  const std::shared_ptr<void> display = ms::viz::detail::openXDisplay(&why);
+  BareVtkScene scene(remesh(), display.get(), 1280, 800);
+  scene.actor->GetProperty()->LightingOff();
+  scene.actor->GetProperty()->BackfaceCullingOn();
+  scene.window->Render();
+  vtkNew<vtkUnsignedCharArray> pixels;
+  for (auto _ : state) {
+    scene.renderer->GetActiveCamera()->Azimuth(1.0);
+    scene.window->Render();
+    scene.window->GetPixelData(0, 0, 1279, 799, 0, pixels);
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 const ms::TriangleMesh& twoMillionTriangles() {
   static const ms::TriangleMesh mesh = [] {
     ms::TriangleMesh m = ms::bench::latLongSphere(708, 1414);  // 2,000,000 triangles
@@ -347,6 +369,7 @@ BENCHMARK(BM_MorphFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->
 BENCHMARK(BM_MorphFrame1280x800_Gpu)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_CameraFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_MorphFrame1280x800_BareVtk)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_CameraFrame1280x800_BareVtkUnlit)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_PickTreeBuild2M)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Pick2M)->Unit(benchmark::kMicrosecond);
 
