@@ -122,12 +122,12 @@ int main(int argc, char** argv) {
   window.openFiles(parser.positionalArguments());
   if (parser.isSet(results) && !resultsUi.openResults(parser.value(results)) && batch) return 1;
 
+  // Runs `then` once the background tasks are done. A task can queue the next one through the
+  // event loop (the topology check starts once the read surfaces are added), so idle is confirmed
+  // one event-loop turn later. Declared here: the queued calls use it until exec() returns.
+  std::function<void(std::function<void()>)> afterTasks;
   if (batch) {
     const QString path = parser.value(screenshot);
-    // Runs `then` once the background tasks are done. A task can queue the next one through the
-    // event loop (the topology check starts once the read surfaces are added), so idle is
-    // confirmed one event-loop turn later.
-    std::function<void(std::function<void()>)> afterTasks;
     afterTasks = [&window, &afterTasks](std::function<void()> then) {
       if (window.tasks().busy()) {
         QObject::connect(&window.tasks(), &ms::gui::TaskRunner::idle, &window,
