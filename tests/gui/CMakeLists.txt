@@ -48,7 +48,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 find_library(XCB_LIBRARY xcb REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)
 morphosphere_test(test_gui_results
-  SOURCES test_results_window.cpp
+  SOURCES test_results_window.cpp test_results_export.cpp
   LIBS ms_gui ms_core_sample Qt6::Test ${XCB_LIBRARY}
   LABELS "app;gui")
 set_target_properties(test_gui_results PROPERTIES AUTOMOC ON)

@@ -9,8 +9,7 @@
 //   band), F a uniform (three rows).
 // - Directional lighting: VTK's own shading of camera-fixed directional lights (Lambert diffuse
 //   plus Phong specular per light), the same formula with the specular power as a chain of
-//   products and the view direction normalized once, which llvmpipe evaluates far faster than
-//   one pow() per light and fragment.
+//   products and the view direction normalized once, instead of one pow() per light and fragment.
 #include <Eigen/Core>
 #include <string>
 

@@ -1,0 +1,276 @@
+// The layers' data kept for VTK in place: a surface's or a line set's points, normals and morph
+// endpoints wrapped as VTK arrays (no copies), their picking trees, in-place position and vector
+// updates, and each surface's lookup table. scene_props.cpp builds the props that draw them.
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+
+#include "core/common/errors.h"
+#include "viz/render/gpu_shaders.h"
+#include "viz/render/scene_props.h"
+
+namespace ms::viz::detail {
+namespace {
+
+constexpr int kLookupTableColors = 256;
+
+// A double array that reads and writes `values` in place (VTK does not free it).
+vtkSmartPointer<vtkDoubleArray> wrap(std::vector<Vec3>& values, const char* name) {
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetArray(values.empty() ? nullptr : values.front().data(), 3 * static_cast<vtkIdType>(values.size()),
+                  /*save=*/1);
+  return array;
+}
+
+// See SurfaceLayer::closedOrientation. Every undirected edge must be used exactly twice, once in
+// each direction; then the sign of the enclosed volume (divergence theorem) tells outward from inward.
+int closedOrientation(const TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) return 0;
+  std::vector<std::uint64_t> edges;  // (min, max, direction bit)
+  edges.reserve(3 * mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const auto a = static_cast<std::uint64_t>(t[k]);
+      const auto b = static_cast<std::uint64_t>(t[(k + 1) % 3]);
+      if (a == b) return 0;
+      edges.push_back(((std::min(a, b) << 32 | std::max(a, b)) << 1) | (a < b ? 1u : 0u));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size(); i += 2) {
+    if (i + 1 >= edges.size() || (edges[i] >> 1) != (edges[i + 1] >> 1) || (edges[i] & 1u) != 0 || (edges[i + 1] & 1u) != 1) {
+      return 0;
+    }
+  }
+  double volume = 0.0;
+  for (const Triangle& t : mesh.triangles) {
+    volume += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
+  }
+  return volume > 0.0 ? 1 : (volume < 0.0 ? -1 : 0);
+}
+
+}  // namespace
+
+void initializeSurface(SurfaceLayer& layer, TriangleMesh mesh) {
+  const int vertexCount = mesh.vertexCount();
+  for (int t = 0; t < mesh.triangleCount(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.triangles[t][k];
+      if (v < 0 || v >= vertexCount) {
+        throw InvalidInputError("Triangle " + std::to_string(t) + " refers to vertex " + std::to_string(v) +
+                                ", but the surface has " + std::to_string(vertexCount) + " vertices.");
+      }
+    }
+  }
+  layer.mesh = std::move(mesh);
+  layer.normals = vertexNormals(layer.mesh);  // smooth shading from the core's area-weighted normals
+  vtkNew<vtkCellArray> cells;
+  {
+    vtkNew<vtkIdTypeArray> offsets;
+    vtkNew<vtkIdTypeArray> connectivity;
+    offsets->SetNumberOfValues(layer.mesh.triangleCount() + 1);
+    connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(layer.mesh.triangleCount()));
+    for (int t = 0; t < layer.mesh.triangleCount(); ++t) {
+      offsets->SetValue(t, 3 * static_cast<vtkIdType>(t));
+      for (int k = 0; k < 3; ++k) connectivity->SetValue(3 * static_cast<vtkIdType>(t) + k, layer.mesh.triangles[t][k]);
+    }
+    offsets->SetValue(layer.mesh.triangleCount(), 3 * static_cast<vtkIdType>(layer.mesh.triangleCount()));
+    cells->SetData(offsets, connectivity);
+  }
+  vtkNew<vtkPoints> points;
+  points->SetData(wrap(layer.mesh.vertices, "Points"));
+  layer.polyData = vtkSmartPointer<vtkPolyData>::New();
+  layer.polyData->SetPoints(points);
+  layer.polyData->SetPolys(cells);
+  layer.polyData->GetPointData()->SetNormals(wrap(layer.normals, "Normals"));
+  layer.lookup = lookupTable(ColorMap::Viridis, 0.0, 1.0);
+  layer.closedOrientation = closedOrientation(layer.mesh);
+}
+
+namespace {
+void lerpInto(const GpuMorph& morph, double t, std::vector<Vec3>& out) {
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = (1.0 - t) * morph.start[i] + t * morph.end[i];
+}
+void requireMorphEnd(std::size_t expected, const std::vector<Vec3>& end, const char* what) {
+  if (end.size() != expected) {
+    throw InvalidInputError(std::string("Morph end of the ") + what + ": " + std::to_string(end.size()) +
+                            " positions given, but it has " + std::to_string(expected) + ".");
+  }
+  for (const Vec3& p : end) {
+    if (!p.allFinite()) throw InvalidInputError(std::string("The morph end of the ") + what + " has a non-finite position.");
+  }
+}
+}  // namespace
+
+void startSurfaceMorph(SurfaceLayer& layer, const std::vector<Vec3>& end) {
+  requireMorphEnd(layer.mesh.vertices.size(), end, "surface");
+  if (layer.morph) updateSurfacePositions(layer, layer.mesh.vertices);  // the current shape is the new start
+  auto morph = std::make_unique<GpuMorph>();
+  morph->start = layer.mesh.vertices;
+  morph->end = end;
+  TriangleMesh endMesh;
+  endMesh.vertices = end;
+  endMesh.triangles = layer.mesh.triangles;
+  morph->endNormals = vertexNormals(endMesh);
+  layer.polyData->GetPoints()->SetData(wrap(morph->start, "Points"));
+  vtkPointData* data = layer.polyData->GetPointData();
+  data->AddArray(wrap(morph->end, kMorphEndArray));
+  data->AddArray(wrap(morph->endNormals, kMorphEndNormalArray));
+  layer.polyData->Modified();
+  layer.morph = std::move(morph);
+  ++layer.version;  // the actor gets the morph shader
+}
+
+void setSurfaceMorphParameter(SurfaceLayer& layer, double t) {
+  if (!layer.morph) throw InvalidInputError("setSurfaceMorphT: the surface has no morph (setSurfaceMorph first).");
+  if (!(t >= 0.0 && t <= 1.0)) throw InvalidInputError("A morph parameter must lie in [0, 1]; got " + std::to_string(t) + ".");
+  layer.morph->t = t;
+  lerpInto(*layer.morph, t, layer.mesh.vertices);  // not wrapped by VTK during the morph: nothing uploads
+  layer.bvh.reset();
+}
+
+void startLineMorph(LineLayer& layer, const std::vector<Vec3>& end) {
+  requireMorphEnd(layer.points.size(), end, "line set");
+  if (layer.morph) endLineMorph(layer);
+  auto morph = std::make_unique<GpuMorph>();
+  morph->start = layer.points;
+  morph->end = end;
+  layer.polyData->GetPoints()->SetData(wrap(morph->start, "Points"));
+  layer.polyData->GetPointData()->AddArray(wrap(morph->end, kMorphEndArray));
+  layer.polyData->Modified();
+  layer.morph = std::move(morph);
+  ++layer.version;
+}
+
+void setLineMorphParameter(LineLayer& layer, double t) {
+  if (!layer.morph) throw InvalidInputError("setLineMorphT: the line set has no morph (setLineMorph first).");
+  if (!(t >= 0.0 && t <= 1.0)) throw InvalidInputError("A morph parameter must lie in [0, 1]; got " + std::to_string(t) + ".");
+  layer.morph->t = t;
+  lerpInto(*layer.morph, t, layer.points);
+}
+
+void endLineMorph(LineLayer& layer) {
+  if (!layer.morph) return;
+  layer.polyData->GetPoints()->SetData(wrap(layer.points, "Points"));
+  layer.polyData->GetPointData()->RemoveArray(kMorphEndArray);
+  layer.polyData->Modified();
+  layer.morph.reset();
+  ++layer.version;
+}
+
+const TriangleBvh& SurfaceLayer::pickTree() const {
+  if (!bvh) bvh = std::make_unique<TriangleBvh>(mesh);
+  return *bvh;
+}
+
+std::vector<const TriangleBvh*> SurfaceLayer::occluderTrees() const {
+  if (!morph) return {&pickTree()};
+  if (!morph->startBvh) morph->startBvh = std::make_unique<TriangleBvh>(morph->start, mesh.triangles);
+  if (!morph->endBvh) morph->endBvh = std::make_unique<TriangleBvh>(morph->end, mesh.triangles);
+  return {morph->startBvh.get(), morph->endBvh.get()};
+}
+
+void updateSurfacePositions(SurfaceLayer& layer, const std::vector<Vec3>& positions) {
+  if (layer.morph) {  // back to positions uploaded as they are
+    layer.polyData->GetPoints()->SetData(wrap(layer.mesh.vertices, "Points"));
+    layer.polyData->GetPointData()->RemoveArray(kMorphEndArray);
+    layer.polyData->GetPointData()->RemoveArray(kMorphEndNormalArray);
+    layer.morph.reset();
+    ++layer.version;
+  }
+  std::copy(positions.begin(), positions.end(), layer.mesh.vertices.begin());  // same storage: still wrapped
+  const std::vector<Vec3> normals = vertexNormals(layer.mesh);
+  std::copy(normals.begin(), normals.end(), layer.normals.begin());
+  layer.polyData->GetPoints()->Modified();
+  layer.polyData->GetPointData()->GetNormals()->Modified();
+  layer.polyData->Modified();
+  layer.bvh.reset();
+}
+
+void initializeLines(LineLayer& layer, const LineSet& lines) {
+  const int count = static_cast<int>(lines.points.size());
+  vtkNew<vtkCellArray> cells;
+  for (std::size_t l = 0; l < lines.polylines.size(); ++l) {
+    const std::vector<int>& polyline = lines.polylines[l];
+    if (polyline.size() < 2) {
+      throw InvalidInputError("Polyline " + std::to_string(l) + " has " + std::to_string(polyline.size()) +
+                              " points; a line needs at least 2.");
+    }
+    cells->InsertNextCell(static_cast<vtkIdType>(polyline.size()));
+    for (int index : polyline) {
+      if (index < 0 || index >= count) {
+        throw InvalidInputError("Polyline " + std::to_string(l) + " refers to point " + std::to_string(index) +
+                                ", but the line set has " + std::to_string(count) + " points.");
+      }
+      cells->InsertCellPoint(index);
+    }
+  }
+  for (const Vec3& p : lines.points) {
+    if (!p.allFinite()) throw InvalidInputError("A line point has a non-finite coordinate.");
+  }
+  layer.points = lines.points;
+  vtkNew<vtkPoints> points;
+  points->SetData(wrap(layer.points, "Points"));
+  layer.polyData = vtkSmartPointer<vtkPolyData>::New();
+  layer.polyData->SetPoints(points);
+  layer.polyData->SetLines(cells);
+}
+
+void updateArrows(ArrowLayer& layer, const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors) {
+  if (origins.size() != vectors.size()) {
+    throw InvalidInputError("Arrows: " + std::to_string(origins.size()) + " origins but " +
+                            std::to_string(vectors.size()) + " vectors.");
+  }
+  for (std::size_t i = 0; i < origins.size(); ++i) {
+    if (!origins[i].allFinite() || !vectors[i].allFinite()) {
+      throw InvalidInputError("Arrow " + std::to_string(i) + " has a non-finite origin or vector.");
+    }
+  }
+  if (!layer.polyData) {
+    layer.polyData = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    layer.polyData->SetPoints(points);
+    vtkNew<vtkDoubleArray> vectorArray;
+    vectorArray->SetName("vectors");
+    vectorArray->SetNumberOfComponents(3);
+    layer.polyData->GetPointData()->AddArray(vectorArray);
+  }
+  vtkPoints* points = layer.polyData->GetPoints();
+  auto* vectorArray = vtkDoubleArray::SafeDownCast(layer.polyData->GetPointData()->GetArray("vectors"));
+  const auto n = static_cast<vtkIdType>(origins.size());
+  points->SetNumberOfPoints(n);  // keeps the allocation when the count is unchanged
+  vectorArray->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    points->SetPoint(i, origins[static_cast<std::size_t>(i)].data());
+    vectorArray->SetTuple(i, vectors[static_cast<std::size_t>(i)].data());
+  }
+  points->Modified();
+  vectorArray->Modified();
+  layer.polyData->Modified();
+}
+
+vtkSmartPointer<vtkLookupTable> lookupTable(ColorMap map, double minimum, double maximum) {
+  auto table = vtkSmartPointer<vtkLookupTable>::New();
+  table->SetNumberOfTableValues(kLookupTableColors);
+  for (int i = 0; i < kLookupTableColors; ++i) {
+    const Rgb c = colorMapAt(map, static_cast<double>(i) / (kLookupTableColors - 1));
+    table->SetTableValue(i, c.r, c.g, c.b, 1.0);
+  }
+  table->SetTableRange(minimum, maximum);
+  table->SetNanColor(0.5, 0.5, 0.5, 1.0);
+  return table;
+}
+
+}  // namespace ms::viz::detail
