@@ -25,6 +25,7 @@ ExportFigureDialog::ExportFigureDialog(const FigureRequest& initial, bool tpsAva
   view_->setCurrentIndex(std::max(0, view_->findData(static_cast<int>(initial.view))));
   path_ = new QLineEdit(initial.path);
   path_->setObjectName(QStringLiteral("figurePath"));
+  path_->setMinimumWidth(360);  // room for a folder and the file name, not just the name's tail
   auto* browse = new QPushButton(tr("Browse…"));
   auto* pathRow = new QHBoxLayout;
   pathRow->addWidget(path_, 1);
