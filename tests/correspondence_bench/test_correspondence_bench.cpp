@@ -13,19 +13,14 @@
 #include "core/sample/braincase_shape.h"
 #include "core/topology/self_intersections.h"
 #include "core/topology/topology_check.h"
+#include "tests/common/sanitizers.h"
 #include "tests/correspondence_bench/correspondence_measure.h"
 
 namespace ms::bench {
 namespace {
 namespace fs = std::filesystem;
 
-bool underAddressSanitizer() {
-#if defined(__SANITIZE_ADDRESS__)
-  return true;
-#else
-  return false;
-#endif
-}
+using ms::test::underAddressSanitizer;
 
 // A braincase of the bundled sample (642 vertices): smooth, closed, genus 0, mm-sized.
 TriangleMesh smallBase() { return makeBraincase(BraincaseParameters{}, 3); }
