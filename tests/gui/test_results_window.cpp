@@ -3,6 +3,7 @@
 // end, move the morph slider and compare the shown surface with (1 − t)·from + t·to read from the
 // results folder, export figures, cancel a run. Screenshots of each state go to
 // <build>/test-artifacts/gui-results/ (look at them). Needs an X display (xvfb-run).
+#include "tests/common/sanitizers.h"
 #include "tests/gui/results_gui_fixture.h"
 
 namespace {
@@ -341,7 +342,9 @@ TEST_F(ResultsGui, CancelStopsWithinASecondAndLeavesNoOutputFolder) {
   const double seconds = clock.elapsed() / 1000.0;
   std::printf("[ timing ] cancel to stopped: %.3f s (worker: %.3f s)\n", seconds, panel.run().lastCancelSeconds().value_or(-1));
   EXPECT_EQ(cancelled.count(), 1);
-  EXPECT_LT(seconds, 1.0);
+  // Within a second, as the user is promised; AddressSanitizer slows every step of the run and of
+  // the event loop several times, so its build allows five.
+  EXPECT_LT(seconds, ms::test::underAddressSanitizer() ? 5.0 : 1.0);
   EXPECT_FALSE(fs::exists(out));
   for (const auto& entry : fs::directory_iterator(out.parent_path()))
     EXPECT_EQ(entry.path().filename().string().find(".results.incomplete"), std::string::npos) << entry.path();
