@@ -6,7 +6,8 @@
 //     time into first render, read-back and PNG compression;
 // (b) a morph frame at 1280 x 800, same surface and lines: new positions written and uploaded
 //     (CPU path), or a new t for the vertex shader (GPU path: both endpoints uploaded once); a
-//     camera turn; and the floor: bare VTK drawing the same surface unlit, nothing else;
+//     camera turn; the GPU frame without the lines; and the floor: bare VTK drawing the same
+//     surface unlit, nothing else;
 // (c) picking on a 2 M-triangle sphere-like mesh (no display needed), and the tree build apart.
 #include <benchmark/benchmark.h>
 #include <vtkActor.h>
@@ -264,6 +265,25 @@ void BM_MorphFrame1280x800_Gpu(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The same frame without the grid lines: what the lines cost (llvmpipe draws a line wider than a
+// pixel as two triangles per segment, one primitive at a time on the main thread).
+void BM_MorphFrame1280x800_GpuSurfaceOnly(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  MorphScene scene;
+  ms::viz::SceneView& view = scene.view;
+  const auto id = scene.id;
+  view.setLayerVisible(scene.grid, false);
+  view.setSurfaceMorph(id, scene.to);
+  view.setStandardView(ms::viz::StandardView::Isometric);
+  view.renderImage(1280, 800);
+  int frame = 0;
+  for (auto _ : state) {
+    view.setSurfaceMorphT(id, 0.5 - 0.5 * std::cos(0.2 * frame++));
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // A frame after a camera turn, nothing uploaded: what the rasterizer alone costs.
 void BM_CameraFrame1280x800(benchmark::State& state) {
   if (!displayOrSkip(state)) return;
@@ -367,6 +387,7 @@ BENCHMARK(BM_FigurePng4000x3000_SceneView)->Unit(benchmark::kMillisecond)->Itera
 BENCHMARK(BM_FigurePng4000x3000_BareVtk)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_MorphFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_MorphFrame1280x800_Gpu)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_MorphFrame1280x800_GpuSurfaceOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_CameraFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_MorphFrame1280x800_BareVtk)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_CameraFrame1280x800_BareVtkUnlit)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();

@@ -14,6 +14,7 @@
 #include <vtkLightKit.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -319,7 +320,12 @@ TEST(SphericalTexture, EachFragmentShowsItsSphericalCoordinates) {
 // rendered twice: a perspective camera (the view direction varies per fragment), a strong
 // specular so the highlights count, an integer and a non-integer specular power, solid and
 // colour-mapped (scalars interpolated through VTK's colour texture) surfaces.
-RgbImage renderLitSpheres(bool replacedLighting, double specularPower) {
+// Per vertex (addVertexDirectionalLightingShader): dense spheres with their back faces culled, or,
+// turned inside out, their front faces.
+enum class Lighting { Vtk, VtkCulled, PerFragment, PerVertex, PerVertexInsideOut };
+
+RgbImage renderLitSpheres(Lighting lighting, double specularPower, int resolution = 48) {
+  const bool insideOut = lighting == Lighting::PerVertexInsideOut;
   std::string why;
   const std::shared_ptr<void> display = ms::viz::detail::openXDisplay(&why);
   EXPECT_TRUE(display) << why;
@@ -331,10 +337,16 @@ RgbImage renderLitSpheres(bool replacedLighting, double specularPower) {
     vtkNew<vtkSphereSource> sphere;
     sphere->SetCenter(1.2 * k - 0.6, 0.0, 0.0);
     sphere->SetRadius(0.55);
-    sphere->SetThetaResolution(48);
-    sphere->SetPhiResolution(32);
-    sphere->Update();
-    vtkPolyData* poly = sphere->GetOutput();
+    sphere->SetThetaResolution(resolution);
+    sphere->SetPhiResolution(2 * resolution / 3);
+    vtkNew<vtkPolyDataNormals> turned;  // inside out: triangles and normals reversed
+    turned->SetInputConnection(sphere->GetOutputPort());
+    turned->SplittingOff();
+    turned->ConsistencyOn();
+    turned->AutoOrientNormalsOff();
+    turned->SetFlipNormals(insideOut);
+    turned->Update();
+    vtkPolyData* poly = turned->GetOutput();
     vtkNew<vtkDoubleArray> height;
     height->SetName("height");
     for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p) height->InsertNextValue(poly->GetPoint(p)[1]);
@@ -353,7 +365,12 @@ RgbImage renderLitSpheres(bool replacedLighting, double specularPower) {
     property->SetDiffuse(0.68);
     property->SetSpecular(0.5);
     property->SetSpecularPower(specularPower);
-    if (replacedLighting) ms::viz::detail::addDirectionalLightingShader(*actor, 5);
+    if (lighting == Lighting::PerFragment) ms::viz::detail::addDirectionalLightingShader(*actor, 5);
+    if (lighting == Lighting::PerVertex || insideOut) {
+      ms::viz::detail::addVertexDirectionalLightingShader(*actor, 5, insideOut);
+      if (insideOut) property->FrontfaceCullingOn();
+    }
+    if (lighting == Lighting::PerVertex || lighting == Lighting::VtkCulled) property->BackfaceCullingOn();
     renderer->AddActor(actor);
   }
   renderer->GetActiveCamera()->SetPosition(0.3, 0.6, 3.5);
@@ -379,8 +396,8 @@ RgbImage renderLitSpheres(bool replacedLighting, double specularPower) {
 TEST(DirectionalLighting, DrawsWhatVtksOwnLightingCodeDraws) {
   REQUIRE_DISPLAY();
   for (double power : {40.0, 12.5}) {
-    const RgbImage vtk = renderLitSpheres(false, power);
-    const RgbImage ours = renderLitSpheres(true, power);
+    const RgbImage vtk = renderLitSpheres(Lighting::Vtk, power);
+    const RgbImage ours = renderLitSpheres(Lighting::PerFragment, power);
     const auto d = ms::test::compareImages(ours, vtk, 2);
     EXPECT_TRUE(d.sameSize);
     EXPECT_LE(d.maxDifference, 3) << "specular power " << power;
@@ -394,6 +411,23 @@ TEST(DirectionalLighting, DrawsWhatVtksOwnLightingCodeDraws) {
       brightest = std::max(brightest, g);
     }
     EXPECT_GT(brightest - darkest, 100) << "specular power " << power;
+  }
+}
+
+// Interpolated per-vertex lighting on spheres whose triangles cover about two pixels: VTK's own
+// per-fragment image within a few grey levels (the strong specular of these spheres makes
+// the highlights the hardest part), from outside and from inside out (VTK's image with the same
+// faces culled: culling alone changes a few silhouette pixels).
+TEST(DirectionalLighting, PerVertexOnADenseSurfaceDrawsWhatVtkDrawsPerFragment) {
+  REQUIRE_DISPLAY();
+  const RgbImage vtk = renderLitSpheres(Lighting::VtkCulled, 40.0, 150);  // the same silhouettes
+  for (Lighting lighting : {Lighting::PerVertex, Lighting::PerVertexInsideOut}) {
+    const RgbImage ours = renderLitSpheres(lighting, 40.0, 150);
+    const auto d = ms::test::compareImages(ours, vtk, 1);
+    const bool insideOut = lighting == Lighting::PerVertexInsideOut;
+    EXPECT_TRUE(d.sameSize);
+    EXPECT_LE(d.maxDifference, 4) << "inside out " << insideOut;
+    EXPECT_LT(d.fractionDifferent, 0.01) << "inside out " << insideOut;
   }
 }
 

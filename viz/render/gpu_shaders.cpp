@@ -110,30 +110,75 @@ std::string glslPowerCode(const std::string& result, const std::string& base, do
   return code;
 }
 
-void addDirectionalLightingShader(vtkActor& actor, int lightCount) {
-  // vtkOpenGLPolyDataMapper::ReplaceShaderLight, lighting complexity 2, term by term: VTK's
-  // uniforms lightColorI and lightDirectionVCI, and its normalVCVSOutput (already normalized and
-  // turned towards the viewer) and vertexVC.
-  std::string code =
-      "vec3 diffuse = vec3(0.0);\n"
-      "vec3 specular = vec3(0.0);\n"
-      "vec3 msViewDirectionVC = normalize(-vertexVC.xyz);\n";
+namespace {
+
+// The sum over the lights of VTK's complexity-2 terms (vtkOpenGLPolyDataMapper::ReplaceShaderLight):
+// Lambert diffuse and Phong specular of each directional camera light, from the unit normal
+// `normal` and the unit view direction `view`, both in view coordinates, into `diffuse` and
+// `specular` (vec3 variables declared by the caller). VTK's uniforms lightColorI and
+// lightDirectionVCI.
+std::string lightSumCode(const std::string& normal, const std::string& view, const std::string& diffuse,
+                         const std::string& specular, int lightCount, double specularPower) {
+  std::string code;
   for (int i = 0; i < lightCount; ++i) {
     const std::string light = std::to_string(i);
     const std::string df = "msDiffuse" + light;
     const std::string sf = "msSpecular" + light;
-    code += "float " + df + " = max(0.0, dot(normalVCVSOutput, -lightDirectionVC" + light + "));\n";
-    code += "diffuse += " + df + " * lightColor" + light + ";\n";
-    code += "float " + sf + "Base = max(0.0, dot(reflect(lightDirectionVC" + light +
-            ", normalVCVSOutput), msViewDirectionVC));\n";
-    code += glslPowerCode(sf, sf + "Base", actor.GetProperty()->GetSpecularPower());
-    code += "specular += sign(" + df + ") * " + sf + " * lightColor" + light + ";\n";
+    code += "float " + df + " = max(0.0, dot(" + normal + ", -lightDirectionVC" + light + "));\n";
+    code += diffuse + " += " + df + " * lightColor" + light + ";\n";
+    code += "float " + sf + "Base = max(0.0, dot(reflect(lightDirectionVC" + light + ", " + normal + "), " + view + "));\n";
+    code += glslPowerCode(sf, sf + "Base", specularPower);
+    code += specular + " += sign(" + df + ") * " + sf + " * lightColor" + light + ";\n";
   }
+  return code;
+}
+
+}  // namespace
+
+void addDirectionalLightingShader(vtkActor& actor, int lightCount) {
+  // VTK's normalVCVSOutput here is already normalized and turned towards the viewer.
+  std::string code =
+      "vec3 diffuse = vec3(0.0);\n"
+      "vec3 specular = vec3(0.0);\n"
+      "vec3 msViewDirectionVC = normalize(-vertexVC.xyz);\n";
+  code += lightSumCode("normalVCVSOutput", "msViewDirectionVC", "diffuse", "specular", lightCount,
+                       actor.GetProperty()->GetSpecularPower());
   code +=
       "diffuse = diffuse * diffuseColor;\n"
       "specular = specular * specularColor;\n"
       "gl_FragData[0] = vec4(ambientColor + diffuse + specular, opacity);\n";
   actor.GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Light::Impl", true, code, false);
+}
+
+void addVertexDirectionalLightingShader(vtkActor& actor, int lightCount, bool backFacesShown) {
+  std::string uniforms;
+  for (int i = 0; i < lightCount; ++i) {
+    uniforms += "uniform vec3 lightColor" + std::to_string(i) + ";\n";
+    uniforms += "uniform vec3 lightDirectionVC" + std::to_string(i) + ";\n";
+  }
+  vtkShaderProperty* shader = actor.GetShaderProperty();
+  shader->AddVertexShaderReplacement("//VTK::Normal::Dec", true,
+                                     "//VTK::Normal::Dec\n" + uniforms +
+                                         "out vec3 msDiffuseLightVSOutput;\nout vec3 msSpecularLightVSOutput;\n",
+                                     false);
+  // The last statement of VTK's vertex shader: normalVCVSOutput and vertexVCVSOutput are set (from
+  // the morphed shape when the morph is on). Only one side of a culled closed surface is drawn, so
+  // the side facing the viewer is known here: the outer one, or the inner one if `backFacesShown`.
+  std::string code = std::string("vec3 msNormalVC = ") + (backFacesShown ? "-" : "") +
+                     "normalize(normalVCVSOutput);\n"
+                     "vec3 msViewDirectionVC = normalize(-vertexVCVSOutput.xyz);\n"
+                     "msDiffuseLightVSOutput = vec3(0.0);\n"
+                     "msSpecularLightVSOutput = vec3(0.0);\n";
+  code += lightSumCode("msNormalVC", "msViewDirectionVC", "msDiffuseLightVSOutput", "msSpecularLightVSOutput", lightCount,
+                       actor.GetProperty()->GetSpecularPower());
+  shader->AddVertexShaderReplacement("//VTK::Light::Impl", true, code + "//VTK::Light::Impl\n", false);
+  shader->AddFragmentShaderReplacement("//VTK::Light::Dec", true,
+                                       "//VTK::Light::Dec\nin vec3 msDiffuseLightVSOutput;\nin vec3 msSpecularLightVSOutput;\n",
+                                       false);
+  shader->AddFragmentShaderReplacement(
+      "//VTK::Light::Impl", true,
+      "gl_FragData[0] = vec4(ambientColor + msDiffuseLightVSOutput * diffuseColor + msSpecularLightVSOutput * specularColor, opacity);\n",
+      false);
 }
 
 }  // namespace ms::viz::detail

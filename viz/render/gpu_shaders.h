@@ -9,7 +9,8 @@
 //   band), F a uniform (three rows).
 // - Directional lighting: VTK's own shading of camera-fixed directional lights (Lambert diffuse
 //   plus Phong specular per light), the same formula with the specular power as a chain of
-//   products and the view direction normalized once, instead of one pow() per light and fragment.
+//   products and the view direction normalized once, instead of one pow() per light and fragment;
+//   per fragment, or per vertex for dense closed surfaces.
 #include <Eigen/Core>
 #include <string>
 
@@ -35,6 +36,13 @@ void setSphericalFrame(vtkActor& actor, const Eigen::Matrix3d& frame);
 // switched-on directional camera lights (VTK's lighting complexity 2; the light kit's five).
 // The actor's specular power is read now: change it only before the first render.
 void addDirectionalLightingShader(vtkActor& actor, int lightCount);
+
+// The same lighting evaluated per vertex and interpolated (Gouraud), with the colour still looked up
+// per fragment: for a dense surface, where a triangle covers a few pixels, it draws what the
+// per-fragment shader draws at a fraction of llvmpipe's cost. Only for a closed surface drawn with
+// one side culled (the normal cannot be turned towards the viewer per fragment): the outer side,
+// or the inner one if `backFacesShown`.
+void addVertexDirectionalLightingShader(vtkActor& actor, int lightCount, bool backFacesShown);
 
 // GLSL statements that set `result` to `base` raised to `power`: a chain of squarings and products
 // for an integer power in [1, 256] (exact to float rounding), pow() otherwise.

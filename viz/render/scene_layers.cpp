@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "core/common/errors.h"
@@ -99,8 +100,16 @@ void initializeSurface(SurfaceLayer& layer, TriangleMesh mesh) {
 }
 
 namespace {
-void lerpInto(const GpuMorph& morph, double t, std::vector<Vec3>& out) {
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = (1.0 - t) * morph.start[i] + t * morph.end[i];
+// The positions at t, and their bounding box in the same pass (a morph frame needs both: the box
+// for the clipping range).
+BoundingBox lerpInto(const GpuMorph& morph, double t, std::vector<Vec3>& out) {
+  BoundingBox box{Vec3::Constant(std::numeric_limits<double>::infinity()), Vec3::Constant(-std::numeric_limits<double>::infinity())};
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = (1.0 - t) * morph.start[i] + t * morph.end[i];
+    box.min = box.min.cwiseMin(out[i]);
+    box.max = box.max.cwiseMax(out[i]);
+  }
+  return box;
 }
 void requireMorphEnd(std::size_t expected, const std::vector<Vec3>& end, const char* what) {
   if (end.size() != expected) {
@@ -136,8 +145,9 @@ void setSurfaceMorphParameter(SurfaceLayer& layer, double t) {
   if (!layer.morph) throw InvalidInputError("setSurfaceMorphT: the surface has no morph (setSurfaceMorph first).");
   if (!(t >= 0.0 && t <= 1.0)) throw InvalidInputError("A morph parameter must lie in [0, 1]; got " + std::to_string(t) + ".");
   layer.morph->t = t;
-  lerpInto(*layer.morph, t, layer.mesh.vertices);  // not wrapped by VTK during the morph: nothing uploads
-  layer.bvh.reset();
+  const BoundingBox box = lerpInto(*layer.morph, t, layer.mesh.vertices);  // not wrapped by VTK during the morph: nothing uploads
+  layer.positionsChanged();
+  if (!layer.mesh.vertices.empty()) layer.box = box;
 }
 
 void startLineMorph(LineLayer& layer, const std::vector<Vec3>& end) {
@@ -174,6 +184,11 @@ const TriangleBvh& SurfaceLayer::pickTree() const {
   return *bvh;
 }
 
+const BoundingBox& SurfaceLayer::bounds() const {
+  if (!box) box = boundingBox(mesh);
+  return *box;
+}
+
 std::vector<const TriangleBvh*> SurfaceLayer::occluderTrees() const {
   if (!morph) return {&pickTree()};
   if (!morph->startBvh) morph->startBvh = std::make_unique<TriangleBvh>(morph->start, mesh.triangles);
@@ -195,7 +210,7 @@ void updateSurfacePositions(SurfaceLayer& layer, const std::vector<Vec3>& positi
   layer.polyData->GetPoints()->Modified();
   layer.polyData->GetPointData()->GetNormals()->Modified();
   layer.polyData->Modified();
-  layer.bvh.reset();
+  layer.positionsChanged();
 }
 
 void initializeLines(LineLayer& layer, const LineSet& lines) {

@@ -34,6 +34,12 @@ namespace {
 // the lit surfaces' fragment shader is written for exactly these (addDirectionalLightingShader).
 constexpr int kLightKitLights = 5;
 
+// From this many vertices on, a closed surface is lit per vertex (addVertexDirectionalLightingShader):
+// a level-7 remesh (163,842) or a scanned endocast, whose triangles cover a few pixels even in a
+// large figure, so the interpolated shading cannot be told from the per-fragment one, and the
+// fragment work that limits llvmpipe's frame rate drops to the colour lookup.
+constexpr vtkIdType kVertexLightingMinVertices = 100000;
+
 void styleText(vtkTextProperty& text, const Rgb& color, int size, bool bold) {
   text.SetColor(color.r, color.g, color.b);
   text.SetFontSize(size);
@@ -68,13 +74,23 @@ vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
   property->SetColor(color.r, color.g, color.b);
   property->SetOpacity(surface.style.opacity);
   property->SetInterpolationToPhong();
+  // A closed surface drawn opaque shows one side only: the other is culled.
+  const bool oneSideCulled = surface.style.opacity >= 1.0 && !surface.style.showEdges && surface.closedOrientation != 0;
+  if (oneSideCulled) {
+    if (surface.closedOrientation > 0) property->BackfaceCullingOn();
+    if (surface.closedOrientation < 0) property->FrontfaceCullingOn();
+  }
   if (surface.style.lit) {
     // Moderate diffuse plus some ambient: shape reads without bleaching the colour map.
     property->SetAmbient(0.15);
     property->SetDiffuse(0.68);
     property->SetSpecular(0.06);
     property->SetSpecularPower(40.0);
-    addDirectionalLightingShader(*actor, kLightKitLights);
+    if (oneSideCulled && surface.polyData->GetNumberOfPoints() >= kVertexLightingMinVertices) {
+      addVertexDirectionalLightingShader(*actor, kLightKitLights, surface.closedOrientation < 0);
+    } else {
+      addDirectionalLightingShader(*actor, kLightKitLights);
+    }
   } else {
     property->LightingOff();
     property->SetAmbient(0.0);
@@ -96,10 +112,6 @@ vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
     if (surface.sphericalFrame) addSphericalTextureShader(*actor, *mapper);
   }
   if (surface.morph) addMorphShader(*actor, *mapper, surface.style.lit);
-  if (surface.style.opacity >= 1.0 && !surface.style.showEdges) {
-    if (surface.closedOrientation > 0) property->BackfaceCullingOn();
-    if (surface.closedOrientation < 0) property->FrontfaceCullingOn();
-  }
   return actor;
 }
 
@@ -244,7 +256,7 @@ std::optional<BoundingBox> sceneBounds(const SceneContent& content) {
   };
   for (const auto& [id, surface] : content.surfaces) {
     if (!surface.visible || surface.mesh.vertices.empty()) continue;
-    const BoundingBox box = boundingBox(surface.mesh);
+    const BoundingBox& box = surface.bounds();
     include(box.min);
     include(box.max);
   }

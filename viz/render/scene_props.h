@@ -53,8 +53,10 @@ struct SurfaceLayer {
   vtkSmartPointer<vtkFloatArray> textureCoordinates;
   bool visible = true;
   unsigned version = 1;
-  // The picking tree, built on first use and dropped when positions change.
+  // The picking tree, built on first use, and the bounding box, computed on first use or by a morph
+  // frame's interpolation; both dropped when positions change (positionsChanged).
   mutable std::unique_ptr<TriangleBvh> bvh;
+  mutable std::optional<BoundingBox> box;
   std::unique_ptr<GpuMorph> morph;
   std::optional<Eigen::Matrix3d> sphericalFrame;  // set: the texture is looked up per fragment (gpu_shaders.h)
   // +1: closed and consistently oriented outwards (back faces are culled when opaque), -1: the
@@ -65,6 +67,11 @@ struct SurfaceLayer {
   // endpoints'.
   std::vector<const TriangleBvh*> occluderTrees() const;
   const TriangleBvh& pickTree() const;
+  const BoundingBox& bounds() const;
+  void positionsChanged() {
+    bvh.reset();
+    box.reset();
+  }
 };
 
 struct LineLayer {

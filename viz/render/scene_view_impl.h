@@ -256,8 +256,11 @@ struct SceneView::Impl {
                                          static_cast<int>(viewport[1]), kMaxFigureSide}));
   }
 
-  // The scene at width x height, bottom row first, 3 or 4 channels; tiles no larger than tileLimit.
-  std::vector<std::uint8_t> renderOffscreen(int imageWidth, int imageHeight, bool rgba, bool transparent, int tileLimit);
+  // The scene at width x height, 3 or 4 channels, rows in the given order (VTK's and the figure
+  // writers' bottom first, or images' top first); tiles no larger than tileLimit.
+  enum class RowOrder { BottomFirst, TopFirst };
+  std::vector<std::uint8_t> renderOffscreen(int imageWidth, int imageHeight, bool rgba, bool transparent, int tileLimit,
+                                            RowOrder order);
 };
 
 }  // namespace ms::viz

@@ -10,7 +10,7 @@
 namespace ms::viz {
 
 std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int imageHeight, bool rgba, bool transparent,
-                                                           int tileLimit) {
+                                                           int tileLimit, RowOrder order) {
   using Clock = std::chrono::steady_clock;
   detail::requireFigureSize(imageWidth, imageHeight);
   timings = RenderTimings{};
@@ -75,8 +75,9 @@ std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int i
       }
       const auto* source = tilePixels->GetPointer(0);
       const std::size_t rowBytes = static_cast<std::size_t>(channels) * tileWidth;
-      for (int y = 0; y < tileHeight; ++y) {
-        std::memcpy(image.data() + static_cast<std::size_t>(channels) * (static_cast<std::size_t>(y0 + y) * imageWidth + x0),
+      for (int y = 0; y < tileHeight; ++y) {  // VTK's rows start at the bottom
+        const int imageRow = order == RowOrder::BottomFirst ? y0 + y : imageHeight - 1 - (y0 + y);
+        std::memcpy(image.data() + static_cast<std::size_t>(channels) * (static_cast<std::size_t>(imageRow) * imageWidth + x0),
                     source + rowBytes * y, rowBytes);
       }
       timings.readBackSeconds += std::chrono::duration<double>(Clock::now() - readStart).count();
@@ -121,28 +122,15 @@ void SceneView::render() {
 }
 
 RgbImage SceneView::renderImage(int width, int height) const {
-  const std::vector<std::uint8_t> bottomUp = impl_->renderOffscreen(width, height, false, false, 0);
   RgbImage result;
+  result.pixels = impl_->renderOffscreen(width, height, false, false, 0, Impl::RowOrder::TopFirst);
   result.width = width;
   result.height = height;
-  result.pixels.resize(bottomUp.size());
-  const std::size_t rowBytes = 3 * static_cast<std::size_t>(width);
-  for (int row = 0; row < height; ++row) {  // VTK's rows start at the bottom
-    std::memcpy(result.pixels.data() + rowBytes * static_cast<std::size_t>(row),
-                bottomUp.data() + rowBytes * static_cast<std::size_t>(height - 1 - row), rowBytes);
-  }
   return result;
 }
 
 std::vector<std::uint8_t> SceneView::renderRgba(int width, int height, bool transparentBackground, int maxTileSide) const {
-  std::vector<std::uint8_t> bottomUp = impl_->renderOffscreen(width, height, true, transparentBackground, maxTileSide);
-  const std::size_t rowBytes = 4 * static_cast<std::size_t>(width);
-  for (int row = 0; row < height / 2; ++row) {
-    std::swap_ranges(bottomUp.begin() + static_cast<std::ptrdiff_t>(rowBytes * row),
-                     bottomUp.begin() + static_cast<std::ptrdiff_t>(rowBytes * (row + 1)),
-                     bottomUp.begin() + static_cast<std::ptrdiff_t>(rowBytes * (height - 1 - row)));
-  }
-  return bottomUp;
+  return impl_->renderOffscreen(width, height, true, transparentBackground, maxTileSide, Impl::RowOrder::TopFirst);
 }
 
 RenderTimings SceneView::lastRenderTimings() const { return impl_->timings; }
@@ -165,7 +153,8 @@ void SceneView::exportFigure(const FigureOutput& out) const {
   if (out.format == FigureOutput::Format::Png) {
     const bool alpha = out.transparentBackground;
     std::vector<std::uint8_t> pixels =
-        impl_->renderOffscreen(out.width, out.height, alpha, out.transparentBackground, out.maxTileSide);
+        impl_->renderOffscreen(out.width, out.height, alpha, out.transparentBackground, out.maxTileSide,
+                               Impl::RowOrder::BottomFirst);
     detail::writePng(out, pixels, alpha ? 4 : 3, /*bottomRowFirst=*/true, &impl_->timings.encodeSeconds,
                      &impl_->timings.writeSeconds);
     return;
@@ -175,7 +164,7 @@ void SceneView::exportFigure(const FigureOutput& out) const {
     impl_->ensureOffscreen();
     impl_->offscreen.props->sync(impl_->content);
     impl_->offscreen.props->setTextVisible(false);
-    std::vector<std::uint8_t> pixels = impl_->renderOffscreen(out.width, out.height, false, false, out.maxTileSide);
+    std::vector<std::uint8_t> pixels = impl_->renderOffscreen(out.width, out.height, false, false, out.maxTileSide, Impl::RowOrder::BottomFirst);
     impl_->offscreen.props->setTextVisible(true);
     underlay = detail::encodePng(out.width, out.height, pixels, 3, 6);
   }
