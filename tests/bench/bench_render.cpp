@@ -265,8 +265,8 @@ void BM_MorphFrame1280x800_Gpu(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-// The same frame without the grid lines: what the lines cost (llvmpipe draws a line wider than a
-// pixel as two triangles per segment, one primitive at a time on the main thread).
+// The same frame without the grid lines: what the lines cost (drawn as ribbons of triangles,
+// line_ribbons.h).
 void BM_MorphFrame1280x800_GpuSurfaceOnly(benchmark::State& state) {
   if (!displayOrSkip(state)) return;
   MorphScene scene;

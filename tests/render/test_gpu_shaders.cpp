@@ -315,6 +315,54 @@ TEST(SphericalTexture, EachFragmentShowsItsSphericalCoordinates) {
 }
 
 
+// Flat lines are ribbons widened by the vertex shader (line_ribbons.h): a horizontal, a vertical
+// and a diagonal line of width w (at a 1000-pixel-high image: w pixels) cover w pixels across, at
+// every point along them, in one image and in a tiled one; thinner than a pixel they stay a pixel.
+TEST(LineRibbons, CoverTheirWidthInPixelsAcrossEverywhereAlong) {
+  REQUIRE_DISPLAY();
+  LineSet lines;
+  lines.points = {Vec3(-0.8, 0.5, 0), Vec3(0.8, 0.5, 0), Vec3(-0.5, -0.8, 0), Vec3(-0.5, 0.3, 0), Vec3(0.0, -0.8, 0),
+                  Vec3(0.8, 0.0, 0)};
+  lines.polylines = {{0, 1}, {2, 3}, {4, 5}};
+  for (double width : {6.0, 0.3}) {
+    SceneView view;
+    LineStyle style;
+    style.width = width;
+    style.color = {0, 0, 0};
+    view.addLines(lines, style);
+    view.setBackground(kWhite);
+    view.setViewportSize(1000, 1000);
+    CameraPose pose;
+    pose.position = Vec3(0, 0, 4);
+    pose.viewAngleDegrees = 28.0;
+    view.setCamera(pose);
+    const RgbImage image = view.renderImage(1000, 1000);
+    const auto dark = [&](int x, int y) { return image.at(x, y)[0] < 128; };
+    const int expected = std::max(1, static_cast<int>(std::lround(width)));
+    int measured = 0;
+    for (int x = 150; x <= 850; x += 50) {  // across the horizontal line
+      int count = 0;
+      for (int y = 0; y < 320; ++y) count += dark(x, y) ? 1 : 0;  // above the vertical line's top (row 350)
+      EXPECT_NEAR(count, expected, 1) << "width " << width << ", column " << x;
+      ++measured;
+    }
+    for (int y = 350; y <= 800; y += 50) {  // across the vertical line
+      int count = 0;
+      for (int x = 0; x < 500; ++x) count += dark(x, y) ? 1 : 0;
+      EXPECT_NEAR(count, expected, 1) << "width " << width << ", row " << y;
+      ++measured;
+    }
+    // Across the 45-degree line a row meets it over w * sqrt(2) pixels.
+    for (int y = 600; y <= 850; y += 50) {
+      int count = 0;
+      for (int x = 500; x < 1000; ++x) count += dark(x, y) ? 1 : 0;
+      EXPECT_NEAR(count, expected * std::sqrt(2.0), 1.5) << "width " << width << ", diagonal row " << y;
+      ++measured;
+    }
+    EXPECT_EQ(measured, 31);
+  }
+}
+
 // The light kit's shading as SceneView's lit surfaces draw it (detail::addDirectionalLightingShader:
 // the specular power as a chain of products) against VTK's own lighting code, in one bare VTK scene
 // rendered twice: a perspective camera (the view direction varies per fragment), a strong

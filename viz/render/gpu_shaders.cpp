@@ -8,8 +8,11 @@
 #include <vtkShaderProperty.h>
 #include <vtkUniforms.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+
+#include "viz/render/line_ribbons.h"
 
 namespace ms::viz::detail {
 namespace {
@@ -97,6 +100,50 @@ void setSphericalFrame(vtkActor& actor, const Eigen::Matrix3d& frame) {
                              static_cast<float>(frame(row, 2))};
     uniforms->SetUniform3f(kFrameRows[row], values);
   }
+}
+
+void addRibbonLineShader(vtkActor& actor, vtkPolyDataMapper& mapper, bool morph) {
+  uploadUnshifted(mapper);  // the endpoints are read in model coordinates, as VTK's points
+  const auto point = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  mapper.MapDataArrayToVertexAttribute("msOwnMC", kRibbonOwnArray, point, -1);
+  mapper.MapDataArrayToVertexAttribute("msOtherMC", kRibbonOtherArray, point, -1);
+  mapper.MapDataArrayToVertexAttribute("msSide", kRibbonSideArray, point, -1);
+  std::string declarations = "//VTK::Normal::Dec\nin vec3 msOwnMC;\nin vec3 msOtherMC;\nin float msSide;\n";
+  std::string endpoints = "vec3 msOwnNowMC = msOwnMC;\nvec3 msOtherNowMC = msOtherMC;\n";
+  if (morph) {
+    mapper.MapDataArrayToVertexAttribute("msOwnEndMC", kRibbonOwnMorphEndArray, point, -1);
+    mapper.MapDataArrayToVertexAttribute("msOtherEndMC", kRibbonOtherMorphEndArray, point, -1);
+    declarations += "in vec3 msOwnEndMC;\nin vec3 msOtherEndMC;\n";
+    endpoints =
+        "vec3 msOwnNowMC = mix(msOwnMC, msOwnEndMC, msMorphT);\n"
+        "vec3 msOtherNowMC = mix(msOtherMC, msOtherEndMC, msMorphT);\n";
+    setMorphParameter(actor, 0.0);
+  }
+  vtkShaderProperty* shader = actor.GetShaderProperty();
+  shader->AddVertexShaderReplacement("//VTK::Normal::Dec", true, declarations, false);
+  // After VTK's position code: the vertex goes to its own endpoint (at the morph's t) and from
+  // there half the width across the segment, in pixels, perpendicular to the direction towards
+  // the other endpoint on screen.
+  shader->AddVertexShaderReplacement(
+      "//VTK::Light::Impl", true,
+      endpoints +
+          "gl_Position = MCDCMatrix * vec4(msOwnNowMC, 1.0);\n"
+          "vec4 msOtherDC = MCDCMatrix * vec4(msOtherNowMC, 1.0);\n"
+          "vec2 msAlongPx = (msOtherDC.xy / msOtherDC.w - gl_Position.xy / gl_Position.w) * msViewportPx;\n"
+          "float msAlongLength = length(msAlongPx);\n"
+          "vec2 msAcross = msAlongLength > 0.0 ? vec2(-msAlongPx.y, msAlongPx.x) / msAlongLength : vec2(0.0);\n"
+          "gl_Position.xy += (msSide * msHalfWidthPx * 2.0 * gl_Position.w) * msAcross / msViewportPx;\n"
+          "//VTK::Light::Impl\n",
+      false);
+  setRibbonGeometry(actor, 1, 1, 1.0);
+}
+
+void setRibbonGeometry(vtkActor& actor, int viewportWidth, int viewportHeight, double widthPixels) {
+  vtkUniforms* uniforms = actor.GetShaderProperty()->GetVertexCustomUniforms();
+  const float viewport[2] = {static_cast<float>(std::max(1, viewportWidth)), static_cast<float>(std::max(1, viewportHeight))};
+  uniforms->SetUniform2f("msViewportPx", viewport);
+  // Never thinner than a pixel: a narrower ribbon would miss pixel centres and break up.
+  uniforms->SetUniformf("msHalfWidthPx", static_cast<float>(0.5 * std::max(1.0, widthPixels)));
 }
 
 std::string glslPowerCode(const std::string& result, const std::string& base, double power) {

@@ -32,6 +32,13 @@ void setMorphParameter(vtkActor& actor, double t);
 void addSphericalTextureShader(vtkActor& actor, vtkPolyDataMapper& mapper);
 void setSphericalFrame(vtkActor& actor, const Eigen::Matrix3d& frame);
 
+// Places the vertices of line ribbons (line_ribbons.h) on screen: each at its own endpoint, moved
+// half the width off its segment, perpendicular to the segment's projection. `morph`: the ribbons
+// carry a morph's end, drawn at the actor's morph parameter (setMorphParameter).
+void addRibbonLineShader(vtkActor& actor, vtkPolyDataMapper& mapper, bool morph);
+// The viewport (of the tile being drawn) in pixels and the line width in pixels.
+void setRibbonGeometry(vtkActor& actor, int viewportWidth, int viewportHeight, double widthPixels);
+
 // Replaces VTK's fragment lighting of the actor for a renderer lit by exactly `lightCount`
 // switched-on directional camera lights (VTK's lighting complexity 2; the light kit's five).
 // The actor's specular power is read now: change it only before the first render.

@@ -159,6 +159,7 @@ void startLineMorph(LineLayer& layer, const std::vector<Vec3>& end) {
   layer.polyData->GetPoints()->SetData(wrap(morph->start, "Points"));
   layer.polyData->GetPointData()->AddArray(wrap(morph->end, kMorphEndArray));
   layer.polyData->Modified();
+  writeRibbonMorphEnd(layer.ribbons, morph->end);  // the start: the ribbons' present positions
   layer.morph = std::move(morph);
   ++layer.version;
 }
@@ -175,6 +176,8 @@ void endLineMorph(LineLayer& layer) {
   layer.polyData->GetPoints()->SetData(wrap(layer.points, "Points"));
   layer.polyData->GetPointData()->RemoveArray(kMorphEndArray);
   layer.polyData->Modified();
+  removeRibbonMorphEnd(layer.ribbons);
+  writeRibbonPositions(layer.ribbons, layer.points);  // the shape at the morph's last t
   layer.morph.reset();
   ++layer.version;
 }
@@ -240,6 +243,7 @@ void initializeLines(LineLayer& layer, const LineSet& lines) {
   layer.polyData = vtkSmartPointer<vtkPolyData>::New();
   layer.polyData->SetPoints(points);
   layer.polyData->SetLines(cells);
+  layer.ribbons = makeLineRibbons(lines.polylines, layer.points);
 }
 
 void updateArrows(ArrowLayer& layer, const std::vector<Vec3>& origins, const std::vector<Vec3>& vectors) {

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <limits>
 
+#include "viz/render/gpu_shaders.h"
+
 namespace ms::viz::detail {
 namespace {
 
@@ -27,12 +29,15 @@ constexpr double kTitleRight = 0.975;
 void RendererProps::adaptToImage(const SceneContent& content, int width, int height) {
   // Sizes are stated for a 1000-pixel-high image and scale with the height, never below legible.
   const double scale = std::max(1.0, height / 1000.0);
+  ribbonWidths_.clear();
   for (auto& [id, built] : lines_) {
     const auto layer = content.lines.find(id);
     if (layer == content.lines.end()) continue;
+    const double lineWidth = layer->second.style.width * scale;
     for (const auto& prop : built.props) {
       if (auto* actor = vtkActor::SafeDownCast(prop)) {
-        actor->GetProperty()->SetLineWidth(static_cast<float>(layer->second.style.width * scale));
+        actor->GetProperty()->SetLineWidth(static_cast<float>(lineWidth));
+        if (!layer->second.style.renderAsTubes) ribbonWidths_.emplace_back(actor, lineWidth);
       }
     }
   }
@@ -138,6 +143,7 @@ void RendererProps::placeOverlays(int fullWidth, int fullHeight, int x0, int y0,
   // Normalized positions of the full image, re-expressed in the tile's normalized viewport.
   const auto toTileX = [&](double u) { return (u * fullWidth - x0) / tileWidth; };
   const auto toTileY = [&](double v) { return (v * fullHeight - y0) / tileHeight; };
+  for (const auto& [actor, lineWidth] : ribbonWidths_) setRibbonGeometry(*actor, tileWidth, tileHeight, lineWidth);
   barBox_.reset();
   for (const auto& prop : scalarBar_.props) {
     if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {

@@ -116,20 +116,23 @@ vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
 }
 
 vtkSmartPointer<vtkActor> lineActor(const LineLayer& lines) {
+  const bool tubes = lines.style.renderAsTubes;
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(lines.polyData);
+  mapper->SetInputData(tubes ? lines.polyData : lines.ribbons.polyData);
   mapper->ScalarVisibilityOff();
   // Pulled towards the camera by a few depth units: no z-fighting with a surface they lie on.
   mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2.0, -4.0);
+  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -4.0);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   vtkProperty* property = actor->GetProperty();
   property->SetColor(lines.style.color.r, lines.style.color.g, lines.style.color.b);
   property->SetOpacity(lines.style.opacity);
-  property->SetRenderLinesAsTubes(lines.style.renderAsTubes);
-  if (!lines.style.renderAsTubes) property->LightingOff();  // flat lines keep their exact colour
+  property->SetRenderLinesAsTubes(tubes);
+  if (!tubes) property->LightingOff();  // flat lines keep their exact colour
   property->SetLineWidth(static_cast<float>(lines.style.width));
-  if (lines.morph) addMorphShader(*actor, *mapper, false);
+  if (!tubes) addRibbonLineShader(*actor, *mapper, lines.morph != nullptr);
+  if (tubes && lines.morph) addMorphShader(*actor, *mapper, false);
   return actor;
 }
 

@@ -3,6 +3,7 @@
 // place), and the props of one renderer built from them. Each render window (the attached one, the
 // offscreen one) has its own RendererProps: actors and mappers are per OpenGL context, the data
 // objects are shared, so an in-place update costs one upload per window and never a rebuilt prop.
+#include <vtkActor.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "core/mesh/triangle_bvh.h"
+#include "viz/render/line_ribbons.h"
 #include "viz/render/scene_view.h"
 
 class vtkDoubleArray;
@@ -77,7 +79,8 @@ struct SurfaceLayer {
 struct LineLayer {
   std::vector<Vec3> points;  // wrapped by the VTK points array (morph->start during a GPU morph)
   std::unique_ptr<GpuMorph> morph;
-  vtkSmartPointer<vtkPolyData> polyData;
+  vtkSmartPointer<vtkPolyData> polyData;  // the polylines, drawn as VTK's tubes
+  LineRibbons ribbons;                    // the same lines drawn flat (line_ribbons.h)
   LineStyle style;
   bool visible = true;
   unsigned version = 1;
@@ -170,6 +173,7 @@ private:
   bool lightsAdded_ = false;
   int tickFontSize_ = 12;
   int labelOffset_ = 8;
+  std::vector<std::pair<vtkActor*, double>> ribbonWidths_;  // line ribbons' widths in pixels (adaptToImage)
   std::vector<bool> labelShown_;  // per label actor, from the last placeLabels
   std::optional<std::pair<Vec2, Vec2>> barBox_;  // the scalar bar's box in the full image (placeOverlays)
   std::size_t labelCount(vtkProp* label) const;  // of the scalar bar's labels at the current image size

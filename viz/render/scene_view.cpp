@@ -302,6 +302,7 @@ void SceneView::setLinePoints(LayerId id, const std::vector<Vec3>& points) {
   std::copy(points.begin(), points.end(), layer.points.begin());  // same storage: still wrapped
   layer.polyData->GetPoints()->Modified();
   layer.polyData->Modified();
+  detail::writeRibbonPositions(layer.ribbons, layer.points);
 }
 
 void SceneView::setLineStyle(LayerId id, const LineStyle& style) {
