@@ -3,6 +3,8 @@
 //                                level 6), remeshed at level 7: moving one landmark and getting the
 //                                updated analysis (flows, remeshes, PCA, means, comparison fields);
 //                                target <= 2 s on 2 cores
+//   BM_UpdateAfterLandmarkMove50k  the same with the 8 x 50,000 vertices (the level-7
+//                                sample simplified as `prepare --target-vertices 50000` does)
 //   BM_RunFirst                  runCorrespondencePipeline + shape analysis of the bundled sample
 //                                (8 x 10,242 vertices, level 7) with an empty conformal-map cache
 //   BM_RunAfterLandmarkMove      the same run after one landmark file changed, cache warm;
@@ -72,8 +74,19 @@ ms::Project sampleProject(const std::string& name, int meshLevel) {
   return ms::loadProject(ms::writeSampleProject(scratch(name), options).projectFile);
 }
 
-void BM_UpdateAfterLandmarkMove(benchmark::State& state) {
-  const ms::Project project = sampleProject("object", 6);
+// The sample at `meshLevel`, every specimen's mesh simplified to `targetVertices` as `prepare
+// --target-vertices` does (the landmark files hold positions, projected onto the new surfaces).
+ms::Project simplifiedSampleProject(const std::string& name, int meshLevel, int targetVertices) {
+  const ms::Project sample = sampleProject(name, meshLevel);
+  ms::PreparationOptions prepare;
+  prepare.targetVertices = targetVertices;
+  for (const auto& specimen : sample.specimens) {
+    ms::writePly(specimen.mesh, ms::prepareSurface(ms::readMesh(specimen.mesh), prepare).mesh);
+  }
+  return ms::loadProject(sample.file);
+}
+
+void timeUpdatesAfterLandmarkMove(benchmark::State& state, const ms::Project& project) {
   ms::ProjectAnalysisOptions options;
   options.workers = 2;
   ms::ProjectAnalysis analysis(project, options);
@@ -97,8 +110,17 @@ void BM_UpdateAfterLandmarkMove(benchmark::State& state) {
   // Where the last update's time went (seconds): flows + remeshes, and the shape analysis.
   for (const auto& [stage, seconds] : analysis.results().stageSeconds)
     if (stage == "correspondence" || stage == "analysis") state.counters[stage + "_s"] = seconds;
+  state.counters["specimen_vertices"] = static_cast<double>(analysis.results().specimens[3].input.vertexCount);
 }
+
+void BM_UpdateAfterLandmarkMove(benchmark::State& state) { timeUpdatesAfterLandmarkMove(state, sampleProject("object", 6)); }
 BENCHMARK(BM_UpdateAfterLandmarkMove)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+// The size: 8 specimens of 50,000 vertices (the level-7 sample simplified).
+void BM_UpdateAfterLandmarkMove50k(benchmark::State& state) {
+  timeUpdatesAfterLandmarkMove(state, simplifiedSampleProject("object_50k", 7, 50000));
+}
+BENCHMARK(BM_UpdateAfterLandmarkMove50k)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 // Moves landmark `row` of a landmark CSV (name,x,y,z) by `delta` along x.
 void moveLandmarkInFile(const fs::path& csv, int row, double delta) {
