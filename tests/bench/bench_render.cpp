@@ -8,7 +8,8 @@
 //     (CPU path), or a new t for the vertex shader (GPU path: both endpoints uploaded once); a
 //     camera turn; the GPU frame without the lines; and the floor: bare VTK drawing the same
 //     surface unlit, nothing else;
-// (c) picking on a 2 M-triangle sphere-like mesh (no display needed), and the tree build apart.
+// (c) picking on a 2 M-triangle sphere-like mesh (no display needed), and the tree build apart;
+//     adding that mesh to a SceneView, and its first frame (VTK's upload and render).
 #include <benchmark/benchmark.h>
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -356,6 +357,31 @@ const ms::TriangleMesh& twoMillionTriangles() {
   return mesh;
 }
 
+// What the window's thread does to show a new large surface: SceneView::addSurface (the VTK
+// arrays wrapping the mesh, normals, the closed-orientation check) and then the first frame (VTK's
+// upload of 2,000,000 triangles and their first render at 1280 x 800).
+void BM_AddSurface2M(benchmark::State& state) {
+  const ms::TriangleMesh& mesh = twoMillionTriangles();
+  for (auto _ : state) {
+    ms::viz::SceneView view;
+    benchmark::DoNotOptimize(view.addSurface(mesh));
+  }
+  state.counters["triangles"] = mesh.triangleCount();
+}
+
+void BM_FirstFrame2M(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  const ms::TriangleMesh& mesh = twoMillionTriangles();
+  for (auto _ : state) {
+    state.PauseTiming();
+    ms::viz::SceneView view;
+    view.renderImage(1280, 800);  // the context and its shaders, as in an open window
+    view.addSurface(mesh);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
+  }
+}
+
 void BM_PickTreeBuild2M(benchmark::State& state) {
   const ms::TriangleMesh& mesh = twoMillionTriangles();
   for (auto _ : state) benchmark::DoNotOptimize(ms::TriangleBvh(mesh));
@@ -391,6 +417,8 @@ BENCHMARK(BM_MorphFrame1280x800_GpuSurfaceOnly)->Unit(benchmark::kMillisecond)->
 BENCHMARK(BM_CameraFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_MorphFrame1280x800_BareVtk)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_CameraFrame1280x800_BareVtkUnlit)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_AddSurface2M)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_FirstFrame2M)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_PickTreeBuild2M)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Pick2M)->Unit(benchmark::kMicrosecond);
 

@@ -214,6 +214,42 @@ int leftEdge(const RgbImage& image, int row) {
   return -1;
 }
 
+// Which side of a surface the renderer culls (SurfaceLayer::closedOrientation): +1 closed and
+// outward, -1 closed and inward, 0 for anything that is not a closed, consistently oriented
+// surface, whose both sides must be drawn.
+TEST(SceneLayers, ClosedOrientationTellsOutwardInwardAndNotClosed) {
+  const auto orientation = [](const ms::TriangleMesh& mesh) {
+    ms::viz::detail::SurfaceLayer layer;
+    ms::viz::detail::initializeSurface(layer, mesh);
+    return layer.closedOrientation;
+  };
+  const ms::TriangleMesh outward = ms::makeIcosphere(2);
+  ms::TriangleMesh inward = outward;
+  for (ms::Triangle& t : inward.triangles) std::swap(t[1], t[2]);
+  ms::TriangleMesh open = outward;
+  open.triangles.pop_back();
+  ms::TriangleMesh oneFlipped = outward;
+  std::swap(oneFlipped.triangles[7][1], oneFlipped.triangles[7][2]);
+  ms::TriangleMesh duplicated = outward;
+  duplicated.triangles.push_back(outward.triangles[3]);
+  ms::TriangleMesh twice = outward;  // the same sphere twice over the same vertices: every edge used four times
+  twice.triangles.insert(twice.triangles.end(), outward.triangles.begin(), outward.triangles.end());
+  ms::TriangleMesh twoSpheres = outward;  // two separate closed spheres
+  const int offset = outward.vertexCount();
+  for (const ms::Vec3& v : outward.vertices) twoSpheres.vertices.push_back(v + ms::Vec3(3, 0, 0));
+  for (const ms::Triangle& t : outward.triangles) twoSpheres.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  ms::TriangleMesh degenerate = outward;
+  degenerate.triangles[0][1] = degenerate.triangles[0][0];
+  EXPECT_EQ(orientation(outward), 1);
+  EXPECT_EQ(orientation(inward), -1);
+  EXPECT_EQ(orientation(twoSpheres), 1);
+  EXPECT_EQ(orientation(open), 0);
+  EXPECT_EQ(orientation(oneFlipped), 0);
+  EXPECT_EQ(orientation(duplicated), 0);
+  EXPECT_EQ(orientation(twice), 0);
+  EXPECT_EQ(orientation(degenerate), 0);
+}
+
 TEST(SceneLayers, NewPositionsMoveTheSilhouetteByTheProjectedShift) {
   REQUIRE_DISPLAY();
   SceneView view;

@@ -11,7 +11,6 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -35,23 +34,41 @@ vtkSmartPointer<vtkDoubleArray> wrap(std::vector<Vec3>& values, const char* name
 }
 
 // See SurfaceLayer::closedOrientation. Every undirected edge must be used exactly twice, once in
-// each direction; then the sign of the enclosed volume (divergence theorem) tells outward from inward.
+// each direction: each directed edge a -> b occurs once and so does b -> a. Then the sign of the
+// enclosed volume (divergence theorem) tells outward from inward. The directed edges are bucketed
+// by their first vertex (a counting sort: linear, where one sort of all edges took half of adding
+// a 2,000,000-triangle surface); vertex indices are already checked.
 int closedOrientation(const TriangleMesh& mesh) {
   if (mesh.triangles.empty()) return 0;
-  std::vector<std::uint64_t> edges;  // (min, max, direction bit)
-  edges.reserve(3 * mesh.triangles.size());
+  const std::size_t vertexCount = mesh.vertices.size();
+  std::vector<std::size_t> first(vertexCount + 1, 0);  // edges from vertex a: targets[first[a] .. first[a + 1])
   for (const Triangle& t : mesh.triangles) {
     for (int k = 0; k < 3; ++k) {
-      const auto a = static_cast<std::uint64_t>(t[k]);
-      const auto b = static_cast<std::uint64_t>(t[(k + 1) % 3]);
-      if (a == b) return 0;
-      edges.push_back(((std::min(a, b) << 32 | std::max(a, b)) << 1) | (a < b ? 1u : 0u));
+      if (t[k] == t[(k + 1) % 3]) return 0;
+      ++first[static_cast<std::size_t>(t[k]) + 1];
     }
   }
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t i = 0; i < edges.size(); i += 2) {
-    if (i + 1 >= edges.size() || (edges[i] >> 1) != (edges[i + 1] >> 1) || (edges[i] & 1u) != 0 || (edges[i + 1] & 1u) != 1) {
-      return 0;
+  for (std::size_t v = 0; v < vertexCount; ++v) first[v + 1] += first[v];
+  std::vector<int> targets(first.back());
+  std::vector<std::size_t> next(first.begin(), first.end() - 1);
+  for (const Triangle& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) targets[next[static_cast<std::size_t>(t[k])]++] = t[(k + 1) % 3];
+  }
+  for (std::size_t v = 0; v < vertexCount; ++v) {
+    std::sort(targets.begin() + static_cast<std::ptrdiff_t>(first[v]), targets.begin() + static_cast<std::ptrdiff_t>(first[v + 1]));
+    if (std::adjacent_find(targets.begin() + static_cast<std::ptrdiff_t>(first[v]),
+                           targets.begin() + static_cast<std::ptrdiff_t>(first[v + 1])) !=
+        targets.begin() + static_cast<std::ptrdiff_t>(first[v + 1])) {
+      return 0;  // a directed edge used twice
+    }
+  }
+  for (std::size_t a = 0; a < vertexCount; ++a) {
+    for (std::size_t e = first[a]; e < first[a + 1]; ++e) {
+      const auto b = static_cast<std::size_t>(targets[e]);
+      if (!std::binary_search(targets.begin() + static_cast<std::ptrdiff_t>(first[b]),
+                              targets.begin() + static_cast<std::ptrdiff_t>(first[b + 1]), static_cast<int>(a))) {
+        return 0;  // a -> b without b -> a: a boundary or an inconsistently oriented edge
+      }
     }
   }
   double volume = 0.0;
