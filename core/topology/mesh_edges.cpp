@@ -35,6 +35,7 @@ MeshEdges buildMeshEdges(const TriangleMesh& mesh) {
 
   result.sides.reserve(bucketed.size());
   result.sideBegin.reserve(bucketed.size() / 2 + 1);
+  result.vertices.reserve(bucketed.size() / 2);  // a closed surface has two sides per edge
   for (int v = 0; v < vertexCount; ++v) {
     const auto first = bucketed.begin() + bucketBegin[v];
     const auto last = bucketed.begin() + bucketBegin[v + 1];

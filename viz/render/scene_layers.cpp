@@ -15,6 +15,7 @@
 #include <string>
 
 #include "core/common/errors.h"
+#include "core/topology/mesh_edges.h"
 #include "viz/render/gpu_shaders.h"
 #include "viz/render/scene_props.h"
 
@@ -33,48 +34,13 @@ vtkSmartPointer<vtkDoubleArray> wrap(std::vector<Vec3>& values, const char* name
   return array;
 }
 
-// See SurfaceLayer::closedOrientation. Every undirected edge must be used exactly twice, once in
-// each direction: each directed edge a -> b occurs once and so does b -> a. Then the sign of the
-// enclosed volume (divergence theorem) tells outward from inward. The directed edges are bucketed
-// by their first vertex (a counting sort: linear, where one sort of all edges took half of adding
-// a 2,000,000-triangle surface); vertex indices are already checked.
+// See SurfaceLayer::closedOrientation: the topology check's own edge pairing (every edge run once
+// each way, no face repeating a vertex), then the sign of the enclosed volume.
 int closedOrientation(const TriangleMesh& mesh) {
   if (mesh.triangles.empty()) return 0;
-  const std::size_t vertexCount = mesh.vertices.size();
-  std::vector<std::size_t> first(vertexCount + 1, 0);  // edges from vertex a: targets[first[a] .. first[a + 1])
-  for (const Triangle& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) {
-      if (t[k] == t[(k + 1) % 3]) return 0;
-      ++first[static_cast<std::size_t>(t[k]) + 1];
-    }
-  }
-  for (std::size_t v = 0; v < vertexCount; ++v) first[v + 1] += first[v];
-  std::vector<int> targets(first.back());
-  std::vector<std::size_t> next(first.begin(), first.end() - 1);
-  for (const Triangle& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) targets[next[static_cast<std::size_t>(t[k])]++] = t[(k + 1) % 3];
-  }
-  for (std::size_t v = 0; v < vertexCount; ++v) {
-    std::sort(targets.begin() + static_cast<std::ptrdiff_t>(first[v]), targets.begin() + static_cast<std::ptrdiff_t>(first[v + 1]));
-    if (std::adjacent_find(targets.begin() + static_cast<std::ptrdiff_t>(first[v]),
-                           targets.begin() + static_cast<std::ptrdiff_t>(first[v + 1])) !=
-        targets.begin() + static_cast<std::ptrdiff_t>(first[v + 1])) {
-      return 0;  // a directed edge used twice
-    }
-  }
-  for (std::size_t a = 0; a < vertexCount; ++a) {
-    for (std::size_t e = first[a]; e < first[a + 1]; ++e) {
-      const auto b = static_cast<std::size_t>(targets[e]);
-      if (!std::binary_search(targets.begin() + static_cast<std::ptrdiff_t>(first[b]),
-                              targets.begin() + static_cast<std::ptrdiff_t>(first[b + 1]), static_cast<int>(a))) {
-        return 0;  // a -> b without b -> a: a boundary or an inconsistently oriented edge
-      }
-    }
-  }
-  double volume = 0.0;
-  for (const Triangle& t : mesh.triangles) {
-    volume += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
-  }
+  if (std::any_of(mesh.triangles.begin(), mesh.triangles.end(), hasRepeatedVertex)) return 0;
+  if (firstUnpairedEdge(mesh, buildMeshEdges(mesh))) return 0;
+  const double volume = signedVolume(mesh);
   return volume > 0.0 ? 1 : (volume < 0.0 ? -1 : 0);
 }
 
