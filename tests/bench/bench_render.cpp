@@ -245,8 +245,9 @@ void BM_MorphFrame1280x800(benchmark::State& state) {
 // The same morph frame drawn by the vertex shader (SceneView::setSurfaceMorph / setLineMorph):
 // both endpoints of the surface (163,842 vertices) and of the grid lines uploaded once, a frame is
 // a new t (two uniforms), the render and the read-back. With MeasureProcessCPUTime the CPU column
-// counts every thread of the process (llvmpipe's rasterizer threads too).
-void BM_MorphFrame1280x800_Gpu(benchmark::State& state) {
+// counts every thread of the process (llvmpipe's rasterizer threads too). Without the grid: what
+// the lines cost (drawn as ribbons of triangles, line_ribbons.h).
+void gpuMorphFrames(benchmark::State& state, bool withGrid) {
   if (!displayOrSkip(state)) return;
   MorphScene scene;
   ms::viz::SceneView& view = scene.view;
@@ -254,6 +255,7 @@ void BM_MorphFrame1280x800_Gpu(benchmark::State& state) {
   const auto grid = scene.grid;
   view.setSurfaceMorph(id, scene.to);
   view.setLineMorph(grid, scene.linesTo);
+  view.setLayerVisible(grid, withGrid);
   view.setStandardView(ms::viz::StandardView::Isometric);
   view.renderImage(1280, 800);  // context, shaders and the one upload outside the loop
   int frame = 0;
@@ -265,25 +267,8 @@ void BM_MorphFrame1280x800_Gpu(benchmark::State& state) {
   }
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-
-// The same frame without the grid lines: what the lines cost (drawn as ribbons of triangles,
-// line_ribbons.h).
-void BM_MorphFrame1280x800_GpuSurfaceOnly(benchmark::State& state) {
-  if (!displayOrSkip(state)) return;
-  MorphScene scene;
-  ms::viz::SceneView& view = scene.view;
-  const auto id = scene.id;
-  view.setLayerVisible(scene.grid, false);
-  view.setSurfaceMorph(id, scene.to);
-  view.setStandardView(ms::viz::StandardView::Isometric);
-  view.renderImage(1280, 800);
-  int frame = 0;
-  for (auto _ : state) {
-    view.setSurfaceMorphT(id, 0.5 - 0.5 * std::cos(0.2 * frame++));
-    benchmark::DoNotOptimize(view.renderImage(1280, 800));
-  }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-}
+void BM_MorphFrame1280x800_Gpu(benchmark::State& state) { gpuMorphFrames(state, true); }
+void BM_MorphFrame1280x800_GpuSurfaceOnly(benchmark::State& state) { gpuMorphFrames(state, false); }
 
 // A frame after a camera turn, nothing uploaded: what the rasterizer alone costs.
 void BM_CameraFrame1280x800(benchmark::State& state) {

@@ -336,30 +336,31 @@ TEST(LineRibbons, CoverTheirWidthInPixelsAcrossEverywhereAlong) {
     pose.position = Vec3(0, 0, 4);
     pose.viewAngleDegrees = 28.0;
     view.setCamera(pose);
-    const RgbImage image = view.renderImage(1000, 1000);
-    const auto dark = [&](int x, int y) { return image.at(x, y)[0] < 128; };
     const int expected = std::max(1, static_cast<int>(std::lround(width)));
-    int measured = 0;
-    for (int x = 150; x <= 850; x += 50) {  // across the horizontal line
-      int count = 0;
-      for (int y = 0; y < 320; ++y) count += dark(x, y) ? 1 : 0;  // above the vertical line's top (row 350)
-      EXPECT_NEAR(count, expected, 1) << "width " << width << ", column " << x;
-      ++measured;
+    const RgbImage whole = view.renderImage(1000, 1000);
+    const std::vector<std::uint8_t> tiled = view.renderRgba(1000, 1000, false, 400);  // 3 x 3 tiles, top row first
+    for (const bool inTiles : {false, true}) {
+      const auto dark = [&](int x, int y) {
+        return (inTiles ? tiled[4 * (static_cast<std::size_t>(y) * 1000 + x)] : whole.at(x, y)[0]) < 128;
+      };
+      const std::string where = "width " + std::to_string(width) + (inTiles ? ", tiled" : ", whole");
+      for (int x = 150; x <= 850; x += 50) {  // across the horizontal line
+        int count = 0;
+        for (int y = 0; y < 320; ++y) count += dark(x, y) ? 1 : 0;  // above the vertical line's top (row 350)
+        EXPECT_NEAR(count, expected, 1) << where << ", column " << x;
+      }
+      for (int y = 350; y <= 800; y += 50) {  // across the vertical line
+        int count = 0;
+        for (int x = 0; x < 500; ++x) count += dark(x, y) ? 1 : 0;
+        EXPECT_NEAR(count, expected, 1) << where << ", row " << y;
+      }
+      // Across the 45-degree line a row meets it over w * sqrt(2) pixels.
+      for (int y = 600; y <= 850; y += 50) {
+        int count = 0;
+        for (int x = 500; x < 1000; ++x) count += dark(x, y) ? 1 : 0;
+        EXPECT_NEAR(count, expected * std::sqrt(2.0), 1.5) << where << ", diagonal row " << y;
+      }
     }
-    for (int y = 350; y <= 800; y += 50) {  // across the vertical line
-      int count = 0;
-      for (int x = 0; x < 500; ++x) count += dark(x, y) ? 1 : 0;
-      EXPECT_NEAR(count, expected, 1) << "width " << width << ", row " << y;
-      ++measured;
-    }
-    // Across the 45-degree line a row meets it over w * sqrt(2) pixels.
-    for (int y = 600; y <= 850; y += 50) {
-      int count = 0;
-      for (int x = 500; x < 1000; ++x) count += dark(x, y) ? 1 : 0;
-      EXPECT_NEAR(count, expected * std::sqrt(2.0), 1.5) << "width " << width << ", diagonal row " << y;
-      ++measured;
-    }
-    EXPECT_EQ(measured, 31);
   }
 }
 

@@ -120,9 +120,10 @@ vtkSmartPointer<vtkActor> lineActor(const LineLayer& lines) {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(tubes ? lines.polyData : lines.ribbons.polyData);
   mapper->ScalarVisibilityOff();
-  // Pulled towards the camera by a few depth units: no z-fighting with a surface they lie on.
-  mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2.0, -4.0);
-  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -4.0);
+  // Pulled towards the camera by a few depth units: no z-fighting with a surface they lie on (the
+  // ribbons are triangles, so theirs is the polygon offset).
+  if (tubes) mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2.0, -4.0);
+  else mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -4.0);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   vtkProperty* property = actor->GetProperty();
