@@ -17,8 +17,17 @@ struct WendlandKernel {
   double value(double d2) const {
     const Radius q = radius(d2);
     if (!q.inside) return 0.0;
-    const double s2 = q.s * q.s;
-    return s2 * s2 * s2 * (35.0 * q.r2 + 18.0 * q.r + 3.0) / 3.0;
+    return insideValue(q.r2);
+  }
+  // phi at r^2 = d2 / width^2 < 1, the arithmetic of value(); Real is double or a type of
+  // several doubles with elementwise operators and sqrt (the vertices' flow, one per lane).
+  template <class Real>
+  static Real insideValue(Real r2) {
+    using std::sqrt;
+    const Real r = sqrt(r2);
+    const Real s = 1.0 - r;
+    const Real s2 = s * s;
+    return s2 * s2 * s2 * (35.0 * r2 + 18.0 * r + 3.0) / 3.0;
   }
   // (d phi/d r) / r / width^2, so that grad_x phi(|x - y|/width) = gradientFactor * (x - y).
   double gradientFactor(double d2) const {

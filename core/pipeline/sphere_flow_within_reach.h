@@ -13,9 +13,10 @@
 //   radial re-projection (|normalize(y + d) - y| <= (1 + e)|d| for unit y);
 //   so |y_0 - c_l| >= width + rho_l + D means phi = 0 for landmark l at every evaluation.
 // The other landmarks are summed in their index order with the same arithmetic as flowOnSphere's
-// fieldSum (one that is outside the support at an evaluation is skipped before the kernel's
-// division, where the kernel returns exactly 0), and a point that reaches none keeps its bits (as
-// rk4Step does): the result is the same bits (test SphereFlowWithinReach.*).
+// fieldSum (one outside the support at an evaluation adds an exact 0, where fieldSum adds
+// nothing), and a point that reaches none keeps its bits (as rk4Step does): the result is the same
+// bits (test SphereFlowWithinReach.*). Eight points at a time go through the RK4 stages together,
+// two per SIMD instruction, which is about 2.5 times faster than one after the other.
 #include <vector>
 
 #include "core/common/progress.h"

@@ -16,6 +16,7 @@
 #include "core/correspondence/spherical_procrustes.h"
 #include "core/mesh/icosphere.h"
 #include "core/pipeline/correspondence_pipeline.h"
+#include "core/pipeline/sphere_flow_within_reach.h"
 #include "core/project/project.h"
 #include "core/sample/sample_project.h"
 
@@ -84,6 +85,23 @@ void BM_LddmmFlow40962(benchmark::State& state) {
   state.counters["steps"] = lddmm.steps;
 }
 BENCHMARK(BM_LddmmFlow40962)->Unit(benchmark::kMillisecond);
+
+// The same flow as the pipeline runs it: each point summing only the landmarks it can reach.
+void BM_LddmmFlowWithinReach40962(benchmark::State& state) {
+  std::mt19937_64 random(3);
+  const std::vector<Vec3> sources = randomUnit(random, 7);
+  const ms::SphereLddmmResult lddmm = ms::shootSphereLandmarks(sources, perturbed(random, sources, 0.1));
+  const FiftyK mesh;
+  ms::pipeline::SphereFlowReach reach;
+  for (auto _ : state) {
+    std::vector<Vec3> points = mesh.sphere.vertices;
+    reach = ms::pipeline::flowOnSphereWithinReach(lddmm.flow, points);
+    benchmark::DoNotOptimize(points.data());
+  }
+  state.counters["steps"] = lddmm.steps;
+  state.counters["landmarks_per_point"] = static_cast<double>(reach.landmarkVisits) / mesh.sphere.vertexCount();
+}
+BENCHMARK(BM_LddmmFlowWithinReach40962)->Unit(benchmark::kMillisecond);
 
 void BM_Resample163842On40962(benchmark::State& state) {
   const FiftyK mesh;

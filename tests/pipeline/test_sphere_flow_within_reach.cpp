@@ -69,5 +69,30 @@ TEST(SphereFlowWithinReach, EqualsFlowOnSphereForLargeDeformationsAndWideKernels
   expectSameBitsAsFlowOnSphere(icosahedron, 0.5, 1.0, &reach);
 }
 
+// Points go through the flow in blocks of several: fewer points than a block, and a block of
+// moving points mixed with fixed ones, give flowOnSphere's bits too.
+TEST(SphereFlowWithinReach, EqualsFlowOnSphereForASingleOrPartlyFixedBlock) {
+  const std::vector<Vec3> sources = randomUnitVectors(5, 3u);
+  SphereLddmmOptions options;
+  options.kernelWidth = 0.4;
+  const SphereLddmmResult shot = shootSphereLandmarks(sources, movedBy(sources, 0.1, 5u), options);
+  std::vector<std::vector<Vec3>> cases = {{sources[0]}, {sources[1], -sources[1], sources[2]}};
+  cases.push_back(randomUnitVectors(13, 8u));  // one block and a partial one, most points fixed
+  for (const std::vector<Vec3>& start : cases) {
+    std::vector<Vec3> expected = start, points = start;
+    flowOnSphere(shot.flow, expected);
+    const pipeline::SphereFlowReach reach = pipeline::flowOnSphereWithinReach(shot.flow, points);
+    size_t moved = 0;
+    for (size_t i = 0; i < points.size(); ++i) {
+      EXPECT_EQ(points[i].x(), expected[i].x()) << start.size() << " points, point " << i;
+      EXPECT_EQ(points[i].y(), expected[i].y()) << start.size() << " points, point " << i;
+      EXPECT_EQ(points[i].z(), expected[i].z()) << start.size() << " points, point " << i;
+      if (points[i] != start[i]) ++moved;
+    }
+    EXPECT_GT(moved, 0u) << start.size() << " points: the flow must move some";
+    EXPECT_LE(reach.fixedPoints + static_cast<long>(moved), static_cast<long>(start.size()));
+  }
+}
+
 }  // namespace
 }  // namespace ms
