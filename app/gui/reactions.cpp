@@ -76,6 +76,7 @@ void ColorByReaction::onTriggered() { context().specimenView.setColorBy(field_);
 
 ColorByMenu::ColorByMenu(QMenu* menu, AppContext& context) : QObject(menu), menu_(menu), context_(context) {
   connect(&context.specimenView, &SpecimenView::shown, this, [this](int) { rebuild(); });
+  connect(&context.specimenView, &SpecimenView::colorByChanged, this, [this] { rebuild(); });
   rebuild();
 }
 

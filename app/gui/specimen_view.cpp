@@ -49,6 +49,7 @@ const Specimen* currentSpecimen(const ProjectDocument& document, const Annotatio
 void SpecimenView::show(bool fitCamera) {
   viz::SceneView& view = scene_.view();
   view.clear();
+  shown_ = {};
   const Specimen* s = currentSpecimen(document_, selection_);
   if (s == nullptr) {
     report_.clear();
@@ -56,11 +57,8 @@ void SpecimenView::show(bool fitCamera) {
   } else {
     report_.setHtml(checkReportHtml(*s));
     if (s->mesh) {
-      viz::SurfaceStyle style;
-      style.showEdges = showEdges_;
-      const auto surface = view.addSurface(*s->mesh, style);
-      for (const ScalarField& field : s->scalars)
-        if (field.name == colorBy_) view.setScalars(surface, coloringFor(field));
+      shown_ = {s->mesh, view.addSurface(*s->mesh, surfaceStyle())};
+      applyColorBy(shown_.id, s->scalars);
       if (fitCamera) this->fitCamera();
       meshInfo_.setText(tr("%1: %2 vertices, %3 triangles")
                             .arg(QString::fromStdString(s->id))
@@ -72,6 +70,28 @@ void SpecimenView::show(bool fitCamera) {
   }
   emit sceneRebuilt();  // the landmarks go on top and render
   emit shown(s != nullptr ? selection_.specimen() : -1);
+}
+
+const SpecimenView::ShownSurface* SpecimenView::currentShownSurface() const {
+  const Specimen* s = currentSpecimen(document_, selection_);
+  return s != nullptr && shown_.mesh != nullptr && s->mesh == shown_.mesh ? &shown_ : nullptr;
+}
+
+viz::SurfaceStyle SpecimenView::surfaceStyle() const {
+  viz::SurfaceStyle style;
+  style.showEdges = showEdges_;
+  return style;
+}
+
+void SpecimenView::applyColorBy(viz::SceneView::SurfaceId surface, const std::vector<ScalarField>& fields) {
+  viz::SceneView& view = scene_.view();
+  for (const ScalarField& field : fields) {
+    if (field.name == colorBy_) {
+      view.setScalars(surface, coloringFor(field));
+      return;
+    }
+  }
+  view.clearScalars(surface);
 }
 
 void SpecimenView::fitCamera() {
@@ -118,9 +138,8 @@ void SpecimenView::showReport() {
 void SpecimenView::showPreview(const QString& reportHtml, const TriangleMesh& mesh, const viz::ScalarColoring& coloring) {
   viz::SceneView& view = scene_.view();
   view.clear();
-  viz::SurfaceStyle style;
-  style.showEdges = showEdges_;
-  view.setScalars(view.addSurface(mesh, style), coloring);
+  shown_ = {};
+  view.setScalars(view.addSurface(mesh, surfaceStyle()), coloring);
   report_.setHtml(reportHtml);
   meshInfo_.setText(tr("prepared: %1 vertices, %2 triangles")
                         .arg(QLocale().toString(mesh.vertexCount()))
@@ -130,12 +149,23 @@ void SpecimenView::showPreview(const QString& reportHtml, const TriangleMesh& me
 
 void SpecimenView::setShowEdges(bool show) {
   showEdges_ = show;
-  this->show(/*fitCamera=*/false);
+  if (const ShownSurface* surface = currentShownSurface()) {
+    scene_.view().setStyle(surface->id, surfaceStyle());
+    scene_.refresh();
+  } else {
+    this->show(/*fitCamera=*/false);
+  }
 }
 
 void SpecimenView::setColorBy(const std::string& field) {
   colorBy_ = field;
-  show(/*fitCamera=*/false);
+  if (const ShownSurface* surface = currentShownSurface()) {
+    applyColorBy(surface->id, currentSpecimen(document_, selection_)->scalars);
+    scene_.refresh();
+  } else {
+    show(/*fitCamera=*/false);
+  }
+  emit colorByChanged();
 }
 
 }  // namespace ms::gui

@@ -5,8 +5,11 @@
 // the template's midplane landmarks where it has three, else the principal axes): from the left
 // as the figures, turned towards superior and anterior so that no landmark sits on the outline.
 #include <QObject>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "core/io/mesh_io.h"
 #include "core/mesh/triangle_mesh.h"
 #include "viz/render/scene_view.h"
 
@@ -35,6 +38,8 @@ public:
   // view changes size (docks opening, the window resized) until the user turns or zooms.
   void fitCamera();
 
+  // Edges and colour change the shown surface in place (no new upload of a large mesh), or come
+  // with the next show().
   bool showEdges() const { return showEdges_; }
   void setShowEdges(bool show);
   // Colours the surface by the named vertex field where the specimen has it ("" = solid).
@@ -45,11 +50,22 @@ signals:
   void sceneRebuilt();     // the scene was cleared and the surface added: overlays go on top now
   void shown(int row);     // the current specimen (-1: none) was shown anew
   void reportShown(int row);  // its check report was shown anew (e.g. the topology check ended)
+  void colorByChanged();      // colorBy() changed (the Colour By menu's check follows)
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+  // The current specimen's surface as show() added it; null mesh: none (nothing, or a preview).
+  struct ShownSurface {
+    std::shared_ptr<const TriangleMesh> mesh;  // held, so that a new mesh never takes its address
+    viz::SceneView::SurfaceId id = 0;
+  };
+  // The shown surface when it is still the current specimen's, else null.
+  const ShownSurface* currentShownSurface() const;
+  viz::SurfaceStyle surfaceStyle() const;
+  void applyColorBy(viz::SceneView::SurfaceId surface, const std::vector<ScalarField>& fields);
+
   ProjectDocument& document_;
   AnnotationSelection& selection_;
   SceneWidget& scene_;
@@ -58,6 +74,7 @@ private:
   bool showEdges_ = false;
   bool cameraTouched_ = false;
   std::string colorBy_;
+  ShownSurface shown_;
 };
 
 }  // namespace ms::gui

@@ -8,6 +8,7 @@
 #include <QAction>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QMenu>
 #include <QFile>
 #include <QMouseEvent>
 #include <QProcess>
@@ -408,6 +409,67 @@ double median(std::vector<double> values) {
 // surface on screen and to its topology check's report, and the largest gap of the event loop
 // meanwhile (a 10 ms heartbeat); then the phases alone (read, check, upload + first render).
 // Medians of three.
+// View > Colour By and Show Edges change the shown surface in place; the menu's check follows a
+// colour set from elsewhere (the Prepare dialog, --color-by).
+TEST(AnnotationWindow, ColourByAndEdgesChangeTheShownSurface) {
+  REQUIRE_DISPLAY();
+  const fs::path folder = scratch("colour");
+  application(folder / "home");
+  const ms::TriangleMesh sphere = ms::makeIcosphere(4);
+  ms::VertexAttributes attributes;
+  ms::ScalarField height{"height", {}};
+  for (const ms::Vec3& v : sphere.vertices) height.values.push_back(v.z() + 1.0);
+  attributes.scalars.push_back(height);
+  ms::writePly(folder / "field.ply", sphere, attributes);
+  MainWindow window(true);
+  window.resize(1000, 700);
+  window.show();
+  ASSERT_TRUE(waitFor([&] { return window.scene().view().isAttached(); }));
+  window.openFiles({QString::fromStdString((folder / "field.ply").string())});
+  ASSERT_TRUE(waitFor([&] { return window.scene().view().surfaceCount() > 0; }));
+  ASSERT_TRUE(waitFor([&] { return !window.tasks().busy(); }));
+  // Mean red and blue of the middle of the view, which the sphere fills.
+  const auto middle = [&] {
+    const ms::viz::RgbImage image = window.scene().view().renderImage(200, 150);
+    double red = 0.0, blue = 0.0;
+    for (int y = 60; y < 90; ++y) {
+      for (int x = 85; x < 115; ++x) {
+        red += image.at(x, y)[0];
+        blue += image.at(x, y)[2];
+      }
+    }
+    return std::make_pair(red / 900.0, blue / 900.0);
+  };
+  QMenu* colourBy = nullptr;
+  for (QMenu* menu : window.findChildren<QMenu*>())
+    if (menu->title() == QStringLiteral("&Colour By")) colourBy = menu;
+  ASSERT_NE(colourBy, nullptr);
+  const auto entry = [&](const QString& text) -> QAction* {  // of the menu as it is now
+    for (QAction* action : colourBy->actions())
+      if (action->text() == text) return action;
+    return nullptr;
+  };
+  QAction* heightEntry = entry(QStringLiteral("height"));
+  ASSERT_NE(heightEntry, nullptr) << "the field is offered under View > Colour By";
+  window.scene().view().setStandardView(ms::viz::StandardView::PlusX);  // the equator (height 1) in the middle
+  const auto [solidRed, solidBlue] = middle();
+  EXPECT_GT(solidRed, solidBlue) << "the solid surface is a warm grey";
+  heightEntry->trigger();
+  const auto [fieldRed, fieldBlue] = middle();
+  EXPECT_GT(fieldBlue, fieldRed + 40) << "the middle of the height field (z = 0) is viridis teal";
+  window.specimenView().setShowEdges(true);
+  EXPECT_LT(middle().second, fieldBlue - 20) << "edges darken the coloured surface";
+  window.specimenView().setShowEdges(false);
+  EXPECT_NEAR(middle().second, fieldBlue, 1.0);
+  window.setColorBy("");
+  EXPECT_NEAR(middle().first, solidRed, 1.0);
+  EXPECT_EQ(window.scene().view().surfaceCount(), 1);
+  ASSERT_NE(entry(QStringLiteral("Solid Colour")), nullptr);
+  EXPECT_TRUE(entry(QStringLiteral("Solid Colour"))->isChecked()) << "the menu's check follows the colour";
+  EXPECT_FALSE(entry(QStringLiteral("height"))->isChecked());
+  fs::remove_all(folder);
+}
+
 TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
   REQUIRE_DISPLAY();
   const fs::path folder = scratch("big");
@@ -470,11 +532,36 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
     window->scene().refresh();
     uploading.push_back(clock.nsecsElapsed() * 1e-9);
   }
+  // Edges on and off change the shown surface in place: drawn again, not added and uploaded again.
+  const auto meanBrightness = [&] {
+    const ms::viz::RgbImage image = window->scene().view().renderImage(200, 150);
+    double sum = 0.0;
+    for (int y = 50; y < 100; ++y)
+      for (int x = 75; x < 125; ++x) sum += image.at(x, y)[0] + image.at(x, y)[1] + image.at(x, y)[2];
+    return sum / (3 * 50 * 50);
+  };
+  window->specimenView().show(/*fitCamera=*/true);
+  const double solid = meanBrightness();
+  QElapsedTimer clock;
+  clock.start();
+  window->specimenView().setShowEdges(true);
+  const double edgesOn = clock.nsecsElapsed() * 1e-9;
+  EXPECT_LT(meanBrightness(), 0.8 * solid) << "edges drawn over the surface darken its middle";
+  clock.restart();
+  window->specimenView().setShowEdges(false);
+  const double edgesOff = clock.nsecsElapsed() * 1e-9;
+  EXPECT_NEAR(meanBrightness(), solid, 1.0);
+  EXPECT_EQ(window->scene().view().surfaceCount(), 1);
+  clock.restart();
+  window->specimenView().show(/*fitCamera=*/false);  // what turning edges off did before: the surface anew
+  const double rebuilt = clock.nsecsElapsed() * 1e-9;
   std::printf("[ timing ] 1,310,720 triangles, medians of 3: open to shown %.2f s (read job %.2f s, then on the GUI "
               "thread add + upload + first render %.2f s), to checked %.2f s, largest event-loop gap %.0f ms; alone: "
               "read %.2f s, topology check %.2f s, upload + first render %.2f s\n",
               median(shown), median(readInWindow), median(applyInWindow), median(checked), median(gaps), median(reading),
               median(checking), median(uploading));
+  std::printf("[ timing ] edges on %.0f ms, off %.0f ms (in place); the surface shown anew %.0f ms\n", 1e3 * edgesOn,
+              1e3 * edgesOff, 1e3 * rebuilt);
   saveScreenshot(*window, "open_level8.png");
 }
 
