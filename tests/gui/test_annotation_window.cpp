@@ -39,6 +39,7 @@
 #include "core/common/atomic_file.h"
 #include "core/project/project.h"
 #include "core/sample/sample_project.h"
+#include "tests/common/sanitizers.h"
 #include "tests/render/require_display.h"
 
 namespace {
@@ -481,7 +482,9 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
   window->show();
   ASSERT_TRUE(waitFor([&] { return window->scene().view().isAttached(); }));
   std::vector<double> shown, checked, gaps, reading, checking, uploading, readInWindow, applyInWindow;
-  for (int run = 0; run < 3; ++run) {
+  // Under AddressSanitizer the times mean nothing: one pass checks the code paths.
+  const int runs = ms::test::underAddressSanitizer() ? 1 : 3;
+  for (int run = 0; run < runs; ++run) {
     window->newProject();
     QApplication::processEvents();
     QElapsedTimer clock, beat;
@@ -555,10 +558,10 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
   clock.restart();
   window->specimenView().show(/*fitCamera=*/false);  // what turning edges off did before: the surface anew
   const double rebuilt = clock.nsecsElapsed() * 1e-9;
-  std::printf("[ timing ] 1,310,720 triangles, medians of 3: open to shown %.2f s (read job %.2f s, then on the GUI "
+  std::printf("[ timing ] 1,310,720 triangles, medians of %d: open to shown %.2f s (read job %.2f s, then on the GUI "
               "thread add + upload + first render %.2f s), to checked %.2f s, largest event-loop gap %.0f ms; alone: "
               "read %.2f s, topology check %.2f s, upload + first render %.2f s\n",
-              median(shown), median(readInWindow), median(applyInWindow), median(checked), median(gaps), median(reading),
+              runs, median(shown), median(readInWindow), median(applyInWindow), median(checked), median(gaps), median(reading),
               median(checking), median(uploading));
   std::printf("[ timing ] edges on %.0f ms, off %.0f ms (in place); the surface shown anew %.0f ms\n", 1e3 * edgesOn,
               1e3 * edgesOff, 1e3 * rebuilt);
