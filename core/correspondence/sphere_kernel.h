@@ -15,9 +15,8 @@ struct WendlandKernel {
 
   // phi(|d|/width) for the squared chordal distance d2 = |x - y|^2; phi(0) = 1.
   double value(double d2) const {
-    const Radius q = radius(d2);
-    if (!q.inside) return 0.0;
-    return insideValue(q.r2);
+    const double r2 = d2 / (width * width);  // as radius(): outside the support at r >= 1
+    return r2 >= 1.0 ? 0.0 : insideValue(r2);
   }
   // phi at r^2 = d2 / width^2 < 1, the arithmetic of value(); Real is double or a type of
   // several doubles with elementwise operators and sqrt (the vertices' flow, one per lane).
