@@ -458,8 +458,10 @@ TEST(AnnotationWindow, ColourByAndEdgesChangeTheShownSurface) {
   heightEntry->trigger();
   const auto [fieldRed, fieldBlue] = middle();
   EXPECT_GT(fieldBlue, fieldRed + 40) << "the middle of the height field (z = 0) is viridis teal";
+  saveScreenshot(window, "annotation_colour_by_height.png");
   window.specimenView().setShowEdges(true);
   EXPECT_LT(middle().second, fieldBlue - 20) << "edges darken the coloured surface";
+  saveScreenshot(window, "annotation_colour_by_height_edges.png");
   window.specimenView().setShowEdges(false);
   EXPECT_NEAR(middle().second, fieldBlue, 1.0);
   window.setColorBy("");
