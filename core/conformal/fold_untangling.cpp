@@ -33,15 +33,24 @@ int countBadSphericalTriangles(const std::vector<Triangle>& triangles, const std
 FoldUntanglingResult untangleSphericalMap(const std::vector<Triangle>& triangles, std::vector<Vec3>& sphere,
                                           const FoldUntanglingOptions& options) {
   FoldUntanglingResult result;
-  const auto isBad = [&](const Triangle& tri) { return !(signedShapeQuality(tri, sphere) >= options.minShapeQuality); };
-  const auto tally = [&](int& folds, int& degenerate) {
-    folds = countSphericalFolds(triangles, sphere);
-    degenerate = countBadSphericalTriangles(triangles, sphere, options.minShapeQuality) - folds;
+  // Each triangle's state is evaluated once here and again only when one of its corners moves:
+  // a full pass per sweep cost a 611k-vertex map a quarter of its time.
+  enum : unsigned char { Good = 0, Degenerate = 1, Folded = 2 };
+  const auto stateOf = [&](const Triangle& tri) -> unsigned char {
+    if (folded(tri, sphere)) return Folded;
+    return signedShapeQuality(tri, sphere) >= options.minShapeQuality ? Good : Degenerate;
   };
-  tally(result.initialFolds, result.initialDegenerate);
-  result.finalFolds = result.initialFolds;
-  result.finalDegenerate = result.initialDegenerate;
-  if (result.initialFolds + result.initialDegenerate == 0) return result;
+  std::vector<unsigned char> state(triangles.size());
+  std::vector<int> badTriangles;
+  int counts[3] = {0, 0, 0};
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    state[t] = stateOf(triangles[t]);
+    ++counts[state[t]];
+    if (state[t] != Good) badTriangles.push_back(static_cast<int>(t));
+  }
+  result.initialFolds = result.finalFolds = counts[Folded];
+  result.initialDegenerate = result.finalDegenerate = counts[Degenerate];
+  if (badTriangles.empty()) return result;
 
   // Incident triangles per vertex (CSR).
   const int n = static_cast<int>(sphere.size());
@@ -55,23 +64,21 @@ FoldUntanglingResult untangleSphericalMap(const std::vector<Triangle>& triangles
 
   // Folded incident triangles, then the worst signed shape quality around v.
   const auto localState = [&](int v) {
-    std::pair<int, double> state{0, std::numeric_limits<double>::infinity()};
+    std::pair<int, double> local{0, std::numeric_limits<double>::infinity()};
     for (int s = start[v]; s < start[v + 1]; ++s) {
       const Triangle& tri = triangles[incident[s]];
-      if (folded(tri, sphere)) ++state.first;
-      state.second = std::min(state.second, signedShapeQuality(tri, sphere));
+      if (folded(tri, sphere)) ++local.first;
+      local.second = std::min(local.second, signedShapeQuality(tri, sphere));
     }
-    return state;
+    return local;
   };
-  std::vector<int> candidates;
-  for (result.sweeps = 0; result.sweeps < options.maxSweeps && result.finalFolds + result.finalDegenerate > 0;
-       ++result.sweeps) {
+  std::vector<int> candidates, moved;
+  for (result.sweeps = 0; result.sweeps < options.maxSweeps && !badTriangles.empty(); ++result.sweeps) {
     candidates.clear();
-    for (const Triangle& tri : triangles)
-      if (isBad(tri)) candidates.insert(candidates.end(), tri.begin(), tri.end());
+    for (int t : badTriangles) candidates.insert(candidates.end(), triangles[t].begin(), triangles[t].end());
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-    int accepted = 0;
+    moved.clear();
     for (int v : candidates) {
       const std::pair<int, double> before = localState(v);
       if (before.first == 0 && before.second >= options.minShapeQuality) continue;  // fixed earlier this sweep
@@ -84,14 +91,30 @@ FoldUntanglingResult untangleSphericalMap(const std::vector<Triangle>& triangles
       sphere[v] = mean.normalized();
       const std::pair<int, double> after = localState(v);
       if (after.first < before.first || (after.first == before.first && after.second > before.second)) {
-        ++accepted;
+        moved.push_back(v);
       } else {
         sphere[v] = previous;
       }
     }
-    result.movedVertices += accepted;
-    tally(result.finalFolds, result.finalDegenerate);
-    if (accepted == 0) break;
+    result.movedVertices += static_cast<int>(moved.size());
+    // Only the triangles around a moved vertex can have changed state.
+    for (int v : moved)
+      for (int s = start[v]; s < start[v + 1]; ++s) {
+        const int t = incident[s];
+        const unsigned char now = stateOf(triangles[t]);
+        if (now == state[t]) continue;
+        --counts[state[t]];
+        ++counts[now];
+        if (state[t] == Good) badTriangles.push_back(t);
+        state[t] = now;
+      }
+    std::sort(badTriangles.begin(), badTriangles.end());
+    badTriangles.erase(std::unique(badTriangles.begin(), badTriangles.end()), badTriangles.end());
+    badTriangles.erase(std::remove_if(badTriangles.begin(), badTriangles.end(), [&](int t) { return state[t] == Good; }),
+                       badTriangles.end());
+    result.finalFolds = counts[Folded];
+    result.finalDegenerate = counts[Degenerate];
+    if (moved.empty()) break;
   }
   return result;
 }

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <cstdint>
 #include <utility>
 
 #include "core/mesh/disjoint_sets.h"
@@ -31,20 +30,33 @@ SphereCrowding measureSphereCrowding(const TriangleMesh& surface, const std::vec
     if (imageArea[t] < crowding.cellArea) ++crowding.trianglesBelowCell;
   }
   if (triangleCount == 0) crowding.smallestTriangleArea = 0.0;
-  // Small image triangles sharing an edge form one set: sort their edges, unite equal neighbours.
+  // Small image triangles sharing an edge form one set. Each small triangle's edge (a, b) is looked
+  // up among the small triangles around a (a counting sort by vertex, linear time: sorting the
+  // edges took a 1.2M-triangle map a third of a second).
+  const auto small = [&](int t) { return imageArea[t] < crowding.cellArea; };
+  const int vertexCount = surface.vertexCount();
+  std::vector<int> start(vertexCount + 1, 0);
+  for (int t = 0; t < triangleCount; ++t)
+    if (small(t))
+      for (int v : surface.triangles[t]) ++start[v + 1];
+  for (int v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
+  std::vector<int> around(start[vertexCount]), fill(start.begin(), start.end() - 1);
+  for (int t = 0; t < triangleCount; ++t)
+    if (small(t))
+      for (int v : surface.triangles[t]) around[fill[v]++] = t;
   DisjointSets sets(triangleCount);
-  std::vector<std::pair<std::uint64_t, int>> edges;
   for (int t = 0; t < triangleCount; ++t) {
-    if (imageArea[t] >= crowding.cellArea) continue;
+    if (!small(t)) continue;
     const Triangle& tri = surface.triangles[t];
     for (int k = 0; k < 3; ++k) {
-      const auto [low, high] = std::minmax(tri[k], tri[(k + 1) % 3]);
-      edges.emplace_back((static_cast<std::uint64_t>(low) << 32) | static_cast<std::uint32_t>(high), t);
+      const int a = tri[k], b = tri[(k + 1) % 3];
+      for (int s = start[a]; s < start[a + 1]; ++s) {
+        const int u = around[s];
+        const Triangle& other = surface.triangles[u];
+        if (u != t && (other[0] == b || other[1] == b || other[2] == b)) sets.unite(t, u);
+      }
     }
   }
-  std::sort(edges.begin(), edges.end());
-  for (size_t i = 1; i < edges.size(); ++i)
-    if (edges[i].first == edges[i - 1].first) sets.unite(edges[i].second, edges[i - 1].second);
   std::vector<int> label(triangleCount, -1);
   std::vector<CrowdedRegion> regions;
   std::vector<std::vector<int>> regionVertices;

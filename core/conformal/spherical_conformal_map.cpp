@@ -93,9 +93,8 @@ bool repairFolds(const TriangleMesh& surface, const ConformalRefinementSurface& 
 // True when a vertex moved; `noteUnmoved`: note it even when none could.
 bool widenDegenerate(const TriangleMesh& surface, std::vector<Vec3>& sphere, std::vector<std::string>& notes,
                      bool noteUnmoved) {
-  const FoldUntanglingOptions untangling;
-  if (countBadSphericalTriangles(surface.triangles, sphere, untangling.minShapeQuality) == 0) return false;
-  const FoldUntanglingResult untangled = untangleSphericalMap(surface.triangles, sphere, untangling);
+  const FoldUntanglingResult untangled = untangleSphericalMap(surface.triangles, sphere);
+  if (untangled.initialFolds + untangled.initialDegenerate == 0) return false;
   if (untangled.movedVertices == 0 && !noteUnmoved) return false;
   notes.push_back("Widening: " + std::to_string(untangled.initialFolds) + " folded and " +
                   std::to_string(untangled.initialDegenerate) + " degenerate spherical triangles; " +

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/common/parallel_for.h"
+
 namespace ms {
 namespace {
 
@@ -96,11 +98,18 @@ double sphericalTriangleArea(const Vec3& a, const Vec3& b, const Vec3& c) {
   return 2.0 * std::atan2(det, 1.0 + a.dot(b) + b.dot(c) + c.dot(a));
 }
 
-int countSphericalFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere) {
-  int folds = 0;
-  for (const Triangle& t : triangles)
-    if (isFoldedOnSphere(sphere[t[0]], sphere[t[1]], sphere[t[2]])) ++folds;
-  return folds;
+int countSphericalFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere, int threads) {
+  return parallelReduce(
+      static_cast<std::int64_t>(triangles.size()), threads > 0 ? threads : hardwareThreadCount(), 0,
+      [&](std::int64_t begin, std::int64_t end) {
+        int folds = 0;
+        for (std::int64_t i = begin; i < end; ++i) {
+          const Triangle& t = triangles[i];
+          if (isFoldedOnSphere(sphere[t[0]], sphere[t[1]], sphere[t[2]])) ++folds;
+        }
+        return folds;
+      },
+      [](int a, int b) { return a + b; });
 }
 
 SphereFoldReport measureSphereFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& before,

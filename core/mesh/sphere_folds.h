@@ -21,7 +21,8 @@ int sphericalOrientation(const Vec3& a, const Vec3& b, const Vec3& c);
 // triangle counts as folded).
 inline bool isFoldedOnSphere(const Vec3& a, const Vec3& b, const Vec3& c) { return sphericalOrientation(a, b, c) <= 0; }
 
-int countSphericalFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere);
+// On `threads` threads (0: the hardware's); the count does not depend on it.
+int countSphericalFolds(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere, int threads = 0);
 
 // Twice the signed area of the flat triangle (a, b, c), positive when counter-clockwise seen from
 // outside the sphere (normal along a + b + c), from the edge vectors b - a and c - a (accurate in
