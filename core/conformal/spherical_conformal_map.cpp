@@ -13,6 +13,7 @@
 #include "core/common/parallel_for.h"
 #include "core/conformal/closed_surface_graph.h"
 #include "core/conformal/conformal_refinement.h"
+#include "core/conformal/convex_embedding.h"
 #include "core/conformal/flash_steps.h"
 #include "core/conformal/fold_untangling.h"
 #include "core/conformal/local_conformal_polish.h"
@@ -113,14 +114,88 @@ void requireFiniteMap(const std::vector<Vec3>& sphere) {
 
 }  // namespace
 
-// Steps 1-4 on a checked surface (`graph`) with its analysed solver: FLASH north- and south-pole
-// steps, Möbius centring, untangling, refinement, the quality report.
-static void mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
-                       const std::function<SurfaceSpdSolver&()>& analysedSolver,
-                       const ConformalQualityReference& qualityReference,
-                       const ConformalRefinementSurface& refinementSurface, const SphericalConformalMapOptions& options,
-                       StageClock& clock, SphericalMapResult& result, const Progress& progress) {
+enum class Centring { Mobius, FoldSafe };
+
+// Everything after the start map `sphere`: centring, fold repair and widening, refinement
+// (`pinned`: the vertices whose rows the solver's factor holds fixed), the quality report.
+// Centring::FoldSafe (for a fold-free start) centres by the radial projection from a point of the
+// map's kernel, which turns no triangle, and uses the Möbius map only where that does not reach.
+static void finishMap(const TriangleMesh& surface, const std::function<SurfaceSpdSolver&()>& analysedSolver,
+                      const ConformalQualityReference& qualityReference,
+                      const ConformalRefinementSurface& refinementSurface, const SphericalConformalMapOptions& options,
+                      const std::vector<int>& pinned, Centring centringKind, std::vector<Vec3> sphere,
+                      StageClock& clock, SphericalMapResult& result, const Progress& progress) {
   const std::vector<double>& areas = qualityReference.vertexAreas;
+  MobiusCentringOptions centring;
+  centring.tolerance = options.massCentreTolerance;
+  centring.maxIterations = options.massCentreMaxIterations;
+  const auto centre = [&] {
+    if (!options.centreMass) return;
+    if (centringKind == Centring::FoldSafe && countSphericalFolds(surface.triangles, sphere, options.threads) == 0) {
+      const RadialCentringResult radial =
+          centreByRadialProjection(surface.triangles, sphere, areas, centring.tolerance, centring.maxIterations);
+      if (radial.converged) return;
+      result.notes.push_back("The fold-safe centring reached " + formatNumber(radial.finalCentreNorm) +
+                             "; a Möbius map finished it.");
+    }
+    centreOnSphere(sphere, areas, centring);
+  };
+  if (options.centreMass) {
+    progress.step(0.6, "zero mass centre (Möbius)");
+    centre();
+    clock.finish("mobius_centring");
+  }
+
+  const bool repaired = repairFolds(surface, refinementSurface, sphere, result.notes);
+  if (widenDegenerate(surface, sphere, result.notes, true) || repaired) {
+    centre();
+    clock.finish("fold_repair");
+  }
+
+  if (options.refinementIterations > 0) {
+    progress.step(0.65, "refining the conformal map");
+    ConformalRefinementOptions refine;
+    refine.iterations = options.refinementIterations;
+    refine.relativeDecrease = options.refinementRelativeDecrease;
+    refine.threads = options.threads;
+    // `solver` still holds the north-step factorization: the preconditioner costs no new factor.
+    const ConformalRefinementResult refined =
+        refineSphericalConformalMap(surface, refinementSurface, analysedSolver(), pinned, sphere, refine,
+                                    progress.sub(0.65, 0.9));
+    result.notes.push_back("Refinement: " + std::to_string(refined.iterations) +
+                           " preconditioned steps lowered the conformal energy from " +
+                           formatNumber(refined.initialEnergy) + " to " + formatNumber(refined.finalEnergy) + ".");
+    centre();
+    clock.finish("refinement");
+  }
+  // The refinement can thin a widened sliver again, and the centring's Möbius map can turn a
+  // near-degenerate triangle: repair, widen and centre again.
+  for (int round = 0; round < 3; ++round) {
+    const bool repairedAgain = repairFolds(surface, refinementSurface, sphere, result.notes);
+    if (!widenDegenerate(surface, sphere, result.notes, false) && !repairedAgain) break;
+    centre();
+  }
+
+  requireFiniteMap(sphere);
+
+  progress.step(0.95, "measuring distortion");
+  result.sphere.vertices = std::move(sphere);
+  result.sphere.triangles = surface.triangles;
+  result.quality = measureConformalQuality(surface, qualityReference, result.sphere);
+  clock.finish("quality");
+  if (result.quality.foldedTriangles > 0)
+    result.notes.push_back(std::to_string(result.quality.foldedTriangles) +
+                           " spherical triangles are folded (orientation not positive).");
+}
+
+// Steps 1-4 on a checked surface (`graph`) with its analysed solver: FLASH north- and south-pole
+// steps, then finishMap. Returns the north step's big triangle (the refinement pins its vertices).
+static int mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
+                             const std::function<SurfaceSpdSolver&()>& analysedSolver,
+                             const ConformalQualityReference& qualityReference,
+                             const ConformalRefinementSurface& refinementSurface,
+                             const SphericalConformalMapOptions& options, StageClock& clock, SphericalMapResult& result,
+                             const Progress& progress) {
   // FLASH's cotangent map even where its negative weights fold it: the folds are few and local and
   // are repaired below, whereas raising the weights everywhere (the embedding) costs distortion on
   // every surface with obtuse triangles (measured on S1_pial_lh: 8.1 against 2.0 degrees).
@@ -137,57 +212,10 @@ static void mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGr
   applySouthPoleStep(surface, graph, options.southPoleFixedFraction, sphere, result.notes);
   clock.finish("south_pole_step");
 
-  MobiusCentringOptions centring;
-  centring.tolerance = options.massCentreTolerance;
-  centring.maxIterations = options.massCentreMaxIterations;
-  if (options.centreMass) {
-    progress.step(0.6, "zero mass centre (Möbius)");
-    centreOnSphere(sphere, areas, centring);
-    clock.finish("mobius_centring");
-  }
-
-  const bool repaired = repairFolds(surface, refinementSurface, sphere, result.notes);
-  if (widenDegenerate(surface, sphere, result.notes, true) || repaired) {
-    if (options.centreMass) centreOnSphere(sphere, areas, centring);
-    clock.finish("fold_repair");
-  }
-
-  if (options.refinementIterations > 0) {
-    progress.step(0.65, "refining the conformal map");
-    ConformalRefinementOptions refine;
-    refine.iterations = options.refinementIterations;
-    refine.relativeDecrease = options.refinementRelativeDecrease;
-    refine.threads = options.threads;
-    const Triangle& big = surface.triangles[north.bigTriangle];
-    const std::vector<int> pinned(big.begin(), big.end());
-    // `solver` still holds the north-step factorization: the preconditioner costs no new factor.
-    const ConformalRefinementResult refined =
-        refineSphericalConformalMap(surface, refinementSurface, analysedSolver(), pinned, sphere, refine,
-                                    progress.sub(0.65, 0.9));
-    result.notes.push_back("Refinement: " + std::to_string(refined.iterations) +
-                           " preconditioned steps lowered the conformal energy from " +
-                           formatNumber(refined.initialEnergy) + " to " + formatNumber(refined.finalEnergy) + ".");
-    if (options.centreMass) centreOnSphere(sphere, areas, centring);
-    clock.finish("refinement");
-  }
-  // The refinement can thin a widened sliver again, and the centring's Möbius map can turn a
-  // near-degenerate triangle: repair, widen and centre again.
-  for (int round = 0; round < 3; ++round) {
-    const bool repairedAgain = repairFolds(surface, refinementSurface, sphere, result.notes);
-    if (!widenDegenerate(surface, sphere, result.notes, false) && !repairedAgain) break;
-    if (options.centreMass) centreOnSphere(sphere, areas, centring);
-  }
-
-  requireFiniteMap(sphere);
-
-  progress.step(0.95, "measuring distortion");
-  result.sphere.vertices = std::move(sphere);
-  result.sphere.triangles = surface.triangles;
-  result.quality = measureConformalQuality(surface, qualityReference, result.sphere);
-  clock.finish("quality");
-  if (result.quality.foldedTriangles > 0)
-    result.notes.push_back(std::to_string(result.quality.foldedTriangles) +
-                           " spherical triangles are folded (orientation not positive).");
+  const Triangle& big = surface.triangles[north.bigTriangle];
+  finishMap(surface, analysedSolver, qualityReference, refinementSurface, options, {big.begin(), big.end()},
+            Centring::Mobius, std::move(sphere), clock, result, progress);
+  return north.bigTriangle;
 }
 
 // Where the repair of FLASH's folds does not succeed (protrusions crowded below what double
@@ -215,6 +243,59 @@ static void retryWithEmbeddingStart(const TriangleMesh& surface, const ClosedSur
     result.notes.push_back("A start from the planar embedding folded " + std::to_string(second.quality.foldedTriangles) +
                            " triangles, not fewer; FLASH's repaired map is kept.");
   }
+}
+
+// The last resort where both maps above keep folds (coarse meshes whose triangles are too large
+// for the repair's gnomonic charts, such as libcgal-demo's u.off): a start that is fold-free by
+// construction (convex_embedding.h), finished like the others; the map with fewer folds is kept.
+static void retryWithConvexStart(const TriangleMesh& surface, int bigTriangle,
+                                 const std::function<SurfaceSpdSolver&()>& analysedSolver,
+                                 const ConformalQualityReference& qualityReference,
+                                 const ConformalRefinementSurface& refinementSurface,
+                                 const SphericalConformalMapOptions& options, StageClock& clock,
+                                 SphericalMapResult& result, const Progress& progress) {
+  if (result.quality.foldedTriangles == 0) return;
+  std::vector<Vec3> start;
+  try {
+    start = convexSphericalEmbedding(surface, bigTriangle, qualityReference.vertexAreas, options.massCentreTolerance,
+                                     &refinementSurface.cornerWeights)
+                .sphere;  // finishMap centres it (fold-safe, else Möbius)
+  } catch (const NumericalError& error) {
+    result.notes.push_back(std::string("No convex embedding could be tried: ") + error.what());
+    return;
+  }
+  const int startFolds = countSphericalFolds(surface.triangles, start, options.threads);
+  SphericalMapResult third;
+  const Triangle& big = surface.triangles[bigTriangle];
+  finishMap(surface, analysedSolver, qualityReference, refinementSurface, options, {big.begin(), big.end()},
+            Centring::FoldSafe, std::move(start), clock, third, progress);
+  const std::string earlierFolds = std::to_string(result.quality.foldedTriangles);
+  if (third.quality.foldedTriangles < result.quality.foldedTriangles) {
+    third.notes.insert(third.notes.begin(),
+                       "The repaired maps kept " + earlierFolds +
+                           " folds; this map starts from a convex embedding (Tutte and Maxwell-Cremona, " +
+                           std::to_string(startFolds) + " folds at the start).");
+    third.stageSeconds = std::move(result.stageSeconds);
+    result = std::move(third);
+  } else {
+    result.notes.push_back("A start from a convex embedding folded " + std::to_string(third.quality.foldedTriangles) +
+                           " triangles, not fewer; the earlier map is kept.");
+  }
+}
+
+// FLASH's map, then the fallbacks in order while folds remain.
+static void mapWithFallbacks(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
+                             const std::function<SurfaceSpdSolver&()>& analysedSolver,
+                             const ConformalQualityReference& qualityReference,
+                             const ConformalRefinementSurface& refinementSurface,
+                             const SphericalConformalMapOptions& options, StageClock& clock, SphericalMapResult& result,
+                             const Progress& progress) {
+  const int bigTriangle = mapCheckedSurface(surface, graph, analysedSolver, qualityReference, refinementSurface,
+                                            options, clock, result, progress);
+  retryWithEmbeddingStart(surface, graph, analysedSolver, qualityReference, refinementSurface, options, clock, result,
+                          progress);
+  retryWithConvexStart(surface, bigTriangle, analysedSolver, qualityReference, refinementSurface, options, clock,
+                       result, progress);
 }
 
 SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
@@ -256,10 +337,8 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     clock.finish("symbolic_analysis");  // what is left of it once the first system is assembled
     return *solver;
   };
-  mapCheckedSurface(surface, graph, analysedSolver, qualityReference, refinementSurface, options, clock, result,
-                    progress);
-  retryWithEmbeddingStart(surface, graph, analysedSolver, qualityReference, refinementSurface, options, clock, result,
-                          progress);
+  mapWithFallbacks(surface, graph, analysedSolver, qualityReference, refinementSurface, options, clock, result,
+                   progress);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.step(1.0, "spherical map done");
   return result;
@@ -289,9 +368,7 @@ SphericalMapResult SphericalConformalMapper::map(const TriangleMesh& surface, co
   clock.finish("surface_data");
   SurfaceSpdSolver& solver = *solver_;
   const auto analysed = [&solver]() -> SurfaceSpdSolver& { return solver; };
-  mapCheckedSurface(surface, *graph_, analysed, qualityReference, refinementSurface, options_, clock, result, progress);
-  retryWithEmbeddingStart(surface, *graph_, analysed, qualityReference, refinementSurface, options_, clock, result,
-                          progress);
+  mapWithFallbacks(surface, *graph_, analysed, qualityReference, refinementSurface, options_, clock, result, progress);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.step(1.0, "spherical map done");
   ++maps_;

@@ -80,10 +80,9 @@ TEST(ConformalCgalMeshes, EveryClosedGenusZeroMeshMapsWithoutFolds) {
       continue;  // not one closed genus-0 surface (or not a triangle mesh): not this test's concern
     }
     ++mapped;
-    // u.off (86 vertices, 37 degrees mean distortion) is too coarse for the region repair's charts:
-    // 5 folds left (10 before).
-    const int allowed = file.filename() == "u.off" ? 5 : 0;
-    EXPECT_LE(map.quality.foldedTriangles, allowed) << file.filename();
+    // u.off (86 vertices) is too coarse for the region repair's gnomonic charts (5 folds left); its
+    // map starts from the convex embedding (32.3 degrees mean distortion, no fold).
+    EXPECT_EQ(map.quality.foldedTriangles, 0) << file.filename();
     std::printf("%-28s %6d vertices  %3d folded  %.3f deg\n", file.filename().string().c_str(), surface.vertexCount(),
                 map.quality.foldedTriangles, map.quality.angleDistortionMeanDeg);
     EXPECT_LE(map.quality.massCentreNorm, 1e-9) << file.filename();
