@@ -10,17 +10,18 @@ namespace {
 
 bool folded(const Triangle& tri, const std::vector<Vec3>& f) { return isFoldedOnSphere(f[tri[0]], f[tri[1]], f[tri[2]]); }
 
-// 2 area / (longest edge)^2 of the chordal triangle, negative when it is folded.
+// chordalShapeQuality, negative when the triangle is folded.
 double signedShapeQuality(const Triangle& tri, const std::vector<Vec3>& f) {
-  const Vec3& a = f[tri[0]];
-  const Vec3& b = f[tri[1]];
-  const Vec3& c = f[tri[2]];
-  const double longest = std::max({(b - c).squaredNorm(), (c - a).squaredNorm(), (a - b).squaredNorm()});
-  const double quality = longest > 0.0 ? (b - a).cross(c - a).norm() / longest : 0.0;
+  const double quality = chordalShapeQuality(f[tri[0]], f[tri[1]], f[tri[2]]);
   return folded(tri, f) ? -quality : quality;
 }
 
 }  // namespace
+
+double chordalShapeQuality(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double longest = std::max({(b - c).squaredNorm(), (c - a).squaredNorm(), (a - b).squaredNorm()});
+  return longest > 0.0 ? (b - a).cross(c - a).norm() / longest : 0.0;
+}
 
 int countBadSphericalTriangles(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere,
                                double minShapeQuality) {

@@ -39,6 +39,10 @@ struct FoldUntanglingResult {
 FoldUntanglingResult untangleSphericalMap(const std::vector<Triangle>& triangles, std::vector<Vec3>& sphere,
                                           const FoldUntanglingOptions& options = {});
 
+// 2 area / (longest edge)^2 of the chordal triangle (a, b, c), unsigned (0 when degenerate): the
+// shape quality that FoldUntanglingOptions::minShapeQuality bounds.
+double chordalShapeQuality(const Vec3& a, const Vec3& b, const Vec3& c);
+
 // Folded triangles plus positively oriented ones below `minShapeQuality`.
 int countBadSphericalTriangles(const std::vector<Triangle>& triangles, const std::vector<Vec3>& sphere,
                                double minShapeQuality);

@@ -11,6 +11,7 @@
 #include "core/common/background_task.h"
 #include "core/common/errors.h"
 #include "core/common/parallel_for.h"
+#include "core/conformal/angle_polish.h"
 #include "core/conformal/closed_surface_graph.h"
 #include "core/conformal/conformal_refinement.h"
 #include "core/conformal/convex_embedding.h"
@@ -167,6 +168,18 @@ static void finishMap(const TriangleMesh& surface, const std::function<SurfaceSp
                            formatNumber(refined.initialEnergy) + " to " + formatNumber(refined.finalEnergy) + ".");
     centre();
     clock.finish("refinement");
+  }
+  if (options.anglePolishSweeps > 0) {
+    progress.step(0.9, "matching the surface's angles");
+    AnglePolishOptions polish;
+    polish.sweeps = std::getenv("MS_APS") ? std::atoi(std::getenv("MS_APS")) : options.anglePolishSweeps;
+    polish.threads = options.threads;
+    const AnglePolishResult polished =
+        polishCornerAngles(surface.triangles, qualityReference.cornerAngles, sphere, polish);
+    result.notes.push_back("Angle polish: " + std::to_string(polished.movedVertices) + " of " +
+                           std::to_string(surface.vertexCount()) + " vertices moved.");
+    centre();
+    clock.finish("angle_polish");
   }
   // The refinement can thin a widened sliver again, and the centring's Möbius map can turn a
   // near-degenerate triangle: repair, widen and centre again.

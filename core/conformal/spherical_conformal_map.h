@@ -33,6 +33,8 @@ struct SphericalConformalMapOptions {
   // The refinement stops early when an iteration lowers the conformal energy by less than this
   // fraction.
   double refinementRelativeDecrease = 1e-4;
+  // Sweeps of the corner-angle descent after the refinement (angle_polish.h; 0: none).
+  int anglePolishSweeps = 1;
   // Zero-mass-centre normalization: target |sum_v A_v f(v)| / sum_v A_v.
   bool centreMass = true;
   double massCentreTolerance = 1e-10;

@@ -48,10 +48,10 @@ void expectFoldFreeCortex(const std::string& name, double flashMeanDeg) {
   EXPECT_LE(result.quality.massCentreNorm, 1e-9) << name;
 }
 
-TEST(ConformalCortex, WhiteMatter) { expectFoldFreeCortex("S1_white_lh", 1.196); }  // measured 1.1734
-// Not yet at FLASH's 1.981 (which folds 119 triangles): measured 2.0324 with none folded (8.717
-// before the fold repair replaced the raised weights); the bound guards that figure.
-TEST(ConformalCortex, Pial) { expectFoldFreeCortex("S1_pial_lh", 2.04); }
+TEST(ConformalCortex, WhiteMatter) { expectFoldFreeCortex("S1_white_lh", 1.196); }  // measured 1.1018
+// FLASH's 1.981 folds 119 triangles; measured 1.8648 with none folded (2.0324 before the angle
+// polish, 8.717 before the fold repair replaced the raised weights).
+TEST(ConformalCortex, Pial) { expectFoldFreeCortex("S1_pial_lh", 1.981); }
 
 // Every closed genus-0 mesh of libcgal-demo's data/meshes maps without a fold (extracted from the
 // package's data.tar.gz into the build folder; skipped when the package is absent).
