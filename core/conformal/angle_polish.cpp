@@ -17,7 +17,31 @@ constexpr double kPi = 3.14159265358979323846;
 // A colour class holds an eighth of the vertices or so: small chunks keep both cores busy on it.
 constexpr std::int64_t kVerticesPerChunk = 256;
 
-double angleBetween(const Vec3& u, const Vec3& w) { return std::atan2(u.cross(w).norm(), u.dot(w)); }
+// atan2(y, x) for y >= 0 (an angle in [0, pi]) to within 2e-10 rad, in a third of libm's time
+// (which was most of this step's): the octant reduces to t in [0, 1], then
+// atan t = pi/6 + atan((sqrt 3 t - 1) / (sqrt 3 + t)) to t in [0, tan(pi/12)], where the Taylor
+// series to t^13 leaves at most t^15 / 15 = 1.7e-10. Literal coefficients: with -frounding-math
+// the compiler does not fold 1.0 / 13.0.
+double fastAngle(double y, double x) {
+  constexpr double kSqrt3 = 1.7320508075688772, kTanPiOver12 = 0.2679491924311227;
+  const double ax = std::abs(x);
+  const double low = std::min(y, ax), high = std::max(y, ax);
+  if (!(high > 0.0)) return 0.0;
+  // Selects rather than branches: which side each test falls is data, and mispredicted.
+  const double ratio = low / high;
+  const bool reduce = ratio > kTanPiOver12;
+  const double t = reduce ? (kSqrt3 * ratio - 1.0) / (kSqrt3 + ratio) : ratio;
+  const double t2 = t * t;
+  const double series =
+      1.0 + t2 * (-0.3333333333333333 +
+                  t2 * (0.2 + t2 * (-0.14285714285714285 +
+                                    t2 * (0.1111111111111111 + t2 * (-0.09090909090909091 + t2 * 0.07692307692307693)))));
+  double angle = (reduce ? kPi / 6.0 : 0.0) + t * series;
+  angle = y > ax ? kPi / 2.0 - angle : angle;
+  return x < 0.0 ? kPi - angle : angle;
+}
+
+double angleBetween(const Vec3& u, const Vec3& w) { return fastAngle(u.cross(w).norm(), u.dot(w)); }
 
 // Triangles around each vertex, with the vertex's corner in each (CSR, triangle order).
 struct Stars {

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
+#include <functional>
+#include <queue>
 
 #include "core/common/errors.h"
 #include "core/common/parallel_for.h"
@@ -124,6 +126,18 @@ ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surfac
   };
   recordOrientation();
 
+  // Triangles positive before and turned in `trial`, in index order, found on all threads.
+  const auto turnedTriangles = [&](const std::vector<Vec3>& trialMap) {
+    const std::int64_t chunks = (triangleCount + kMeshChunkSize - 1) / kMeshChunkSize;
+    std::vector<std::vector<std::int64_t>> found(static_cast<size_t>(chunks));
+    parallelForChunks(triangleCount, threads, [&](std::int64_t begin, std::int64_t end, std::int64_t chunk) {
+      for (std::int64_t t = begin; t < end; ++t)
+        if (wasPositive[t] && !positivelyOriented(triangles[t], trialMap)) found[chunk].push_back(t);
+    });
+    std::vector<std::int64_t> all;
+    for (const std::vector<std::int64_t>& part : found) all.insert(all.end(), part.begin(), part.end());
+    return all;
+  };
   Eigen::MatrixXd gradient;
   std::vector<Vec3> trial(sphere.size());
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
@@ -155,10 +169,34 @@ ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surfac
       parallelFor(n, threads, [&](std::int64_t v) {
         trial[v] = frozen[v] ? sphere[v] : Vec3((sphere[v] + step * direction.row(v).transpose()).normalized());
       });
+      // Each round is one scan in triangle order that freezes the corners of every turned
+      // triangle at once, so a later triangle is checked with the corners frozen before it. The
+      // turned triangles are found on all threads first; then only they, and the later triangles
+      // around a corner frozen on the way, are checked in order (a min-heap): the same frozen set,
+      // in the same order, as the sequential scan.
+      // After the first round only the triangles around a corner frozen in the round before can
+      // have turned (the rest kept every corner since they were last found positive).
       bool foldFree = false;
+      std::vector<int> frozenInRound;
       for (int round = 0; round < options.freezeRounds && !foldFree && frozenCount <= maxFrozen; ++round) {
         foldFree = true;
-        for (std::int64_t t = 0; t < triangleCount; ++t) {
+        std::vector<std::int64_t> candidates;
+        if (round == 0) {
+          candidates = turnedTriangles(trial);
+        } else {
+          for (int v : frozenInRound)
+            for (int c = prepared.cornerStart[v]; c < prepared.cornerStart[v + 1]; ++c)
+              candidates.push_back(prepared.corners[c] / 3);
+        }
+        frozenInRound.clear();
+        std::priority_queue<std::int64_t, std::vector<std::int64_t>, std::greater<std::int64_t>> pending(
+            std::greater<std::int64_t>(), std::move(candidates));
+        std::int64_t last = -1;
+        while (!pending.empty()) {
+          const std::int64_t t = pending.top();
+          pending.pop();
+          if (t == last) continue;
+          last = t;
           if (!wasPositive[t] || positivelyOriented(triangles[t], trial)) continue;
           foldFree = false;
           for (int v : triangles[t]) {
@@ -167,6 +205,9 @@ ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surfac
             trial[v] = sphere[v];
             frozenSlope += direction.row(v).dot(gradient.row(v));
             ++frozenCount;
+            frozenInRound.push_back(v);
+            for (int c = prepared.cornerStart[v]; c < prepared.cornerStart[v + 1]; ++c)
+              if (prepared.corners[c] / 3 > t) pending.push(prepared.corners[c] / 3);
           }
         }
       }

@@ -172,7 +172,7 @@ static void finishMap(const TriangleMesh& surface, const std::function<SurfaceSp
   if (options.anglePolishSweeps > 0) {
     progress.step(0.9, "matching the surface's angles");
     AnglePolishOptions polish;
-    polish.sweeps = std::getenv("MS_APS") ? std::atoi(std::getenv("MS_APS")) : options.anglePolishSweeps;
+    polish.sweeps = options.anglePolishSweeps;
     polish.threads = options.threads;
     const AnglePolishResult polished =
         polishCornerAngles(surface.triangles, qualityReference.cornerAngles, sphere, polish);

@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 // Raise when the conformal map's output changes for the same input and options (its entries then
 // stop matching); the program version is part of the key too.
-constexpr int kConformalMapRevision = 5;
+constexpr int kConformalMapRevision = 6;
 constexpr char kMagic[8] = {'M', 'S', 'C', 'M', 'A', 'P', '0', '1'};
 constexpr const char* kEntrySuffix = ".map";
 // Header: magic, payload size, payload checksum.
@@ -177,6 +177,7 @@ std::string ConformalMapCache::key(const std::string& meshHash, const SphericalC
   hasher.addValue(options.southPoleFixedFraction);
   hasher.addValue(options.refinementIterations);
   hasher.addValue(options.refinementRelativeDecrease);
+  hasher.addValue(options.anglePolishSweeps);
   hasher.addValue(options.centreMass);
   hasher.addValue(options.massCentreTolerance);
   hasher.addValue(options.massCentreMaxIterations);

@@ -19,6 +19,7 @@
 #include <memory>
 #include <string>
 
+#include "core/conformal/angle_polish.h"
 #include "core/conformal/closed_surface_graph.h"
 #include "core/conformal/sparse_spd_solver.h"
 #include "core/conformal/spherical_conformal_map.h"
@@ -214,6 +215,31 @@ void BM_CortexSubstitution(benchmark::State& state) {
   }
 }
 
+// One sweep of the corner-angle polish (angle_polish.h) on S1_pial_lh's map before it, on
+// state.range(0) threads.
+void BM_PialAnglePolish(benchmark::State& state) {
+  const std::filesystem::path file = kCortexData / "S1_pial_lh.ply";
+  if (!std::filesystem::exists(file)) return state.SkipWithError(("missing " + file.string()).c_str());
+  static const auto prepared = [&file] {
+    std::pair<ms::TriangleMesh, ms::SphericalMapResult> p{ms::readPly(file), {}};
+    ms::SphericalConformalMapOptions options;
+    options.anglePolishSweeps = 0;
+    p.second = ms::computeSphericalConformalMap(p.first, options);
+    return p;
+  }();
+  const ms::ConformalQualityReference reference = ms::conformalQualityReference(prepared.first);
+  ms::AnglePolishOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::vector<ms::Vec3> sphere = prepared.second.sphere.vertices;
+    state.ResumeTiming();
+    ms::polishCornerAngles(prepared.first.triangles, reference.cornerAngles, sphere, options);
+    benchmark::DoNotOptimize(sphere.data());
+  }
+}
+
+BENCHMARK(BM_PialAnglePolish)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_CortexSolverAnalysis)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_CortexFactorization)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_CortexSubstitution)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
