@@ -7,8 +7,8 @@
 #include <limits>
 
 #include "core/common/parallel_for.h"
-#include "core/conformal/fold_untangling.h"
 #include "core/mesh/sphere_folds.h"
+#include "core/mesh/vertex_stars.h"
 
 namespace ms {
 namespace {
@@ -41,36 +41,16 @@ double fastAngle(double y, double x) {
   return x < 0.0 ? kPi - angle : angle;
 }
 
-double angleBetween(const Vec3& u, const Vec3& w) { return fastAngle(u.cross(w).norm(), u.dot(w)); }
-
-// Triangles around each vertex, with the vertex's corner in each (CSR, triangle order).
-struct Stars {
-  std::vector<int> start;
-  std::vector<int> corner;  // 3 * triangle + corner
-};
-
-Stars vertexStars(const std::vector<Triangle>& triangles, int vertexCount) {
-  Stars stars;
-  stars.start.assign(vertexCount + 1, 0);
-  for (const Triangle& tri : triangles)
-    for (int v : tri) ++stars.start[v + 1];
-  for (int v = 0; v < vertexCount; ++v) stars.start[v + 1] += stars.start[v];
-  stars.corner.resize(stars.start[vertexCount]);
-  std::vector<int> fill(stars.start.begin(), stars.start.end() - 1);
-  for (size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) stars.corner[fill[triangles[t][k]]++] = static_cast<int>(3 * t + k);
-  return stars;
-}
 
 // Greedy colouring in vertex order: the smallest colour no vertex of a shared triangle has.
 // Returns the vertices grouped by colour, each group in vertex order.
-std::vector<std::vector<int>> colourClasses(const std::vector<Triangle>& triangles, const Stars& stars, int vertexCount) {
+std::vector<std::vector<int>> colourClasses(const std::vector<Triangle>& triangles, const VertexStars& stars, int vertexCount) {
   std::vector<int> colour(vertexCount, -1);
   std::vector<int> usedBy;  // usedBy[c] == v: colour c is taken around v
   std::vector<std::vector<int>> classes;
   for (int v = 0; v < vertexCount; ++v) {
     for (int s = stars.start[v]; s < stars.start[v + 1]; ++s)
-      for (int u : triangles[stars.corner[s] / 3])
+      for (int u : triangles[stars.corners[s] / 3])
         if (u != v && colour[u] >= 0) {
           if (colour[u] >= static_cast<int>(usedBy.size())) usedBy.resize(colour[u] + 1, -1);
           usedBy[colour[u]] = v;
@@ -84,97 +64,80 @@ std::vector<std::vector<int>> colourClasses(const std::vector<Triangle>& triangl
   return classes;
 }
 
-class StarAngles {
-public:
-  StarAngles(const std::vector<Triangle>& triangles, const std::vector<std::array<double, 3>>& surfaceAngles,
-             const Stars& stars, const std::vector<Vec3>& sphere)
-      : triangles_(triangles), surfaceAngles_(surfaceAngles), stars_(stars), sphere_(sphere) {}
-
-  // E over v's star with v at x.
-  double energy(int v, const Vec3& x) const {
-    double sum = 0.0;
-    for (int s = stars_.start[v]; s < stars_.start[v + 1]; ++s) {
-      const int t = stars_.corner[s] / 3, k = stars_.corner[s] % 3;
-      const Vec3& b = sphere_[triangles_[t][(k + 1) % 3]];
-      const Vec3& c = sphere_[triangles_[t][(k + 2) % 3]];
-      const double atB = angleBetween(x - b, c - b), atC = angleBetween(b - c, x - c);
-      const double atV = kPi - atB - atC;
-      const std::array<double, 3>& target = surfaceAngles_[t];
-      sum += square(atV - target[k]) + square(atB - target[(k + 1) % 3]) + square(atC - target[(k + 2) % 3]);
-    }
-    return sum;
-  }
-
-  // Gauss-Newton normal equations in the tangent basis (e1, e2) at x: J^T J and J^T r. Returns E
-  // over the star (the sum of r^2).
-  double normalEquations(int v, const Vec3& x, const Vec3& e1, const Vec3& e2, Eigen::Matrix2d& jtj,
-                         Eigen::Vector2d& jtr) const {
-    jtj.setZero();
-    jtr.setZero();
-    double sum = 0.0;
-    for (int s = stars_.start[v]; s < stars_.start[v + 1]; ++s) {
-      const int t = stars_.corner[s] / 3, k = stars_.corner[s] % 3;
-      const Vec3& b = sphere_[triangles_[t][(k + 1) % 3]];
-      const Vec3& c = sphere_[triangles_[t][(k + 2) % 3]];
-      const double atB = angleBetween(x - b, c - b), atC = angleBetween(b - c, x - c);
-      const std::array<double, 3>& target = surfaceAngles_[t];
-      const double residual[3] = {kPi - atB - atC - target[k], atB - target[(k + 1) % 3], atC - target[(k + 2) % 3]};
-      // Moving x towards the far side of edge (b, x) turns the angle at b down by 1 / |x - b|.
-      const Vec3 gradB = -awayFrom(x - b, c - b) / (x - b).norm();
-      const Vec3 gradC = -awayFrom(x - c, b - c) / (x - c).norm();
-      const Vec3 gradient[3] = {-gradB - gradC, gradB, gradC};
-      for (int j = 0; j < 3; ++j) {
-        const Eigen::Vector2d row(gradient[j].dot(e1), gradient[j].dot(e2));
-        jtj += row * row.transpose();
-        jtr += residual[j] * row;
-        sum += residual[j] * residual[j];
-      }
-    }
-    return sum;
-  }
-
-  bool acceptable(int v, const Vec3& x, double floor) const {
-    for (int s = stars_.start[v]; s < stars_.start[v + 1]; ++s) {
-      const int t = stars_.corner[s] / 3, k = stars_.corner[s] % 3;
-      const Vec3& b = sphere_[triangles_[t][(k + 1) % 3]];
-      const Vec3& c = sphere_[triangles_[t][(k + 2) % 3]];
-      if (isFoldedOnSphere(x, b, c) || chordalShapeQuality(x, b, c) < floor) return false;
-    }
-    return true;
-  }
-
-  double worstShape(int v, const Vec3& x) const {
-    double worst = std::numeric_limits<double>::infinity();
-    for (int s = stars_.start[v]; s < stars_.start[v + 1]; ++s) {
-      const int t = stars_.corner[s] / 3, k = stars_.corner[s] % 3;
-      worst = std::min(worst, chordalShapeQuality(x, sphere_[triangles_[t][(k + 1) % 3]], sphere_[triangles_[t][(k + 2) % 3]]));
-    }
-    return worst;
-  }
-
-  double shortestEdge(int v, const Vec3& x) const {
-    double shortest = std::numeric_limits<double>::infinity();
-    for (int s = stars_.start[v]; s < stars_.start[v + 1]; ++s) {
-      const int t = stars_.corner[s] / 3, k = stars_.corner[s] % 3;
-      shortest = std::min(shortest, (sphere_[triangles_[t][(k + 1) % 3]] - x).norm());
-    }
-    return shortest;
-  }
-
-private:
-  static double square(double x) { return x * x; }
-  // The unit component of `towards` perpendicular to `edge`.
-  static Vec3 awayFrom(const Vec3& edge, const Vec3& towards) {
-    const Vec3 perpendicular = towards - (towards.dot(edge) / edge.squaredNorm()) * edge;
-    const double length = perpendicular.norm();
-    return length > 0.0 ? Vec3(perpendicular / length) : Vec3::Zero();
-  }
-
-  const std::vector<Triangle>& triangles_;
-  const std::vector<std::array<double, 3>>& surfaceAngles_;
-  const Stars& stars_;
-  const std::vector<Vec3>& sphere_;
+// One star triangle as seen from its vertex v: the other two corners b, c (in the triangle's
+// order after v) and the surface's angles at v, b, c.
+struct StarTriangle {
+  Vec3 b, c;
+  std::array<double, 3> target;
 };
+
+double square(double x) { return x * x; }
+
+struct StarState {
+  double energy = 0.0;  // E over the star (the sum of r^2)
+  Eigen::Matrix2d jtj = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d jtr = Eigen::Vector2d::Zero();
+  double worstShape = std::numeric_limits<double>::infinity();
+  double shortestEdge = std::numeric_limits<double>::infinity();
+};
+
+// The flat triangle (x, b, c): twice its area |n| (n = (b - x) x (c - x)) gives both angles at b
+// and c by atan2, and its shape quality; one cross product and one square root per triangle.
+struct FlatTriangle {
+  Vec3 n;
+  double doubleArea, atB, atC;
+  FlatTriangle(const Vec3& x, const Vec3& b, const Vec3& c)
+      : n((b - x).cross(c - x)),
+        doubleArea(n.norm()),
+        atB(fastAngle(doubleArea, (x - b).dot(c - b))),
+        atC(fastAngle(doubleArea, (b - c).dot(x - c))) {}
+};
+
+// The Gauss-Newton normal equations J^T J, J^T r in the tangent basis (e1, e2) at x, with the
+// star's energy, worst shape and shortest edge, in one pass. With N the triangle's unit normal,
+// moving x turns the angle at b by grad = N x (x - b) / |x - b|^2 (perpendicular to the edge, in
+// the plane; 1 / |x - b| per unit length) and the angle at c by -N x (x - c) / |x - c|^2.
+StarState starState(const std::vector<StarTriangle>& star, const Vec3& x, const Vec3& e1, const Vec3& e2) {
+  StarState state;
+  for (const StarTriangle& st : star) {
+    const Vec3 &b = st.b, &c = st.c;
+    const FlatTriangle flat(x, b, c);
+    const double residual[3] = {kPi - flat.atB - flat.atC - st.target[0], flat.atB - st.target[1],
+                                flat.atC - st.target[2]};
+    const double toB2 = (x - b).squaredNorm(), toC2 = (x - c).squaredNorm();
+    Vec3 gradB = Vec3::Zero(), gradC = Vec3::Zero();
+    if (flat.doubleArea > 0.0) {
+      const Vec3 normal = flat.n / flat.doubleArea;
+      gradB = normal.cross(x - b) / toB2;
+      gradC = -normal.cross(x - c) / toC2;
+    }
+    const Vec3 gradient[3] = {-gradB - gradC, gradB, gradC};
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector2d row(gradient[j].dot(e1), gradient[j].dot(e2));
+      state.jtj += row * row.transpose();
+      state.jtr += residual[j] * row;
+      state.energy += residual[j] * residual[j];
+    }
+    const double longest = std::max({toB2, toC2, (b - c).squaredNorm()});
+    state.worstShape = std::min(state.worstShape, longest > 0.0 ? flat.doubleArea / longest : 0.0);
+    state.shortestEdge = std::min(state.shortestEdge, std::sqrt(toB2));
+  }
+  return state;
+}
+
+// E over the star with v at y, or infinity when a star triangle is folded or thinner than `floor`.
+double trialEnergy(const std::vector<StarTriangle>& star, const Vec3& y, double floor) {
+  double sum = 0.0;
+  for (const StarTriangle& st : star) {
+    if (isFoldedOnSphere(y, st.b, st.c)) return std::numeric_limits<double>::infinity();
+    const FlatTriangle flat(y, st.b, st.c);
+    const double longest = std::max({(st.b - y).squaredNorm(), (st.c - y).squaredNorm(), (st.b - st.c).squaredNorm()});
+    if (!(longest > 0.0) || flat.doubleArea / longest < floor) return std::numeric_limits<double>::infinity();
+    sum += square(kPi - flat.atB - flat.atC - st.target[0]) + square(flat.atB - st.target[1]) +
+           square(flat.atC - st.target[2]);
+  }
+  return sum;
+}
 
 }  // namespace
 
@@ -184,34 +147,45 @@ AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles,
   AnglePolishResult result;
   const int n = static_cast<int>(sphere.size());
   const int threads = options.threads > 0 ? options.threads : hardwareThreadCount();
-  const Stars stars = vertexStars(triangles, n);
-  const StarAngles angles(triangles, surfaceAngles, stars, sphere);
+  const VertexStars stars = vertexStars(triangles, n);
   const std::vector<std::vector<int>> classes = colourClasses(triangles, stars, n);
   std::vector<char> moved(n, 0);
+  const auto polishVertex = [&](int v, std::vector<StarTriangle>& star) {
+    star.clear();
+    for (int s = stars.start[v]; s < stars.start[v + 1]; ++s) {
+      const Triangle& tri = triangles[stars.triangle(s)];
+      const int k = stars.corner(s);
+      const std::array<double, 3>& target = surfaceAngles[stars.triangle(s)];
+      star.push_back({sphere[tri[(k + 1) % 3]], sphere[tri[(k + 2) % 3]], {target[k], target[(k + 1) % 3], target[(k + 2) % 3]}});
+    }
+    const Vec3 x = sphere[v];
+    const Vec3 e1 = x.unitOrthogonal(), e2 = x.cross(e1);
+    const StarState state = starState(star, x, e1, e2);
+    const Eigen::Vector2d delta =
+        -(state.jtj + 1e-12 * state.jtj.trace() * Eigen::Matrix2d::Identity()).ldlt().solve(state.jtr);
+    Vec3 step = delta.x() * e1 + delta.y() * e2;
+    if (!step.allFinite() || !(step.norm() > 0.0)) return;
+    const double cap = 0.5 * state.shortestEdge;  // no jump across the star
+    if (step.norm() > cap) step *= cap / step.norm();
+    const double floor = std::min(options.minShapeQuality, state.worstShape);
+    for (int halving = 0; halving <= options.halvings; ++halving, step *= 0.5) {
+      const Vec3 y = (x + step).normalized();
+      if (trialEnergy(star, y, floor) < state.energy) {
+        sphere[v] = y;  // only v's own entry: no vertex of this class shares a triangle with v
+        moved[v] = 1;
+        return;
+      }
+    }
+  };
   for (int sweep = 0; sweep < options.sweeps; ++sweep)
     for (const std::vector<int>& members : classes)
-      parallelFor(static_cast<std::int64_t>(members.size()), threads, [&](std::int64_t i) {
-        const int v = members[i];
-        const Vec3 x = sphere[v];
-        const Vec3 e1 = x.unitOrthogonal(), e2 = x.cross(e1);
-        Eigen::Matrix2d jtj;
-        Eigen::Vector2d jtr;
-        const double before = angles.normalEquations(v, x, e1, e2, jtj, jtr);
-        const Eigen::Vector2d delta = -(jtj + 1e-12 * jtj.trace() * Eigen::Matrix2d::Identity()).ldlt().solve(jtr);
-        Vec3 step = delta.x() * e1 + delta.y() * e2;
-        if (!step.allFinite() || !(step.norm() > 0.0)) return;
-        const double cap = 0.5 * angles.shortestEdge(v, x);  // no jump across the star
-        if (step.norm() > cap) step *= cap / step.norm();
-        const double floor = std::min(options.minShapeQuality, angles.worstShape(v, x));
-        for (int halving = 0; halving <= options.halvings; ++halving, step *= 0.5) {
-          const Vec3 y = (x + step).normalized();
-          if (angles.acceptable(v, y, floor) && angles.energy(v, y) < before) {
-            sphere[v] = y;  // only v's own entry: no vertex of this class shares a triangle with v
-            moved[v] = 1;
-            break;
-          }
-        }
-      }, kVerticesPerChunk);
+      parallelForChunks(
+          static_cast<std::int64_t>(members.size()), threads,
+          [&](std::int64_t begin, std::int64_t end, std::int64_t) {
+            std::vector<StarTriangle> star;
+            for (std::int64_t i = begin; i < end; ++i) polishVertex(members[i], star);
+          },
+          kVerticesPerChunk);
   for (int v = 0; v < n; ++v) result.movedVertices += moved[v];
   return result;
 }

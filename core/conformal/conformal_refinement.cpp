@@ -5,10 +5,12 @@
 #include <cmath>
 #include <functional>
 #include <queue>
+#include <utility>
 
 #include "core/common/errors.h"
 #include "core/common/parallel_for.h"
 #include "core/mesh/sphere_folds.h"
+#include "core/mesh/vertex_stars.h"
 
 namespace ms {
 namespace {
@@ -47,15 +49,9 @@ double conformalEnergy(const std::vector<Triangle>& triangles, const CornerWeigh
 // Corners incident to each vertex, in (triangle, corner) order: gathering per-corner terms through
 // it sums every vertex's gradient in a fixed order whatever the thread count.
 void vertexCorners(const std::vector<Triangle>& triangles, int vertexCount, ConformalRefinementSurface& prepared) {
-  std::vector<int>& start = prepared.cornerStart;
-  start.assign(vertexCount + 1, 0);
-  for (const Triangle& tri : triangles)
-    for (int v : tri) ++start[v + 1];
-  for (int v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
-  prepared.corners.resize(3 * triangles.size());
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) prepared.corners[fill[triangles[t][k]]++] = static_cast<int>(3 * t + k);
+  VertexStars stars = vertexStars(triangles, vertexCount);
+  prepared.cornerStart = std::move(stars.start);
+  prepared.corners = std::move(stars.corners);
 }
 
 // Tangent gradient of E_C at every vertex: per incident corner, the Laplacian terms w (f_v - f_u)

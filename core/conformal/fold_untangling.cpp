@@ -5,6 +5,8 @@
 #include <limits>
 #include <utility>
 
+#include "core/mesh/vertex_stars.h"
+
 namespace ms {
 namespace {
 
@@ -53,21 +55,14 @@ FoldUntanglingResult untangleSphericalMap(const std::vector<Triangle>& triangles
   result.initialDegenerate = result.finalDegenerate = counts[Degenerate];
   if (badTriangles.empty()) return result;
 
-  // Incident triangles per vertex (CSR).
-  const int n = static_cast<int>(sphere.size());
-  std::vector<int> start(n + 1, 0);
-  for (const Triangle& tri : triangles)
-    for (int v : tri) ++start[v + 1];
-  for (int v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<int> incident(start[n]), fill(start.begin(), start.end() - 1);
-  for (size_t t = 0; t < triangles.size(); ++t)
-    for (int v : triangles[t]) incident[fill[v]++] = static_cast<int>(t);
+  const VertexStars stars = vertexStars(triangles, static_cast<int>(sphere.size()));
+  const std::vector<int>& start = stars.start;
 
   // Folded incident triangles, then the worst signed shape quality around v.
   const auto localState = [&](int v) {
     std::pair<int, double> local{0, std::numeric_limits<double>::infinity()};
     for (int s = start[v]; s < start[v + 1]; ++s) {
-      const Triangle& tri = triangles[incident[s]];
+      const Triangle& tri = triangles[stars.triangle(s)];
       if (folded(tri, sphere)) ++local.first;
       local.second = std::min(local.second, signedShapeQuality(tri, sphere));
     }
@@ -85,7 +80,7 @@ FoldUntanglingResult untangleSphericalMap(const std::vector<Triangle>& triangles
       if (before.first == 0 && before.second >= options.minShapeQuality) continue;  // fixed earlier this sweep
       Vec3 mean = Vec3::Zero();
       for (int s = start[v]; s < start[v + 1]; ++s)
-        for (int u : triangles[incident[s]])
+        for (int u : triangles[stars.triangle(s)])
           if (u != v) mean += sphere[u];  // each one-ring neighbour twice (two incident triangles)
       if (!(mean.norm() > 0.0)) continue;
       const Vec3 previous = sphere[v];
@@ -101,7 +96,7 @@ FoldUntanglingResult untangleSphericalMap(const std::vector<Triangle>& triangles
     // Only the triangles around a moved vertex can have changed state.
     for (int v : moved)
       for (int s = start[v]; s < start[v + 1]; ++s) {
-        const int t = incident[s];
+        const int t = stars.triangle(s);
         const unsigned char now = stateOf(triangles[t]);
         if (now == state[t]) continue;
         --counts[state[t]];

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/mesh/sphere_folds.h"
+#include "core/mesh/vertex_stars.h"
 
 namespace ms {
 namespace {
@@ -21,23 +22,6 @@ struct StarTriangle {
   Point q1, q2;
   double w0, w1, w2;
 };
-
-struct VertexStars {
-  std::vector<int> start, corners;  // per vertex its corners 3 t + k
-};
-
-VertexStars vertexStars(const std::vector<Triangle>& triangles, int vertexCount) {
-  VertexStars stars;
-  stars.start.assign(vertexCount + 1, 0);
-  for (const Triangle& tri : triangles)
-    for (int v : tri) ++stars.start[v + 1];
-  for (int v = 0; v < vertexCount; ++v) stars.start[v + 1] += stars.start[v];
-  stars.corners.resize(3 * triangles.size());
-  std::vector<int> fill(stars.start.begin(), stars.start.end() - 1);
-  for (size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) stars.corners[fill[triangles[t][k]]++] = static_cast<int>(3 * t + k);
-  return stars;
-}
 
 // E_D / A of every star triangle with v at p; infinity when one is not positively oriented.
 double starEnergy(const std::vector<StarTriangle>& star, const Point& p) {
