@@ -231,6 +231,21 @@ static int mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGra
   return north.bigTriangle;
 }
 
+// `candidate` replaces `result` when it folds fewer triangles; the notes say which was kept.
+static void keepFewerFolds(SphericalMapResult& result, SphericalMapResult candidate, const std::string& earlierMap,
+                           const std::string& candidateStart) {
+  const int earlierFolds = result.quality.foldedTriangles, candidateFolds = candidate.quality.foldedTriangles;
+  if (candidateFolds < earlierFolds) {
+    candidate.notes.insert(candidate.notes.begin(), "This map starts from " + candidateStart + ": " + earlierMap +
+                                                        " kept " + std::to_string(earlierFolds) + " folds after repair.");
+    candidate.stageSeconds = std::move(result.stageSeconds);
+    result = std::move(candidate);
+  } else {
+    result.notes.push_back("A start from " + candidateStart + " folded " + std::to_string(candidateFolds) +
+                           " triangles, not fewer; " + earlierMap + " is kept.");
+  }
+}
+
 // Where the repair of FLASH's folds does not succeed (protrusions crowded below what double
 // precision orients, e.g. CGAL's camel.off), the map is computed again from the planar embedding
 // (negative weights raised) and the one with fewer folds is kept, with a note.
@@ -246,16 +261,7 @@ static void retryWithEmbeddingStart(const TriangleMesh& surface, const ClosedSur
   SphericalMapResult second;
   mapCheckedSurface(surface, graph, analysedSolver, qualityReference, refinementSurface, embedding, clock, second,
                     progress);
-  const std::string firstFolds = std::to_string(result.quality.foldedTriangles);
-  if (second.quality.foldedTriangles < result.quality.foldedTriangles) {
-    second.notes.insert(second.notes.begin(), "FLASH's map kept " + firstFolds +
-                                                  " folds after repair; this map starts from the planar embedding.");
-    second.stageSeconds = std::move(result.stageSeconds);
-    result = std::move(second);
-  } else {
-    result.notes.push_back("A start from the planar embedding folded " + std::to_string(second.quality.foldedTriangles) +
-                           " triangles, not fewer; FLASH's repaired map is kept.");
-  }
+  keepFewerFolds(result, std::move(second), "FLASH's repaired map", "the planar embedding");
 }
 
 // The last resort where both maps above keep folds (coarse meshes whose triangles are too large
@@ -282,18 +288,8 @@ static void retryWithConvexStart(const TriangleMesh& surface, int bigTriangle,
   const Triangle& big = surface.triangles[bigTriangle];
   finishMap(surface, analysedSolver, qualityReference, refinementSurface, options, {big.begin(), big.end()},
             Centring::FoldSafe, std::move(start), clock, third, progress);
-  const std::string earlierFolds = std::to_string(result.quality.foldedTriangles);
-  if (third.quality.foldedTriangles < result.quality.foldedTriangles) {
-    third.notes.insert(third.notes.begin(),
-                       "The repaired maps kept " + earlierFolds +
-                           " folds; this map starts from a convex embedding (Tutte and Maxwell-Cremona, " +
-                           std::to_string(startFolds) + " folds at the start).");
-    third.stageSeconds = std::move(result.stageSeconds);
-    result = std::move(third);
-  } else {
-    result.notes.push_back("A start from a convex embedding folded " + std::to_string(third.quality.foldedTriangles) +
-                           " triangles, not fewer; the earlier map is kept.");
-  }
+  keepFewerFolds(result, std::move(third), "the repaired map",
+                 "a convex embedding (Tutte and Maxwell-Cremona, " + std::to_string(startFolds) + " folds at the start)");
 }
 
 // FLASH's map, then the fallbacks in order while folds remain.
