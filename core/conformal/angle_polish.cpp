@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/common/errors.h"
 #include "core/common/parallel_for.h"
 #include "core/mesh/sphere_folds.h"
 #include "core/mesh/vertex_stars.h"
@@ -141,14 +142,30 @@ double trialEnergy(const std::vector<StarTriangle>& star, const Vec3& y, double 
 
 }  // namespace
 
+AnglePolishSurface prepareAnglePolish(const std::vector<Triangle>& triangles, int vertexCount) {
+  AnglePolishSurface prepared;
+  prepared.stars = vertexStars(triangles, vertexCount);
+  prepared.colourClasses = colourClasses(triangles, prepared.stars, vertexCount);
+  return prepared;
+}
+
 AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles,
+                                     const std::vector<std::array<double, 3>>& surfaceAngles, std::vector<Vec3>& sphere,
+                                     const AnglePolishOptions& options) {
+  return polishCornerAngles(triangles, prepareAnglePolish(triangles, static_cast<int>(sphere.size())), surfaceAngles,
+                            sphere, options);
+}
+
+AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles, const AnglePolishSurface& prepared,
                                      const std::vector<std::array<double, 3>>& surfaceAngles, std::vector<Vec3>& sphere,
                                      const AnglePolishOptions& options) {
   AnglePolishResult result;
   const int n = static_cast<int>(sphere.size());
+  if (static_cast<int>(prepared.stars.start.size()) != n + 1 || surfaceAngles.size() != triangles.size())
+    throw InvalidInputError("Angle polish: the prepared stars or the surface angles are for another mesh.");
   const int threads = options.threads > 0 ? options.threads : hardwareThreadCount();
-  const VertexStars stars = vertexStars(triangles, n);
-  const std::vector<std::vector<int>> classes = colourClasses(triangles, stars, n);
+  const VertexStars& stars = prepared.stars;
+  const std::vector<std::vector<int>>& classes = prepared.colourClasses;
   std::vector<char> moved(n, 0);
   const auto polishVertex = [&](int v, std::vector<StarTriangle>& star) {
     star.clear();

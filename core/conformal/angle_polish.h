@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/mesh/triangle_mesh.h"
+#include "core/mesh/vertex_stars.h"
 
 namespace ms {
 
@@ -36,8 +37,20 @@ struct AnglePolishResult {
   int movedVertices = 0;  // vertices that took at least one step
 };
 
+// The connectivity's part, the same for every map of one mesh: the vertex stars and the colour
+// classes (a greedy colouring in vertex order; no two vertices of a class share a triangle).
+struct AnglePolishSurface {
+  VertexStars stars;
+  std::vector<std::vector<int>> colourClasses;
+};
+AnglePolishSurface prepareAnglePolish(const std::vector<Triangle>& triangles, int vertexCount);
+
 // `surfaceAngles`: the surface's corner angles in radians (ConformalQualityReference::cornerAngles).
 // `sphere`: unit vectors, updated in place; a vertex moves only to where its star is fold-free.
+AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles, const AnglePolishSurface& prepared,
+                                     const std::vector<std::array<double, 3>>& surfaceAngles, std::vector<Vec3>& sphere,
+                                     const AnglePolishOptions& options = {});
+// The same, preparing the connectivity's part first.
 AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles,
                                      const std::vector<std::array<double, 3>>& surfaceAngles, std::vector<Vec3>& sphere,
                                      const AnglePolishOptions& options = {});

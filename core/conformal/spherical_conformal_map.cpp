@@ -115,6 +115,19 @@ void requireFiniteMap(const std::vector<Vec3>& sphere) {
 
 }  // namespace
 
+// What the stages after the FLASH steps need of the surface alone; prepared while the sparse
+// system's ordering runs on the other core.
+struct PreparedSurface {
+  ConformalQualityReference quality;
+  ConformalRefinementSurface refinement;
+  AnglePolishSurface polish;
+};
+
+static PreparedSurface prepareSurface(const TriangleMesh& surface, int threads) {
+  return {conformalQualityReference(surface), prepareConformalRefinement(surface, threads),
+          prepareAnglePolish(surface.triangles, surface.vertexCount())};
+}
+
 enum class Centring { Mobius, FoldSafe };
 
 // Everything after the start map `sphere`: centring, fold repair and widening, refinement
@@ -122,11 +135,10 @@ enum class Centring { Mobius, FoldSafe };
 // Centring::FoldSafe (for a fold-free start) centres by the radial projection from a point of the
 // map's kernel, which turns no triangle, and uses the Möbius map only where that does not reach.
 static void finishMap(const TriangleMesh& surface, const std::function<SurfaceSpdSolver&()>& analysedSolver,
-                      const ConformalQualityReference& qualityReference,
-                      const ConformalRefinementSurface& refinementSurface, const SphericalConformalMapOptions& options,
+                      const PreparedSurface& prepared, const SphericalConformalMapOptions& options,
                       const std::vector<int>& pinned, Centring centringKind, std::vector<Vec3> sphere,
                       StageClock& clock, SphericalMapResult& result, const Progress& progress) {
-  const std::vector<double>& areas = qualityReference.vertexAreas;
+  const std::vector<double>& areas = prepared.quality.vertexAreas;
   MobiusCentringOptions centring;
   centring.tolerance = options.massCentreTolerance;
   centring.maxIterations = options.massCentreMaxIterations;
@@ -147,7 +159,7 @@ static void finishMap(const TriangleMesh& surface, const std::function<SurfaceSp
     clock.finish("mobius_centring");
   }
 
-  const bool repaired = repairFolds(surface, refinementSurface, sphere, result.notes);
+  const bool repaired = repairFolds(surface, prepared.refinement, sphere, result.notes);
   if (widenDegenerate(surface, sphere, result.notes, true) || repaired) {
     centre();
     clock.finish("fold_repair");
@@ -161,7 +173,7 @@ static void finishMap(const TriangleMesh& surface, const std::function<SurfaceSp
     refine.threads = options.threads;
     // `solver` still holds the north-step factorization: the preconditioner costs no new factor.
     const ConformalRefinementResult refined =
-        refineSphericalConformalMap(surface, refinementSurface, analysedSolver(), pinned, sphere, refine,
+        refineSphericalConformalMap(surface, prepared.refinement, analysedSolver(), pinned, sphere, refine,
                                     progress.sub(0.65, 0.9));
     result.notes.push_back("Refinement: " + std::to_string(refined.iterations) +
                            " preconditioned steps lowered the conformal energy from " +
@@ -175,7 +187,7 @@ static void finishMap(const TriangleMesh& surface, const std::function<SurfaceSp
     polish.sweeps = options.anglePolishSweeps;
     polish.threads = options.threads;
     const AnglePolishResult polished =
-        polishCornerAngles(surface.triangles, qualityReference.cornerAngles, sphere, polish);
+        polishCornerAngles(surface.triangles, prepared.polish, prepared.quality.cornerAngles, sphere, polish);
     result.notes.push_back("Angle polish: " + std::to_string(polished.movedVertices) + " of " +
                            std::to_string(surface.vertexCount()) + " vertices moved.");
     centre();
@@ -184,7 +196,7 @@ static void finishMap(const TriangleMesh& surface, const std::function<SurfaceSp
   // The refinement can thin a widened sliver again, and the centring's Möbius map can turn a
   // near-degenerate triangle: repair, widen and centre again.
   for (int round = 0; round < 3; ++round) {
-    const bool repairedAgain = repairFolds(surface, refinementSurface, sphere, result.notes);
+    const bool repairedAgain = repairFolds(surface, prepared.refinement, sphere, result.notes);
     if (!widenDegenerate(surface, sphere, result.notes, false) && !repairedAgain) break;
     centre();
   }
@@ -194,7 +206,7 @@ static void finishMap(const TriangleMesh& surface, const std::function<SurfaceSp
   progress.step(0.95, "measuring distortion");
   result.sphere.vertices = std::move(sphere);
   result.sphere.triangles = surface.triangles;
-  result.quality = measureConformalQuality(surface, qualityReference, result.sphere);
+  result.quality = measureConformalQuality(surface, prepared.quality, result.sphere);
   clock.finish("quality");
   if (result.quality.foldedTriangles > 0)
     result.notes.push_back(std::to_string(result.quality.foldedTriangles) +
@@ -204,9 +216,7 @@ static void finishMap(const TriangleMesh& surface, const std::function<SurfaceSp
 // Steps 1-4 on a checked surface (`graph`) with its analysed solver: FLASH north- and south-pole
 // steps, then finishMap. Returns the north step's big triangle (the refinement pins its vertices).
 static int mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
-                             const std::function<SurfaceSpdSolver&()>& analysedSolver,
-                             const ConformalQualityReference& qualityReference,
-                             const ConformalRefinementSurface& refinementSurface,
+                             const std::function<SurfaceSpdSolver&()>& analysedSolver, const PreparedSurface& prepared,
                              const SphericalConformalMapOptions& options, StageClock& clock, SphericalMapResult& result,
                              const Progress& progress) {
   // FLASH's cotangent map even where its negative weights fold it: the folds are few and local and
@@ -226,8 +236,8 @@ static int mapCheckedSurface(const TriangleMesh& surface, const ClosedSurfaceGra
   clock.finish("south_pole_step");
 
   const Triangle& big = surface.triangles[north.bigTriangle];
-  finishMap(surface, analysedSolver, qualityReference, refinementSurface, options, {big.begin(), big.end()},
-            Centring::Mobius, std::move(sphere), clock, result, progress);
+  finishMap(surface, analysedSolver, prepared, options, {big.begin(), big.end()}, Centring::Mobius, std::move(sphere),
+            clock, result, progress);
   return north.bigTriangle;
 }
 
@@ -251,16 +261,13 @@ static void keepFewerFolds(SphericalMapResult& result, SphericalMapResult candid
 // (negative weights raised) and the one with fewer folds is kept, with a note.
 static void retryWithEmbeddingStart(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
                                     const std::function<SurfaceSpdSolver&()>& analysedSolver,
-                                    const ConformalQualityReference& qualityReference,
-                                    const ConformalRefinementSurface& refinementSurface,
-                                    const SphericalConformalMapOptions& options, StageClock& clock,
-                                    SphericalMapResult& result, const Progress& progress) {
+                                    const PreparedSurface& prepared, const SphericalConformalMapOptions& options,
+                                    StageClock& clock, SphericalMapResult& result, const Progress& progress) {
   if (result.quality.foldedTriangles == 0 || options.clampFoldingWeights) return;
   SphericalConformalMapOptions embedding = options;
   embedding.clampFoldingWeights = true;
   SphericalMapResult second;
-  mapCheckedSurface(surface, graph, analysedSolver, qualityReference, refinementSurface, embedding, clock, second,
-                    progress);
+  mapCheckedSurface(surface, graph, analysedSolver, prepared, embedding, clock, second, progress);
   keepFewerFolds(result, std::move(second), "FLASH's repaired map", "the planar embedding");
 }
 
@@ -269,15 +276,13 @@ static void retryWithEmbeddingStart(const TriangleMesh& surface, const ClosedSur
 // construction (convex_embedding.h), finished like the others; the map with fewer folds is kept.
 static void retryWithConvexStart(const TriangleMesh& surface, int bigTriangle,
                                  const std::function<SurfaceSpdSolver&()>& analysedSolver,
-                                 const ConformalQualityReference& qualityReference,
-                                 const ConformalRefinementSurface& refinementSurface,
-                                 const SphericalConformalMapOptions& options, StageClock& clock,
-                                 SphericalMapResult& result, const Progress& progress) {
+                                 const PreparedSurface& prepared, const SphericalConformalMapOptions& options,
+                                 StageClock& clock, SphericalMapResult& result, const Progress& progress) {
   if (result.quality.foldedTriangles == 0) return;
   std::vector<Vec3> start;
   try {
-    start = convexSphericalEmbedding(surface, bigTriangle, qualityReference.vertexAreas, options.massCentreTolerance,
-                                     &refinementSurface.cornerWeights)
+    start = convexSphericalEmbedding(surface, bigTriangle, prepared.quality.vertexAreas, options.massCentreTolerance,
+                                     &prepared.refinement.cornerWeights)
                 .sphere;  // finishMap centres it (fold-safe, else Möbius)
   } catch (const NumericalError& error) {
     result.notes.push_back(std::string("No convex embedding could be tried: ") + error.what());
@@ -286,25 +291,21 @@ static void retryWithConvexStart(const TriangleMesh& surface, int bigTriangle,
   const int startFolds = countSphericalFolds(surface.triangles, start, options.threads);
   SphericalMapResult third;
   const Triangle& big = surface.triangles[bigTriangle];
-  finishMap(surface, analysedSolver, qualityReference, refinementSurface, options, {big.begin(), big.end()},
-            Centring::FoldSafe, std::move(start), clock, third, progress);
+  finishMap(surface, analysedSolver, prepared, options, {big.begin(), big.end()}, Centring::FoldSafe, std::move(start),
+            clock, third, progress);
   keepFewerFolds(result, std::move(third), "the repaired map",
                  "a convex embedding (Tutte and Maxwell-Cremona, " + std::to_string(startFolds) + " folds at the start)");
 }
 
 // FLASH's map, then the fallbacks in order while folds remain.
 static void mapWithFallbacks(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
-                             const std::function<SurfaceSpdSolver&()>& analysedSolver,
-                             const ConformalQualityReference& qualityReference,
-                             const ConformalRefinementSurface& refinementSurface,
+                             const std::function<SurfaceSpdSolver&()>& analysedSolver, const PreparedSurface& prepared,
                              const SphericalConformalMapOptions& options, StageClock& clock, SphericalMapResult& result,
                              const Progress& progress) {
-  const int bigTriangle = mapCheckedSurface(surface, graph, analysedSolver, qualityReference, refinementSurface,
-                                            options, clock, result, progress);
-  retryWithEmbeddingStart(surface, graph, analysedSolver, qualityReference, refinementSurface, options, clock, result,
-                          progress);
-  retryWithConvexStart(surface, bigTriangle, analysedSolver, qualityReference, refinementSurface, options, clock,
-                       result, progress);
+  const int bigTriangle =
+      mapCheckedSurface(surface, graph, analysedSolver, prepared, options, clock, result, progress);
+  retryWithEmbeddingStart(surface, graph, analysedSolver, prepared, options, clock, result, progress);
+  retryWithConvexStart(surface, bigTriangle, analysedSolver, prepared, options, clock, result, progress);
 }
 
 SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
@@ -332,8 +333,7 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
   const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(surface);
   clock.finish("topology");
   // Surface-only work for the later stages, done here while the ordering may still be running.
-  const ConformalQualityReference qualityReference = conformalQualityReference(surface);
-  const ConformalRefinementSurface refinementSurface = prepareConformalRefinement(surface, options.threads);
+  const PreparedSurface prepared = prepareSurface(surface, options.threads);
 
   progress.step(0.1, "ordering the sparse system");
   SurfaceSpdSolver* solver = nullptr;
@@ -346,8 +346,7 @@ SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,
     clock.finish("symbolic_analysis");  // what is left of it once the first system is assembled
     return *solver;
   };
-  mapWithFallbacks(surface, graph, analysedSolver, qualityReference, refinementSurface, options, clock, result,
-                   progress);
+  mapWithFallbacks(surface, graph, analysedSolver, prepared, options, clock, result, progress);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.step(1.0, "spherical map done");
   return result;
@@ -372,12 +371,11 @@ SphericalMapResult SphericalConformalMapper::map(const TriangleMesh& surface, co
   StageClock clock(result.stageSeconds);
   progress.step(0.0, "checking the surface");
   requireFiniteVertices(surface);
-  const ConformalQualityReference qualityReference = conformalQualityReference(surface);
-  const ConformalRefinementSurface refinementSurface = prepareConformalRefinement(surface, options_.threads);
+  const PreparedSurface prepared = prepareSurface(surface, options_.threads);
   clock.finish("surface_data");
   SurfaceSpdSolver& solver = *solver_;
   const auto analysed = [&solver]() -> SurfaceSpdSolver& { return solver; };
-  mapWithFallbacks(surface, *graph_, analysed, qualityReference, refinementSurface, options_, clock, result, progress);
+  mapWithFallbacks(surface, *graph_, analysed, prepared, options_, clock, result, progress);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.step(1.0, "spherical map done");
   ++maps_;
