@@ -90,6 +90,34 @@ TEST(ConformalCgalMeshes, EveryClosedGenusZeroMeshMapsWithoutFolds) {
   EXPECT_GE(mapped, 50);  // 53 of the .off files are closed genus-0 triangle meshes
 }
 
+// Every finch skull of ../shared/data that is one closed genus-0 surface once welded (37 of the
+// 100; the others have handles or several parts) maps without a fold, centred. Measured: 0 folds
+// on all 37, mean distortion up to 3.36 degrees, 1.5 s for all.
+TEST(ConformalFinchSkulls, EveryGenusZeroSkullMapsWithoutFolds) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "37 maps take a minute under AddressSanitizer; the normal build runs this test";
+#endif
+  const std::filesystem::path folder = sharedData() / "finch-skulls";
+  if (!std::filesystem::is_directory(folder)) GTEST_SKIP() << "missing " << folder << " (the shared data folder is absent)";
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".stl") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  int mapped = 0;
+  for (const std::filesystem::path& file : files) {
+    SphericalMapResult map;
+    try {
+      map = computeSphericalConformalMap(readMesh(file));
+    } catch (const InvalidInputError&) {
+      continue;  // handles or several components: the topology check's concern, not this test's
+    }
+    ++mapped;
+    EXPECT_EQ(map.quality.foldedTriangles, 0) << file.filename();
+    EXPECT_LE(map.quality.massCentreNorm, 1e-9) << file.filename();
+  }
+  EXPECT_EQ(mapped, 37);
+}
+
 TEST(ConformalBenchmark, Brain) { expectBeatsFlash("brain", 1.26); }
 TEST(ConformalBenchmark, Lion) { expectBeatsFlash("lion", 1.30); }
 TEST(ConformalBenchmark, David) { expectBeatsFlash("david", 0.91); }
