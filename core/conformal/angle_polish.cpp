@@ -42,29 +42,6 @@ double fastAngle(double y, double x) {
   return x < 0.0 ? kPi - angle : angle;
 }
 
-
-// Greedy colouring in vertex order: the smallest colour no vertex of a shared triangle has.
-// Returns the vertices grouped by colour, each group in vertex order.
-std::vector<std::vector<int>> colourClasses(const std::vector<Triangle>& triangles, const VertexStars& stars, int vertexCount) {
-  std::vector<int> colour(vertexCount, -1);
-  std::vector<int> usedBy;  // usedBy[c] == v: colour c is taken around v
-  std::vector<std::vector<int>> classes;
-  for (int v = 0; v < vertexCount; ++v) {
-    for (int s = stars.start[v]; s < stars.start[v + 1]; ++s)
-      for (int u : triangles[stars.corners[s] / 3])
-        if (u != v && colour[u] >= 0) {
-          if (colour[u] >= static_cast<int>(usedBy.size())) usedBy.resize(colour[u] + 1, -1);
-          usedBy[colour[u]] = v;
-        }
-    int c = 0;
-    while (c < static_cast<int>(usedBy.size()) && usedBy[c] == v) ++c;
-    colour[v] = c;
-    if (c >= static_cast<int>(classes.size())) classes.resize(c + 1);
-    classes[c].push_back(v);
-  }
-  return classes;
-}
-
 // One star triangle as seen from its vertex v: the other two corners b, c (in the triangle's
 // order after v) and the surface's angles at v, b, c.
 struct StarTriangle {
@@ -142,30 +119,43 @@ double trialEnergy(const std::vector<StarTriangle>& star, const Vec3& y, double 
 
 }  // namespace
 
-AnglePolishSurface prepareAnglePolish(const std::vector<Triangle>& triangles, int vertexCount) {
-  AnglePolishSurface prepared;
-  prepared.stars = vertexStars(triangles, vertexCount);
-  prepared.colourClasses = colourClasses(triangles, prepared.stars, vertexCount);
-  return prepared;
+std::vector<std::vector<int>> polishColourClasses(const std::vector<Triangle>& triangles, const VertexStars& stars) {
+  const int vertexCount = static_cast<int>(stars.start.size()) - 1;
+  std::vector<int> colour(vertexCount, -1);
+  std::vector<int> usedBy;  // usedBy[c] == v: colour c is taken around v
+  std::vector<std::vector<int>> classes;
+  for (int v = 0; v < vertexCount; ++v) {
+    for (int s = stars.start[v]; s < stars.start[v + 1]; ++s)
+      for (int u : triangles[stars.triangle(s)])
+        if (u != v && colour[u] >= 0) {
+          if (colour[u] >= static_cast<int>(usedBy.size())) usedBy.resize(colour[u] + 1, -1);
+          usedBy[colour[u]] = v;
+        }
+    int c = 0;
+    while (c < static_cast<int>(usedBy.size()) && usedBy[c] == v) ++c;
+    colour[v] = c;
+    if (c >= static_cast<int>(classes.size())) classes.resize(c + 1);
+    classes[c].push_back(v);
+  }
+  return classes;
 }
 
 AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles,
                                      const std::vector<std::array<double, 3>>& surfaceAngles, std::vector<Vec3>& sphere,
                                      const AnglePolishOptions& options) {
-  return polishCornerAngles(triangles, prepareAnglePolish(triangles, static_cast<int>(sphere.size())), surfaceAngles,
-                            sphere, options);
+  const VertexStars stars = vertexStars(triangles, static_cast<int>(sphere.size()));
+  return polishCornerAngles(triangles, stars, polishColourClasses(triangles, stars), surfaceAngles, sphere, options);
 }
 
-AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles, const AnglePolishSurface& prepared,
+AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles, const VertexStars& stars,
+                                     const std::vector<std::vector<int>>& colourClasses,
                                      const std::vector<std::array<double, 3>>& surfaceAngles, std::vector<Vec3>& sphere,
                                      const AnglePolishOptions& options) {
   AnglePolishResult result;
   const int n = static_cast<int>(sphere.size());
-  if (static_cast<int>(prepared.stars.start.size()) != n + 1 || surfaceAngles.size() != triangles.size())
-    throw InvalidInputError("Angle polish: the prepared stars or the surface angles are for another mesh.");
+  if (static_cast<int>(stars.start.size()) != n + 1 || surfaceAngles.size() != triangles.size())
+    throw InvalidInputError("Angle polish: the vertex stars or the surface angles are for another mesh.");
   const int threads = options.threads > 0 ? options.threads : hardwareThreadCount();
-  const VertexStars& stars = prepared.stars;
-  const std::vector<std::vector<int>>& classes = prepared.colourClasses;
   std::vector<char> moved(n, 0);
   const auto polishVertex = [&](int v, std::vector<StarTriangle>& star) {
     star.clear();
@@ -195,7 +185,7 @@ AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles, con
     }
   };
   for (int sweep = 0; sweep < options.sweeps; ++sweep)
-    for (const std::vector<int>& members : classes)
+    for (const std::vector<int>& members : colourClasses)
       parallelForChunks(
           static_cast<std::int64_t>(members.size()), threads,
           [&](std::int64_t begin, std::int64_t end, std::int64_t) {

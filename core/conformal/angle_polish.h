@@ -21,6 +21,7 @@
 #include <array>
 #include <vector>
 
+#include "core/conformal/fold_untangling.h"
 #include "core/mesh/triangle_mesh.h"
 #include "core/mesh/vertex_stars.h"
 
@@ -29,7 +30,8 @@ namespace ms {
 struct AnglePolishOptions {
   int sweeps = 1;
   int halvings = 4;               // step halvings before a vertex is left in place
-  double minShapeQuality = 1e-2;  // 2 area / longest edge^2 of the chordal triangle, as the widening's
+  // 2 area / longest edge^2 of the chordal triangle: the widening's floor, which no step undercuts.
+  double minShapeQuality = FoldUntanglingOptions{}.minShapeQuality;
   int threads = 0;                // 0: the hardware's; the result does not depend on it
 };
 
@@ -37,20 +39,18 @@ struct AnglePolishResult {
   int movedVertices = 0;  // vertices that took at least one step
 };
 
-// The connectivity's part, the same for every map of one mesh: the vertex stars and the colour
-// classes (a greedy colouring in vertex order; no two vertices of a class share a triangle).
-struct AnglePolishSurface {
-  VertexStars stars;
-  std::vector<std::vector<int>> colourClasses;
-};
-AnglePolishSurface prepareAnglePolish(const std::vector<Triangle>& triangles, int vertexCount);
+// No two vertices of a class share a triangle: a greedy colouring in vertex order, from the vertex
+// stars (vertex_stars.h). The same for every map of one connectivity.
+std::vector<std::vector<int>> polishColourClasses(const std::vector<Triangle>& triangles, const VertexStars& stars);
 
+// `stars` and `colourClasses`: vertexStars and polishColourClasses of `triangles`.
 // `surfaceAngles`: the surface's corner angles in radians (ConformalQualityReference::cornerAngles).
 // `sphere`: unit vectors, updated in place; a vertex moves only to where its star is fold-free.
-AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles, const AnglePolishSurface& prepared,
+AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles, const VertexStars& stars,
+                                     const std::vector<std::vector<int>>& colourClasses,
                                      const std::vector<std::array<double, 3>>& surfaceAngles, std::vector<Vec3>& sphere,
                                      const AnglePolishOptions& options = {});
-// The same, preparing the connectivity's part first.
+// The same, preparing the stars and colour classes first.
 AnglePolishResult polishCornerAngles(const std::vector<Triangle>& triangles,
                                      const std::vector<std::array<double, 3>>& surfaceAngles, std::vector<Vec3>& sphere,
                                      const AnglePolishOptions& options = {});

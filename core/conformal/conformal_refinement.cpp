@@ -5,12 +5,10 @@
 #include <cmath>
 #include <functional>
 #include <queue>
-#include <utility>
 
 #include "core/common/errors.h"
 #include "core/common/parallel_for.h"
 #include "core/mesh/sphere_folds.h"
-#include "core/mesh/vertex_stars.h"
 
 namespace ms {
 namespace {
@@ -46,14 +44,6 @@ double conformalEnergy(const std::vector<Triangle>& triangles, const CornerWeigh
                      [&](std::int64_t t) { return triangleEnergy(triangles[t], w[t], f); });
 }
 
-// Corners incident to each vertex, in (triangle, corner) order: gathering per-corner terms through
-// it sums every vertex's gradient in a fixed order whatever the thread count.
-void vertexCorners(const std::vector<Triangle>& triangles, int vertexCount, ConformalRefinementSurface& prepared) {
-  VertexStars stars = vertexStars(triangles, vertexCount);
-  prepared.cornerStart = std::move(stars.start);
-  prepared.corners = std::move(stars.corners);
-}
-
 // Tangent gradient of E_C at every vertex: per incident corner, the Laplacian terms w (f_v - f_u)
 // of its two edges and the area term -1/2 n x (f_next - f_prev), summed in the fixed corner order
 // (any thread count gives the same bits), then projected onto the sphere's tangent plane. Each
@@ -66,8 +56,8 @@ void tangentConformalGradient(const std::vector<Triangle>& triangles, const Conf
   gradient.resize(n, 3);
   parallelFor(n, threads, [&](std::int64_t v) {
     Vec3 sum = Vec3::Zero();
-    for (int s = prepared.cornerStart[v]; s < prepared.cornerStart[v + 1]; ++s) {
-      const int t = prepared.corners[s] / 3, c = prepared.corners[s] % 3;
+    for (int s = prepared.stars.start[v]; s < prepared.stars.start[v + 1]; ++s) {
+      const int t = prepared.stars.triangle(s), c = prepared.stars.corner(s);
       const int a = (c + 1) % 3, b = (c + 2) % 3;  // the corner's next and previous vertex
       const Triangle& tri = triangles[t];
       const Vec3& pc = f[tri[c]];
@@ -96,7 +86,9 @@ double sphericalConformalEnergy(const TriangleMesh& surface, const std::vector<V
 ConformalRefinementSurface prepareConformalRefinement(const TriangleMesh& surface, int threads) {
   ConformalRefinementSurface prepared;
   prepared.cornerWeights = cotangentHalfWeights(surface, resolvedThreads(threads));
-  vertexCorners(surface.triangles, surface.vertexCount(), prepared);
+  // Gathering per-corner terms through the stars sums every vertex's gradient in a fixed order,
+  // whatever the thread count.
+  prepared.stars = vertexStars(surface.triangles, surface.vertexCount());
   return prepared;
 }
 
@@ -110,7 +102,7 @@ ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surfac
   const std::vector<Triangle>& triangles = surface.triangles;
   const std::int64_t triangleCount = static_cast<std::int64_t>(triangles.size());
   const int n = static_cast<int>(sphere.size());
-  if (prepared.cornerWeights.size() != triangles.size() || static_cast<int>(prepared.cornerStart.size()) != n + 1)
+  if (prepared.cornerWeights.size() != triangles.size() || static_cast<int>(prepared.stars.start.size()) != n + 1)
     throw InvalidInputError("Conformal refinement: the prepared surface data is for another mesh.");
   const CornerWeights& weights = prepared.cornerWeights;
   ConformalRefinementResult result;
@@ -169,9 +161,9 @@ ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surfac
       // triangle at once, so a later triangle is checked with the corners frozen before it. The
       // turned triangles are found on all threads first; then only they, and the later triangles
       // around a corner frozen on the way, are checked in order (a min-heap): the same frozen set,
-      // in the same order, as the sequential scan.
-      // After the first round only the triangles around a corner frozen in the round before can
-      // have turned (the rest kept every corner since they were last found positive).
+      // in the same order, as the sequential scan. After the first round only the triangles around
+      // a corner frozen in the round before can have turned (the others kept every corner since
+      // they were last found positive).
       bool foldFree = false;
       std::vector<int> frozenInRound;
       for (int round = 0; round < options.freezeRounds && !foldFree && frozenCount <= maxFrozen; ++round) {
@@ -181,8 +173,8 @@ ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surfac
           candidates = turnedTriangles(trial);
         } else {
           for (int v : frozenInRound)
-            for (int c = prepared.cornerStart[v]; c < prepared.cornerStart[v + 1]; ++c)
-              candidates.push_back(prepared.corners[c] / 3);
+            for (int c = prepared.stars.start[v]; c < prepared.stars.start[v + 1]; ++c)
+              candidates.push_back(prepared.stars.triangle(c));
         }
         frozenInRound.clear();
         std::priority_queue<std::int64_t, std::vector<std::int64_t>, std::greater<std::int64_t>> pending(
@@ -202,8 +194,8 @@ ConformalRefinementResult refineSphericalConformalMap(const TriangleMesh& surfac
             frozenSlope += direction.row(v).dot(gradient.row(v));
             ++frozenCount;
             frozenInRound.push_back(v);
-            for (int c = prepared.cornerStart[v]; c < prepared.cornerStart[v + 1]; ++c)
-              if (prepared.corners[c] / 3 > t) pending.push(prepared.corners[c] / 3);
+            for (int c = prepared.stars.start[v]; c < prepared.stars.start[v + 1]; ++c)
+              if (prepared.stars.triangle(c) > t) pending.push(prepared.stars.triangle(c));
           }
         }
       }

@@ -12,6 +12,7 @@
 #include "core/common/progress.h"
 #include "core/conformal/sparse_spd_solver.h"
 #include "core/mesh/triangle_mesh.h"
+#include "core/mesh/vertex_stars.h"
 
 namespace ms {
 
@@ -36,8 +37,7 @@ struct ConformalRefinementResult {
 // the solver's ordering still runs on another core).
 struct ConformalRefinementSurface {
   std::vector<std::array<double, 3>> cornerWeights;  // cot(theta_k) / 2 for corner k of each triangle
-  std::vector<int> cornerStart;                      // per vertex (+1): where its corners start
-  std::vector<int> corners;                          // 3 t + k, per vertex in (triangle, corner) order
+  VertexStars stars;  // each vertex's corners in (triangle, corner) order
 };
 ConformalRefinementSurface prepareConformalRefinement(const TriangleMesh& surface, int threads = 0);
 

@@ -119,13 +119,14 @@ void requireFiniteMap(const std::vector<Vec3>& sphere) {
 // system's ordering runs on the other core.
 struct PreparedSurface {
   ConformalQualityReference quality;
-  ConformalRefinementSurface refinement;
-  AnglePolishSurface polish;
+  ConformalRefinementSurface refinement;          // with the vertex stars
+  std::vector<std::vector<int>> polishColourClasses;  // of the angle polish
 };
 
 static PreparedSurface prepareSurface(const TriangleMesh& surface, int threads) {
-  return {conformalQualityReference(surface), prepareConformalRefinement(surface, threads),
-          prepareAnglePolish(surface.triangles, surface.vertexCount())};
+  PreparedSurface prepared{conformalQualityReference(surface), prepareConformalRefinement(surface, threads), {}};
+  prepared.polishColourClasses = polishColourClasses(surface.triangles, prepared.refinement.stars);
+  return prepared;
 }
 
 enum class Centring { Mobius, FoldSafe };
@@ -187,7 +188,8 @@ static void finishMap(const TriangleMesh& surface, const std::function<SurfaceSp
     polish.sweeps = options.anglePolishSweeps;
     polish.threads = options.threads;
     const AnglePolishResult polished =
-        polishCornerAngles(surface.triangles, prepared.polish, prepared.quality.cornerAngles, sphere, polish);
+        polishCornerAngles(surface.triangles, prepared.refinement.stars, prepared.polishColourClasses,
+                           prepared.quality.cornerAngles, sphere, polish);
     result.notes.push_back("Angle polish: " + std::to_string(polished.movedVertices) + " of " +
                            std::to_string(surface.vertexCount()) + " vertices moved.");
     centre();
