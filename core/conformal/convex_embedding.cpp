@@ -5,10 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <queue>
 #include <string>
-#include <unordered_map>
 #include <utility>
 
 #include "core/common/errors.h"
@@ -19,39 +17,46 @@ namespace {
 
 using Point = Eigen::Vector2d;
 
-std::uint64_t edgeKey(int from, int to) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) | static_cast<std::uint32_t>(to);
-}
-
-// Positive symmetric edge weights, per directed edge (the same for i -> j and j -> i): the
-// cotangent weights raised to a floor of 1e-3 of their mean magnitude (Floater 2003), or 1 each.
-class EdgeWeights {
+// The surface's edges as the closed-surface graph numbers them (one slot of its sparse pattern per
+// edge, ClosedSurfaceGraph::edgeSlot): each edge's two triangles and its Tutte weight, the same
+// both ways: the cotangent weights raised to a floor of 1e-3 of their mean magnitude (Floater
+// 2003), or 1 each.
+class SurfaceEdges {
 public:
-  EdgeWeights(const TriangleMesh& surface, const std::vector<std::array<double, 3>>* cornerWeights) {
-    if (cornerWeights == nullptr) return;
+  SurfaceEdges(const TriangleMesh& surface, const ClosedSurfaceGraph& graph,
+               const std::vector<std::array<double, 3>>* cornerWeights)
+      : graph_(graph),
+        weight_(graph.rowIndex.size(), cornerWeights == nullptr ? 1.0 : 0.0),
+        faces_(graph.rowIndex.size(), {-1, -1}) {
     double magnitude = 0.0;
     for (int t = 0; t < surface.triangleCount(); ++t)
       for (int k = 0; k < 3; ++k) {
-        const int i = surface.triangles[t][k], j = surface.triangles[t][(k + 1) % 3];
-        const double w = (*cornerWeights)[t][(k + 2) % 3];  // the corner opposite edge (i, j)
-        weight_[edgeKey(std::min(i, j), std::max(i, j))] += w;
+        const int edge = slot(t, k);
+        faces_[edge][faces_[edge][0] < 0 ? 0 : 1] = t;
+        if (cornerWeights == nullptr) continue;
+        const double w = (*cornerWeights)[t][(k + 2) % 3];  // the corner opposite the edge
+        weight_[edge] += w;
         magnitude += std::abs(w);
       }
-    const double floor = 1e-3 * magnitude / std::max<size_t>(weight_.size(), 1);
-    for (auto& entry : weight_) entry.second = std::max(entry.second, floor);
+    if (cornerWeights == nullptr) return;
+    const double floor = 1e-3 * magnitude / std::max(graph.edgeCount, 1);
+    for (double& w : weight_) w = std::max(w, floor);
   }
-  double operator()(int i, int j) const {
-    return weight_.empty() ? 1.0 : weight_.at(edgeKey(std::min(i, j), std::max(i, j)));
-  }
+  // The edge from corner k to corner k + 1 of triangle t (opposite corner k + 2).
+  int slot(int t, int k) const { return graph_.edgeSlot[t][(k + 2) % 3]; }
+  double weight(int edge) const { return weight_[edge]; }
+  int otherFace(int edge, int face) const { return faces_[edge][0] == face ? faces_[edge][1] : faces_[edge][0]; }
 
 private:
-  std::unordered_map<std::uint64_t, double> weight_;
+  const ClosedSurfaceGraph& graph_;
+  std::vector<double> weight_;
+  std::vector<std::array<int, 2>> faces_;
 };
 
 // Tutte's embedding: the outer triangle's corners on a triangle traversed clockwise (the rest of
 // the closed surface lies inside it, so seen from outside its boundary runs the other way), every
 // other vertex at the weighted mean of its neighbours.
-std::vector<Point> tutteEmbedding(const TriangleMesh& surface, const Triangle& outer, const EdgeWeights& weight) {
+std::vector<Point> tutteEmbedding(const TriangleMesh& surface, const Triangle& outer, const SurfaceEdges& edges) {
   const int n = surface.vertexCount();
   std::vector<Point> planar(n, Point::Zero());
   std::vector<int> unknown(n, -1);
@@ -66,11 +71,11 @@ std::vector<Point> tutteEmbedding(const TriangleMesh& surface, const Triangle& o
   Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(unknowns, 2);
   // Each undirected edge is the directed edge i -> j of exactly one of its two triangles and
   // j -> i of the other, so visiting directed edges adds each neighbour to each row once.
-  for (const Triangle& tri : surface.triangles)
+  for (int t = 0; t < surface.triangleCount(); ++t)
     for (int k = 0; k < 3; ++k) {
-      const int i = tri[k], j = tri[(k + 1) % 3];
+      const int i = surface.triangles[t][k], j = surface.triangles[t][(k + 1) % 3];
       if (unknown[i] < 0) continue;
-      const double w = weight(i, j);
+      const double w = edges.weight(edges.slot(t, k));
       entries.emplace_back(unknown[i], unknown[i], w);
       if (unknown[j] >= 0) entries.emplace_back(unknown[i], unknown[j], -w);
       else rhs.row(unknown[i]) += w * planar[j].transpose();
@@ -93,12 +98,8 @@ std::vector<Point> tutteEmbedding(const TriangleMesh& surface, const Triangle& o
 // Tutte weight; J turns by 90 degrees), and its offset keeps the height continuous along the edge. The
 // jumps around an inner vertex sum to J times its Tutte balance, zero, so the heights agree.
 std::vector<double> maxwellCremonaHeights(const TriangleMesh& surface, int outerTriangle,
-                                          const std::vector<Point>& planar, const EdgeWeights& weight) {
+                                          const std::vector<Point>& planar, const SurfaceEdges& edges) {
   const int triangleCount = surface.triangleCount();
-  std::unordered_map<std::uint64_t, int> faceOfEdge;
-  faceOfEdge.reserve(3 * static_cast<size_t>(triangleCount));
-  for (int t = 0; t < triangleCount; ++t)
-    for (int k = 0; k < 3; ++k) faceOfEdge[edgeKey(surface.triangles[t][k], surface.triangles[t][(k + 1) % 3])] = t;
   std::vector<Point> gradient(triangleCount, Point::Zero());
   std::vector<double> offset(triangleCount, 0.0);
   std::vector<char> placed(triangleCount, 0);
@@ -119,10 +120,11 @@ std::vector<double> maxwellCremonaHeights(const TriangleMesh& surface, int outer
         height[i] = gradient[f].dot(planar[i]) + offset[f];
         heightKnown[i] = 1;
       }
-      const int g = faceOfEdge.at(edgeKey(j, i));
+      const int edge = edges.slot(f, k);
+      const int g = edges.otherFace(edge, f);
       if (placed[g]) continue;
-      const Point edge = planar[j] - planar[i];
-      gradient[g] = gradient[f] + weight(i, j) * Point(-edge.y(), edge.x());
+      const Point along = planar[j] - planar[i];
+      gradient[g] = gradient[f] + edges.weight(edge) * Point(-along.y(), along.x());
       offset[g] = offset[f] + (gradient[f] - gradient[g]).dot(planar[i]);
       placed[g] = 1;
       frontier.push(g);
@@ -186,18 +188,18 @@ RadialCentringResult centreByRadialProjection(const std::vector<Triangle>& trian
   return result;
 }
 
-ConvexEmbedding convexSphericalEmbedding(const TriangleMesh& surface, int outerTriangle,
+ConvexEmbedding convexSphericalEmbedding(const TriangleMesh& surface, const ClosedSurfaceGraph& graph, int outerTriangle,
                                          const std::vector<double>& vertexAreas, double centreTolerance,
                                          const std::vector<std::array<double, 3>>* cornerWeights) {
   const int n = surface.vertexCount();
   if (n < 4 || outerTriangle < 0 || outerTriangle >= surface.triangleCount())
     throw InvalidInputError("A convex embedding needs a closed surface of at least 4 vertices and one of its triangles.");
   const Triangle& outer = surface.triangles[outerTriangle];
-  const EdgeWeights weight(surface, cornerWeights);
-  const std::vector<Point> planar = tutteEmbedding(surface, outer, weight);
+  const SurfaceEdges edges(surface, graph, cornerWeights);
+  const std::vector<Point> planar = tutteEmbedding(surface, outer, edges);
   // A convex or concave function, by the sign convention; either way its graph and the outer
   // triangle bound a convex polyhedron.
-  const std::vector<double> height = maxwellCremonaHeights(surface, outerTriangle, planar, weight);
+  const std::vector<double> height = maxwellCremonaHeights(surface, outerTriangle, planar, edges);
 
   // Heights scaled to the planar extent (an affine change that keeps the polyhedron convex),
   // then the radial projection from the vertices' centroid, inside the polyhedron.
@@ -217,7 +219,11 @@ ConvexEmbedding convexSphericalEmbedding(const TriangleMesh& surface, int outerT
   for (const Triangle& tri : surface.triangles) orientation += points[tri[0]].dot(points[tri[1]].cross(points[tri[2]]));
   if (orientation < 0.0)
     for (Vec3& p : points) p.x() = -p.x();
-  if (countSphericalFolds(surface.triangles, points) > 0)
+  // The test on the unit vectors themselves (what the radial centring starts from): rounding in the
+  // normalization could turn a triangle that the unnormalized points still orient.
+  std::vector<Vec3> unit(points.size());
+  for (size_t v = 0; v < points.size(); ++v) unit[v] = points[v].normalized();
+  if (countSphericalFolds(surface.triangles, unit) > 0)
     throw NumericalError("The convex embedding is not convex in double precision (Tutte's embedding crowds " +
                          std::to_string(n) + " vertices too closely).");
   ConvexEmbedding embedding;

@@ -20,6 +20,7 @@
 #include <array>
 #include <vector>
 
+#include "core/conformal/closed_surface_graph.h"
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms {
@@ -30,7 +31,8 @@ struct RadialCentringResult {
   bool converged = false;  // finalCentreNorm <= tolerance
 };
 
-// `surface`: closed, manifold, consistently oriented genus-0 (checked by the caller);
+// `surface`: closed, manifold, consistently oriented genus-0, and `graph` its
+// buildClosedSurfaceGraph (the edges);
 // `outerTriangle`: the face fixed as the outer face; `vertexAreas`: the weights of the zero mass
 // centre, approached by the choice of the projection's centre inside the polyhedron
 // (centreByRadialProjection), which turns no triangle. Where Tutte's embedding crowds vertices
@@ -44,7 +46,7 @@ struct ConvexEmbedding {
   std::vector<Vec3> sphere;  // unit vectors, one per vertex
   RadialCentringResult centring;
 };
-ConvexEmbedding convexSphericalEmbedding(const TriangleMesh& surface, int outerTriangle,
+ConvexEmbedding convexSphericalEmbedding(const TriangleMesh& surface, const ClosedSurfaceGraph& graph, int outerTriangle,
                                          const std::vector<double>& vertexAreas, double centreTolerance = 1e-10,
                                          const std::vector<std::array<double, 3>>* cornerWeights = nullptr);
 

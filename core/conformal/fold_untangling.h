@@ -13,7 +13,7 @@
 // as many but with a better worst shape.
 #include <vector>
 
-#include "core/mesh/sphere_folds.h"  // countSphericalFolds
+#include "core/mesh/sphere_folds.h"  // isFoldedOnSphere
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms {

@@ -276,27 +276,26 @@ static void retryWithEmbeddingStart(const TriangleMesh& surface, const ClosedSur
 // The last resort where both maps above keep folds (coarse meshes whose triangles are too large
 // for the repair's gnomonic charts, such as libcgal-demo's u.off): a start that is fold-free by
 // construction (convex_embedding.h), finished like the others; the map with fewer folds is kept.
-static void retryWithConvexStart(const TriangleMesh& surface, int bigTriangle,
+static void retryWithConvexStart(const TriangleMesh& surface, const ClosedSurfaceGraph& graph, int bigTriangle,
                                  const std::function<SurfaceSpdSolver&()>& analysedSolver,
                                  const PreparedSurface& prepared, const SphericalConformalMapOptions& options,
                                  StageClock& clock, SphericalMapResult& result, const Progress& progress) {
   if (result.quality.foldedTriangles == 0) return;
   std::vector<Vec3> start;
   try {
-    start = convexSphericalEmbedding(surface, bigTriangle, prepared.quality.vertexAreas, options.massCentreTolerance,
+    start = convexSphericalEmbedding(surface, graph, bigTriangle, prepared.quality.vertexAreas, options.massCentreTolerance,
                                      &prepared.refinement.cornerWeights)
-                .sphere;  // finishMap centres it (fold-safe, else Möbius)
+                .sphere;  // fold-free (it throws otherwise) and centred where the radial centring reaches
   } catch (const NumericalError& error) {
     result.notes.push_back(std::string("No convex embedding could be tried: ") + error.what());
     return;
   }
-  const int startFolds = countSphericalFolds(surface.triangles, start, options.threads);
   SphericalMapResult third;
   const Triangle& big = surface.triangles[bigTriangle];
   finishMap(surface, analysedSolver, prepared, options, {big.begin(), big.end()}, Centring::FoldSafe, std::move(start),
             clock, third, progress);
   keepFewerFolds(result, std::move(third), "the repaired map",
-                 "a convex embedding (Tutte and Maxwell-Cremona, " + std::to_string(startFolds) + " folds at the start)");
+                 "a convex embedding (Tutte and Maxwell-Cremona, fold-free)");
 }
 
 // FLASH's map, then the fallbacks in order while folds remain.
@@ -307,7 +306,7 @@ static void mapWithFallbacks(const TriangleMesh& surface, const ClosedSurfaceGra
   const int bigTriangle =
       mapCheckedSurface(surface, graph, analysedSolver, prepared, options, clock, result, progress);
   retryWithEmbeddingStart(surface, graph, analysedSolver, prepared, options, clock, result, progress);
-  retryWithConvexStart(surface, bigTriangle, analysedSolver, prepared, options, clock, result, progress);
+  retryWithConvexStart(surface, graph, bigTriangle, analysedSolver, prepared, options, clock, result, progress);
 }
 
 SphericalMapResult computeSphericalConformalMap(const TriangleMesh& surface,

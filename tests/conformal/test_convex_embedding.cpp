@@ -60,11 +60,12 @@ TEST(ConvexEmbedding, FoldsNoTriangleAndIsCentredWithUniformOrCotangentWeights) 
   for (const NamedSurface& surface : testSurfaces()) {
     const std::vector<double> areas(surface.mesh.vertexCount(), 1.0);
     const ConformalRefinementSurface prepared = prepareConformalRefinement(surface.mesh);
+    const ClosedSurfaceGraph graph = buildClosedSurfaceGraph(surface.mesh);
     for (const bool cotangent : {false, true}) {
       const std::string label = surface.name + (cotangent ? ", cotangent weights" : ", uniform weights");
       for (const int outer : {0, surface.mesh.triangleCount() / 2}) {
         const ConvexEmbedding embedding =
-            convexSphericalEmbedding(surface.mesh, outer, areas, 1e-10, cotangent ? &prepared.cornerWeights : nullptr);
+            convexSphericalEmbedding(surface.mesh, graph, outer, areas, 1e-10, cotangent ? &prepared.cornerWeights : nullptr);
         const std::vector<Vec3>& sphere = embedding.sphere;
         ASSERT_EQ(sphere.size(), surface.mesh.vertices.size()) << label;
         EXPECT_EQ(countSphericalFolds(surface.mesh.triangles, sphere), 0) << label << ", outer triangle " << outer;
