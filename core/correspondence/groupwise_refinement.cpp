@@ -1,10 +1,12 @@
 #include "core/correspondence/groupwise_refinement.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
 
 #include "core/common/errors.h"
+#include "core/common/parallel_for.h"
 #include "core/correspondence/landmark_hamiltonian.h"
 #include "core/correspondence/sphere_geometry.h"
 #include "core/mesh/icosphere.h"
@@ -69,48 +71,6 @@ double meanEdgeLength(const TriangleMesh& mesh) {
   for (const Triangle& t : mesh.triangles)
     for (int e = 0; e < 3; ++e) sum += (mesh.vertices[t[e]] - mesh.vertices[t[(e + 1) % 3]]).norm();
   return sum / (3.0 * std::max<size_t>(1, mesh.triangles.size()));
-}
-
-int levelOfIcosphere(int vertexCount) {
-  for (int level = 0; level <= kMaxIcosphereLevel; ++level)
-    if (icosphereVertexCount(level) == vertexCount) return level;
-  throw InvalidInputError("Group-wise refinement: the sampling sphere (" + std::to_string(vertexCount) +
-                          " vertices) is not an icosphere.");
-}
-
-// A smoothing thin-plate spline in 3D, U(r) = r (Bookstein 1989; with the smoothing term of
-// Wahba 1990, "Spline models for observational data", ch. 2): f(x) = a + A x + sum_i w_i |x - x_i|
-// with [K + lambda I, P; P^T, 0] [W; c] = [Y; 0]. lambda = 0 interpolates; larger lambda approaches
-// the least-squares affine map.
-struct SmoothingSpline {
-  std::vector<Vec3> sources;
-  Eigen::MatrixX3d weights;
-  Eigen::Matrix<double, 4, 3> affine = Eigen::Matrix<double, 4, 3>::Zero();
-  Vec3 operator()(const Vec3& x) const {
-    Vec3 y = affine.row(0).transpose() + affine.bottomRows<3>().transpose() * x;
-    for (size_t i = 0; i < sources.size(); ++i) y += (x - sources[i]).norm() * weights.row(i).transpose();
-    return y;
-  }
-};
-
-SmoothingSpline fitSmoothingSpline(const std::vector<Vec3>& sources, const std::vector<Vec3>& targets,
-                                   const std::vector<double>& lambda) {
-  const int n = static_cast<int>(sources.size());
-  Eigen::MatrixXd system = Eigen::MatrixXd::Zero(n + 4, n + 4);
-  Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(n + 4, 3);
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) system(i, j) = (sources[i] - sources[j]).norm();
-    system(i, i) += lambda[i];
-    system(i, n) = system(n, i) = 1.0;
-    for (int d = 0; d < 3; ++d) system(i, n + 1 + d) = system(n + 1 + d, i) = sources[i][d];
-    rhs.row(i) = targets[i].transpose();
-  }
-  const Eigen::MatrixX3d solution = system.fullPivLu().solve(rhs);
-  SmoothingSpline spline;
-  spline.sources = sources;
-  spline.weights = solution.topRows(n);
-  spline.affine = solution.bottomRows<4>();
-  return spline;
 }
 
 }  // namespace
@@ -189,71 +149,112 @@ void flowSlidingField(const SlidingField& field, double scale, int steps, std::v
     }
 }
 
-std::vector<Vec3> groupwiseTargets(const std::vector<const std::vector<Vec3>*>& remeshes,
-                                   const std::vector<const std::vector<std::optional<Vec3>>*>& landmarks, int index) {
-  const std::vector<std::optional<Vec3>>& own = *landmarks[index];
-  std::vector<Vec3> sum(remeshes[index]->size(), Vec3::Zero());
-  int used = 0;
-  for (size_t l = 0; l < remeshes.size(); ++l) {
-    if (static_cast<int>(l) == index) continue;
-    std::vector<Vec3> from, to;
-    for (size_t j = 0; j < std::min(own.size(), landmarks[l]->size()); ++j)
-      if (own[j] && (*landmarks[l])[j]) {
-        from.push_back(*(*landmarks[l])[j]);
-        to.push_back(*own[j]);
-      }
-    if (from.size() < 4) continue;
-    const SmoothingSpline spline = fitSmoothingSpline(from, to, std::vector<double>(from.size(), 0.0));
-    const std::vector<Vec3>& other = *remeshes[l];
-    for (size_t q = 0; q < sum.size(); ++q) sum[q] += spline(other[q]);
-    ++used;
-  }
-  if (used == 0) return *remeshes[index];
-  for (Vec3& p : sum) p /= used;
-  return sum;
-}
-
 double rmsDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   double sum = 0.0;
   for (size_t q = 0; q < a.size(); ++q) sum += (a[q] - b[q]).squaredNorm();
   return std::sqrt(sum / std::max<size_t>(1, a.size()));
 }
 
+double BendingEnergy::operator()(const std::vector<Vec3>& fixed, const std::vector<Vec3>& sliding) const {
+  const int n = static_cast<int>(form.rows());
+  Eigen::MatrixX3d y(n, 3);
+  for (int i = 0; i < fixedCount; ++i) y.row(i) = fixed[i].transpose();
+  for (int a = fixedCount; a < n; ++a) y.row(a) = sliding[a - fixedCount].transpose();
+  return (y.transpose() * (form * y)).trace();
+}
+
+BendingEnergy bendingEnergyAgainst(const std::vector<Vec3>& fixedReference, const std::vector<Vec3>& slidingReference,
+                                   double smoothing, int threads) {
+  std::vector<Vec3> points = fixedReference;
+  points.insert(points.end(), slidingReference.begin(), slidingReference.end());
+  const int n = static_cast<int>(points.size());
+  Eigen::MatrixXd system = Eigen::MatrixXd::Zero(n + 4, n + 4);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) system(i, j) = -(points[i] - points[j]).norm();
+    if (i >= static_cast<int>(fixedReference.size())) system(i, i) += smoothing;
+    system(i, n) = system(n, i) = 1.0;
+    for (int d = 0; d < 3; ++d) system(i, n + 1 + d) = system(n + 1 + d, i) = points[i][d];
+  }
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(system);
+  BendingEnergy energy;
+  energy.fixedCount = static_cast<int>(fixedReference.size());
+  energy.form.resize(n, n);
+  // Columns of L^-1 in blocks of a fixed size, so the bits do not depend on the thread count.
+  constexpr std::int64_t kColumns = 256;
+  parallelForChunks(
+      n, threads > 0 ? threads : hardwareThreadCount(),
+      [&](std::int64_t begin, std::int64_t end, std::int64_t) {
+        Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(n + 4, end - begin);
+        for (std::int64_t c = begin; c < end; ++c) unit(c, c - begin) = 1.0;
+        energy.form.middleCols(begin, end - begin) = lu.solve(unit).topRows(n);
+      },
+      kColumns);
+  energy.form = 0.5 * (energy.form + energy.form.transpose()).eval();
+  return energy;
+}
+
+std::vector<size_t> commonLandmarks(const std::vector<const std::vector<std::optional<Vec3>>*>& landmarks) {
+  std::vector<size_t> common;
+  if (landmarks.empty()) return common;
+  for (size_t j = 0; j < landmarks.front()->size(); ++j)
+    if (std::all_of(landmarks.begin(), landmarks.end(),
+                    [&](const auto* l) { return j < l->size() && (*l)[j].has_value(); }))
+      common.push_back(j);
+  return common;
+}
+
+BendingEnergy bendingEnergyAgainstMean(const RefinementMean& mean,
+                                       const std::vector<const std::vector<std::optional<Vec3>>*>& landmarks,
+                                       const std::vector<size_t>& common, int count, double smoothingFactor,
+                                       int threads) {
+  if (count > static_cast<int>(mean.mean.size()))
+    throw InvalidInputError("Group-wise refinement: more semilandmarks asked for than the remeshes have.");
+  std::vector<Vec3> fixed;
+  for (size_t j : common) {
+    Vec3 sum = Vec3::Zero();
+    for (size_t i = 0; i < landmarks.size(); ++i)
+      sum += mean.scales[i] * (mean.rotations[i] * (*(*landmarks[i])[j] - mean.centres[i]));
+    fixed.push_back(sum / static_cast<double>(landmarks.size()));
+  }
+  const std::vector<Vec3> sliding(mean.mean.begin(), mean.mean.begin() + count);
+  return bendingEnergyAgainst(fixed, sliding, smoothingFactor * rmsRadius(sliding), threads);
+}
+
 RefinementStep refineSpecimenStep(const TriangleMesh& surface, const std::vector<Vec3>& sphere,
-                                  const std::vector<Vec3>& remesh, const std::vector<Vec3>& wanted,
-                                  const TriangleMesh& samplingSphere, const SlidingField& basis,
-                                  const GroupwiseRefinementOptions& options, const Progress& progress) {
-  const int samplingLevel = levelOfIcosphere(samplingSphere.vertexCount());
-  const int fitCount = icosphereVertexCount(std::min(options.fitLevel, samplingLevel));
+                                  const std::vector<Vec3>& remesh, const std::vector<Vec3>& landmarks,
+                                  const BendingEnergy& energy, const TriangleMesh& samplingSphere,
+                                  const SlidingField& basis, const GroupwiseRefinementOptions& options,
+                                  const Progress& progress) {
+  const int n = static_cast<int>(energy.form.rows()), fixed = energy.fixedCount, count = n - fixed;
+  if (count > samplingSphere.vertexCount() || landmarks.size() != static_cast<size_t>(fixed))
+    throw InvalidInputError("Group-wise refinement: the bending energy does not match the sampling sphere or the landmarks.");
   RefinementStep result;
   result.sphere = sphere;
   result.field = basis;
-  result.distanceBefore = result.distanceAfter = rmsDistance(remesh, wanted);
+  result.energyBefore = result.energyAfter = energy(landmarks, remesh);
 
-  // One-ring neighbours of the fit samples on the sampling sphere.
-  std::vector<std::vector<int>> ring(fitCount);
+  // The semilandmarks move by J_q v(q), J_q the surface's differential on the sampling sphere: the
+  // linear map from the field's coefficients to their moves, one sparse matrix per coordinate.
+  std::vector<std::vector<int>> ring(count);
   for (const Triangle& t : samplingSphere.triangles)
     for (int e = 0; e < 3; ++e)
-      if (t[e] < fitCount) {
+      if (t[e] < count) {
         ring[t[e]].push_back(t[(e + 1) % 3]);
         ring[t[e]].push_back(t[(e + 2) % 3]);
       }
-  const size_t k = basis.centres.size();
+  const int k = static_cast<int>(basis.centres.size());
   std::vector<Vec3> e1(k), e2(k);
-  for (size_t c = 0; c < k; ++c) sphere::tangentBasis(basis.centres[c], e1[c], e2[c]);
-  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(2 * k, 2 * k);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * k);
-  std::vector<int> near;
-  std::vector<Eigen::Matrix<double, 3, 2>> blocks;
-  for (int q = 0; q < fitCount; ++q) {
-    if (q % 2048 == 0) progress.step(0.3 * q / fitCount, "refinement fit");
+  for (int c = 0; c < k; ++c) sphere::tangentBasis(basis.centres[c], e1[c], e2[c]);
+  std::vector<Eigen::Triplet<double>> entries[3];
+  for (int q = 0; q < count; ++q) {
+    if (q % 512 == 0) progress.step(0.2 * q / count, "refinement fit");
     const Vec3& y = samplingSphere.vertices[q];
     double m = 1.0;
     for (const Vec3& c : basis.fixedPoints) m *= 1.0 - basis.mask.value((y - c).squaredNorm());
     if (m == 0.0) continue;
     Vec3 f1, f2;
     sphere::tangentBasis(y, f1, f2);
-    // The surface's differential at q (3 x 2 in the tangent basis), least squares over the ring.
+    // The differential (3 x 2 in the tangent basis), least squares over the ring.
     Eigen::Matrix2d uu = Eigen::Matrix2d::Zero();
     Eigen::Matrix<double, 3, 2> ru = Eigen::Matrix<double, 3, 2>::Zero();
     for (int nb : ring[q]) {
@@ -264,33 +265,41 @@ RefinementStep refineSpecimenStep(const TriangleMesh& surface, const std::vector
     }
     if (!(std::abs(uu.determinant()) > 0.0)) continue;
     const Eigen::Matrix<double, 3, 2> jacobian = ru * uu.inverse();
-    const Vec3 r = wanted[q] - remesh[q];
-    near.clear();
-    blocks.clear();
-    for (size_t c = 0; c < k; ++c) {
+    for (int c = 0; c < k; ++c) {
       const double phi = basis.kernel.value((y - basis.centres[c]).squaredNorm());
       if (phi == 0.0) continue;
       Eigen::Matrix2d fe;
       fe << f1.dot(e1[c]), f1.dot(e2[c]), f2.dot(e1[c]), f2.dot(e2[c]);
-      near.push_back(static_cast<int>(c));
-      blocks.push_back((m * phi) * jacobian * fe);
-    }
-    for (size_t a = 0; a < near.size(); ++a) {
-      rhs.segment<2>(2 * near[a]) += blocks[a].transpose() * r;
-      for (size_t b = 0; b < near.size(); ++b)
-        normal.block<2, 2>(2 * near[a], 2 * near[b]) += blocks[a].transpose() * blocks[b];
+      const Eigen::Matrix<double, 3, 2> block = (m * phi) * jacobian * fe;
+      for (int d = 0; d < 3; ++d)
+        for (int j = 0; j < 2; ++j) entries[d].emplace_back(fixed + q, 2 * c + j, block(d, j));
     }
   }
+  // Minimize E(Y0 + A b) + ridge |b|^2: (A^T B A + ridge) b = -A^T B Y0, per coordinate summed.
+  Eigen::MatrixX3d y0(n, 3);
+  for (int i = 0; i < fixed; ++i) y0.row(i) = landmarks[i].transpose();
+  for (int a = 0; a < count; ++a) y0.row(fixed + a) = remesh[a].transpose();
+  const Eigen::MatrixX3d by0 = energy.form * y0;
+  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(2 * k, 2 * k);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * k);
+  for (int d = 0; d < 3; ++d) {
+    Eigen::SparseMatrix<double> a(n, 2 * k);
+    a.setFromTriplets(entries[d].begin(), entries[d].end());
+    const Eigen::MatrixXd ba = energy.form * a;
+    normal += a.transpose() * ba;
+    rhs -= a.transpose() * by0.col(d);
+  }
+  progress.step(0.4, "refinement solve");
+  normal = 0.5 * (normal + normal.transpose()).eval();
   const double meanDiagonal = normal.diagonal().sum() / static_cast<double>(2 * k);
   if (!(meanDiagonal > 0.0)) return result;
   normal.diagonal().array() += options.ridge * meanDiagonal;
-  progress.step(0.4, "refinement solve");
-  const Eigen::VectorXd u = normal.ldlt().solve(rhs);
+  const Eigen::VectorXd u = normal.llt().solve(rhs);
   if (!u.allFinite()) return result;
-  for (size_t c = 0; c < k; ++c) result.field.coefficients[c] = u[2 * c] * e1[c] + u[2 * c + 1] * e2[c];
+  for (int c = 0; c < k; ++c) result.field.coefficients[c] = u[2 * c] * e1[c] + u[2 * c + 1] * e2[c];
 
   double largest = 0.0;
-  for (int q = 0; q < fitCount; ++q) largest = std::max(largest, result.field.at(samplingSphere.vertices[q]).norm());
+  for (int q = 0; q < count; ++q) largest = std::max(largest, result.field.at(samplingSphere.vertices[q]).norm());
   if (!(largest > 0.0)) return result;
   const double spacing = basis.kernel.width / options.basisWidthFactor;
   double stepScale = std::min(1.0, options.maxStepFactor * spacing / largest);
@@ -308,13 +317,13 @@ RefinementStep refineSpecimenStep(const TriangleMesh& surface, const std::vector
     } catch (const NumericalError&) {
       continue;
     }
-    const double after = rmsDistance(resampled.remesh.vertices, wanted);
-    if (!(after < result.distanceBefore)) continue;
+    const double after = energy(landmarks, resampled.remesh.vertices);
+    if (!(after < result.energyBefore)) continue;
     for (Vec3& b : result.field.coefficients) b *= stepScale;
     result.accepted = true;
     result.sphere = std::move(moved);
     result.resampled = std::move(resampled);
-    result.distanceAfter = after;
+    result.energyAfter = after;
     result.folds = folds;
     break;
   }

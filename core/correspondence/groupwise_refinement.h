@@ -1,27 +1,27 @@
 #pragma once
 // Group-wise refinement of the correspondence between the landmarks: the remesh vertices
-// (semilandmarks) slide on each specimen's sphere, the landmarks fixed and the map kept bijective,
-// to lower the Procrustes distance of each remesh to the sample's mean. This is the sliding of
-// semilandmarks along the surface that minimizes Procrustes distance (Bookstein, Med. Image Anal.
-// 1, 1997; Gunz, Mitteroecker & Bookstein, "Semilandmarks in three dimensions", 2005), done
-// through a smooth diffeomorphism of the sphere instead of per point, so the remesh stays a
-// consistent, fold-free parameterization.
+// (semilandmarks) slide on each specimen's surface, the landmarks fixed and the map kept bijective,
+// to lower the thin-plate bending energy of the deformation from the sample's Procrustes mean to
+// the specimen. These are sliding semilandmarks (Bookstein, Med. Image Anal. 1, 1997; Gunz,
+// Mitteroecker & Bookstein, "Semilandmarks in three dimensions", 2005), moved through a smooth
+// diffeomorphism of the sphere instead of point by point, so the remesh stays a consistent,
+// fold-free parameterization.
 //
-// One iteration (the caller loops; docs/correspondence.md "Group-wise refinement"), per specimen:
-//  1. the target of its remesh vertices (groupwiseTargets): the average over the other specimens of
-//     the landmark thin-plate spline from them to it, applied to their remesh vertices;
-//  2. (refineSpecimenStep) the residual to the target is explained by a tangent field on the
-//     sphere through the surface's differential at each sample (one Gauss-Newton step of the
-//     sliding, the tangent-plane projection of the sliding semilandmark step): the field is
+// One iteration (the caller loops; docs/correspondence.md "Group-wise refinement"):
+//  1. the Procrustes mean of the remeshes, its landmarks, and the bending form of a smoothing
+//     thin-plate spline on them (bendingEnergyAgainst): E(Y) = tr(Y^T B Y) over the specimen's
+//     landmarks and semilandmarks Y, zero for every affine image of the mean;
+//  2. per specimen (refineSpecimenStep): a tangent field on the sphere
 //         v(y) = m(y) sum_k phi(|y - z_k|) P_y b_k,   m(y) = prod_j (1 - phi_rho(|y - c_j|)),
-//     with Wendland kernels at the vertices z_k of a coarse icosphere, and m vanishing exactly at
-//     every landmark c_j (so v(c_j) = 0 bit for bit, and v = O(|y - c_j|^2) near it); the
-//     coefficients b solve a ridge-regularized least-squares problem on a subset of the samples;
+//     with Wendland kernels at the vertices z_k of a coarse icosphere and m vanishing exactly at
+//     every landmark c_j (so v(c_j) = 0 bit for bit); the semilandmarks move by the surface's
+//     differential times v, and b minimizes the linearized energy plus a small ridge (one
+//     Gauss-Newton step of the sliding);
 //  3. the specimen's sphere h(M) flows through -v (RK4, stationary field), which moves every
 //     sampling point q to where the flow of v takes it: h' = psi^-1 o h; a step that folds a
-//     triangle (sphere_folds.h) or does not lower the distance to the target is halved (and
-//     refused after `maxHalvings`).
-// refinementMean gives the Procrustes mean and distances the report shows beside it.
+//     triangle (sphere_folds.h) or does not lower the energy is halved (and refused after
+//     `maxHalvings`).
+#include <Eigen/Dense>
 #include <optional>
 #include <vector>
 
@@ -36,9 +36,12 @@ namespace ms {
 struct GroupwiseRefinementOptions {
   int iterations = 3;
   int basisLevel = 3;              // icosphere level of the field's centres z_k (642 at level 3)
-  double basisWidthFactor = 2.5;   // kernel support / centre spacing
-  double landmarkMaskFactor = 2.0; // mask radius rho / centre spacing
-  int fitLevel = 5;                // the samples the field is fitted on: this icosphere level's vertices
+  double basisWidthFactor = 3.5;   // kernel support / centre spacing
+  double landmarkMaskFactor = 0.7; // mask radius rho / centre spacing
+  int slidingLevel = 4;            // the semilandmarks of the energy: this icosphere level's vertices (capped
+                                   // by the sampling level; the form is dense, (n + landmarks)^2)
+  double smoothing = 0.5;          // the spline's smoothing weight / RMS radius of the mean (absorbs the
+                                   // faceting of the surfaces, which the interpolating spline would bend to)
   double ridge = 1e-3;             // Tikhonov weight relative to the mean diagonal of the normal matrix
   double maxStepFactor = 0.5;      // largest move of one step / centre spacing
   int maxHalvings = 3;
@@ -77,31 +80,52 @@ SlidingField makeSlidingField(const std::vector<Vec3>& fixedPoints, const Groupw
 // Moves unit `points` by the flow of `scale * field` for unit time (RK4, `steps` steps).
 void flowSlidingField(const SlidingField& field, double scale, int steps, std::vector<Vec3>& points);
 
+// The bending energy of configurations against a reference (Bookstein 1989, with the smoothing term
+// of Wahba 1990, "Spline models for observational data", ch. 2): for the thin-plate spline in 3D,
+// kernel -|x - y|, with L = [G + lambda D, P; P^T, 0] on the reference (D = 1 at the sliding
+// points, 0 at the fixed ones), B is the upper-left block of L^-1 and E(Y) = tr(Y^T B Y). B P = 0,
+// so E is invariant under affine maps of Y, and E >= 0.
+struct BendingEnergy {
+  Eigen::MatrixXd form;  // B, (fixed + sliding)^2, fixed points first
+  int fixedCount = 0;
+  // E of the configuration: `fixed` points, then the first form.rows() - fixedCount of `sliding`.
+  double operator()(const std::vector<Vec3>& fixed, const std::vector<Vec3>& sliding) const;
+};
+BendingEnergy bendingEnergyAgainst(const std::vector<Vec3>& fixedReference, const std::vector<Vec3>& slidingReference,
+                                   double smoothing, int threads = 0);
+
+// The landmark indices that every specimen has (the energy's fixed points).
+std::vector<size_t> commonLandmarks(const std::vector<const std::vector<std::optional<Vec3>>*>& landmarks);
+
+// The energy against `mean`: its semilandmarks are the first `count` vertices of the mean, its
+// fixed points the average of the specimens' `common` landmarks, each carried by its specimen's
+// similarity onto the mean; smoothing = smoothingFactor * the RMS radius of those semilandmarks.
+BendingEnergy bendingEnergyAgainstMean(const RefinementMean& mean,
+                                       const std::vector<const std::vector<std::optional<Vec3>>*>& landmarks,
+                                       const std::vector<size_t>& common, int count, double smoothingFactor,
+                                       int threads = 0);
+
 struct RefinementStep {
   bool accepted = false;
   std::vector<Vec3> sphere;          // h'(M) (the input's when refused)
   SphereResamplingResult resampled;  // of h'(M) (empty when refused)
   SlidingField field;                // the accepted field (scaled), v; h' = flow of -v
-  double distanceBefore = 0.0, distanceAfter = 0.0;  // to the given mean
+  double energyBefore = 0.0, energyAfter = 0.0;  // bending energy against the mean
   int halvings = 0;
   int flowSteps = 0;
   SphereFoldReport folds;            // of the step: h(M) -> h'(M)
 };
 
-// Where the group wants the remesh vertices of specimen `index` (its own frame): the average over
-// every other specimen l of the thin-plate spline on their common landmarks from l to `index`
-// (Bookstein 1989), applied to l's remesh vertices. Needs 4 common landmarks (else l is left out).
-std::vector<Vec3> groupwiseTargets(const std::vector<const std::vector<Vec3>*>& remeshes,
-                                   const std::vector<const std::vector<std::optional<Vec3>>*>& landmarks, int index);
-
 // RMS distance between corresponding points.
 double rmsDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b);
 
-// One step of a specimen towards `wanted` (steps 2-3 above). `sphere` is h(M) of `surface`,
-// `remesh` its current remesh on `samplingSphere`; `basis` from makeSlidingField.
+// One step of a specimen (steps 2-3 above). `sphere` is h(M) of `surface`, `remesh` its current
+// remesh on `samplingSphere` (whose first vertices are the energy's semilandmarks), `landmarks`
+// the specimen's landmarks of the energy's fixed points (3D), `basis` from makeSlidingField.
 RefinementStep refineSpecimenStep(const TriangleMesh& surface, const std::vector<Vec3>& sphere,
-                                  const std::vector<Vec3>& remesh, const std::vector<Vec3>& wanted,
-                                  const TriangleMesh& samplingSphere, const SlidingField& basis,
-                                  const GroupwiseRefinementOptions& options, const Progress& progress = {});
+                                  const std::vector<Vec3>& remesh, const std::vector<Vec3>& landmarks,
+                                  const BendingEnergy& energy, const TriangleMesh& samplingSphere,
+                                  const SlidingField& basis, const GroupwiseRefinementOptions& options,
+                                  const Progress& progress = {});
 
 }  // namespace ms

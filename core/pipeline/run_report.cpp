@@ -58,7 +58,7 @@ nlohmann::json buildRunReport(const ProjectResults& results) {
                                      {"seconds", selection->seconds}};
   }
   report["refinement"] = results.refinementIterations > 0
-                             ? json{{"method", "group-wise sliding on the sphere to the Procrustes mean"},
+                             ? json{{"method", "sliding semilandmarks on the sphere: thin-plate bending energy against the Procrustes mean"},
                                     {"iterations", results.refinementIterations}}
                              : json(nullptr);
   const SphericalProcrustesResult& gpa = alignment.procrustes;
@@ -118,7 +118,7 @@ nlohmann::json buildRunReport(const ProjectResults& results) {
       entry["refinement"] = {{"distance_to_mean", r->distanceToMean},
                              {"distance_to_mean_before", r->distanceToMean.front()},
                              {"distance_to_mean_after", r->distanceToMean.back()},
-                             {"distance_to_target", r->distanceToTarget},
+                             {"bending_energy", r->bendingEnergy},
                              {"accepted_steps", r->acceptedSteps},
                              {"landmark_residual_rad", r->landmarkResidual},
                              {"mesh_landmark_residual_rad", r->meshLandmarkResidual},

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "core/correspondence/sphere_geometry.h"
+#include "core/common/parallel_for.h"
+#include "core/mesh/icosphere.h"
 #include "core/mesh/surface_point.h"
 #include "core/pipeline/parallel_specimens.h"
 #include "core/pipeline/specimen_stages.h"
@@ -56,9 +58,12 @@ void refineSample(const std::vector<SpecimenResults*>& specimens, const Triangle
                   const std::vector<Vec3>& consensus, int iterations, int workers, const Progress& progress) {
   GroupwiseRefinementOptions options;
   options.iterations = iterations;
-  // The field's centres stay coarser than the samples it is fitted on (at least 4x fewer).
+  // The semilandmarks of the energy are a level of the sampling sphere (its first vertices), and
+  // the field's centres stay coarser than them (at least 4x fewer).
   const int samplingLevel = static_cast<int>(std::lround(std::log((samplingSphere.vertexCount() - 2) / 10.0) / std::log(4.0)));
-  options.basisLevel = std::max(0, std::min(options.basisLevel, std::min(options.fitLevel, samplingLevel) - 1));
+  const int slidingLevel = std::min(options.slidingLevel, samplingLevel);
+  const int slidingCount = icosphereVertexCount(slidingLevel);
+  options.basisLevel = std::max(0, std::min(options.basisLevel, slidingLevel - 1));
   const SlidingField basis = makeSlidingField(consensus, options);
   const size_t n = specimens.size();
   std::vector<SpecimenRefinement> refined(n);
@@ -70,22 +75,24 @@ void refineSample(const std::vector<SpecimenResults*>& specimens, const Triangle
   }
   std::vector<const std::vector<std::optional<Vec3>>*> landmarks(n);
   for (size_t i = 0; i < n; ++i) landmarks[i] = &specimens[i]->input.landmarkPositions;
+  const std::vector<size_t> common = commonLandmarks(landmarks);
+  const int threads = workers > 0 ? workers : hardwareThreadCount();
   std::vector<const std::vector<Vec3>*> remeshes(n);
   for (size_t i = 0; i < n; ++i) remeshes[i] = &refined[i].remesh.remesh.vertices;
   for (int iteration = 0; iteration < iterations; ++iteration) {
     const Progress p = progress.sub(iteration / static_cast<double>(iterations), (iteration + 1.0) / iterations);
+    p.step(0.0, "refinement: bending energy against the mean");
     const RefinementMean mean = refinementMean(remeshes, options.procrustesIterations);
     for (size_t i = 0; i < n; ++i) refined[i].distanceToMean.push_back(mean.distances[i]);
-    // Every target from this iteration's remeshes, before any specimen moves.
-    std::vector<std::vector<Vec3>> targets(n);
-    forEachSpecimen(static_cast<int>(n), workers, {}, "refinement targets",
-                    [&](int i, const Progress&) { targets[i] = groupwiseTargets(remeshes, landmarks, i); });
-    forEachSpecimen(static_cast<int>(n), workers, p, "refinement", [&](int i, const Progress& sp) {
+    // One energy from this iteration's remeshes, before any specimen moves.
+    const BendingEnergy energy = bendingEnergyAgainstMean(mean, landmarks, common, slidingCount, options.smoothing, threads);
+    forEachSpecimen(static_cast<int>(n), workers, p.sub(0.2, 1.0), "refinement", [&](int i, const Progress& sp) {
       const SpecimenResults& s = *specimens[i];
-      const std::vector<Vec3>& wanted = targets[i];
-      RefinementStep step =
-          refineSpecimenStep(s.input.surface, refined[i].mapped, *remeshes[i], wanted, samplingSphere, basis, options, sp);
-      refined[i].distanceToTarget.emplace_back(step.distanceBefore, step.distanceAfter);
+      std::vector<Vec3> fixed;
+      for (size_t j : common) fixed.push_back(*(*landmarks[i])[j]);
+      RefinementStep step = refineSpecimenStep(s.input.surface, refined[i].mapped, *remeshes[i], fixed, energy,
+                                               samplingSphere, basis, options, sp);
+      refined[i].bendingEnergy.emplace_back(step.energyBefore, step.energyAfter);
       if (!step.accepted) return;
       refined[i].mapped = std::move(step.sphere);
       refined[i].remesh.remesh = std::move(step.resampled.remesh);

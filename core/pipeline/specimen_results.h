@@ -106,7 +106,7 @@ struct SpecimenRefinement {
   double landmarkResidual = 0.0;     // the exact landmark images moved by the refinement vs c_j (rad)
   double meshLandmarkResidual = 0.0; // as SpecimenFlow::meshLandmarkResidual, on h_i'(M_i)
   std::vector<double> distanceToMean;  // per iteration before its step, then after the last (specimen units)
-  std::vector<std::pair<double, double>> distanceToTarget;  // per iteration: before and after its step
+  std::vector<std::pair<double, double>> bendingEnergy;  // per iteration: against its mean, before and after its step
   int acceptedSteps = 0;
 };
 

@@ -2,13 +2,14 @@
 // are distorted between the landmarks by known smooth diffeomorphisms. The refinement must bring
 // the remeshes closer to the truth (every copy's remesh equal to the undistorted one) and to their
 // mean, never move a landmark (bit for bit) and never fold a triangle, on every step. The copies are
-// congruent, so the landmark splines between them are the identity and the group's target is the
-// average of the other copies' remeshes.
+// congruent, so the bending energy from their mean is lowest where their remeshes agree. The
+// energy itself is checked against the thin-plate spline of the shape analysis.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
+#include "core/analysis/thin_plate_spline.h"
 #include "core/correspondence/groupwise_refinement.h"
 #include "core/correspondence/sphere_geometry.h"
 #include "core/mesh/icosphere.h"
@@ -38,7 +39,7 @@ TEST(GroupwiseRefinement, SlidesTowardsTheTruthWithoutMovingLandmarksOrFolding) 
   const std::vector<Vec3> landmarks = landmarkPoints();
   GroupwiseRefinementOptions options;
   options.basisLevel = 2;
-  options.fitLevel = 4;
+  options.slidingLevel = 3;  // 642 semilandmarks of the level-4 sampling: a small dense energy
   const SlidingField basis = makeSlidingField(landmarks, options);
   const TriangleMesh truthRemesh = resampleOnSphere(surface, makeIcosphere(4).vertices, sampling).remesh;
 
@@ -77,17 +78,23 @@ TEST(GroupwiseRefinement, SlidesTowardsTheTruthWithoutMovingLandmarksOrFolding) 
   std::vector<const std::vector<std::optional<Vec3>>*> landmarkPointers;
   for (const auto& l : landmarks3d) landmarkPointers.push_back(&l);
 
+  const std::vector<size_t> common = commonLandmarks(landmarkPointers);
+  ASSERT_EQ(common.size(), landmarks.size());
   double meanBefore = 0.0, meanAfter = 0.0;
   int accepted = 0;
   for (int iteration = 0; iteration < 3; ++iteration) {
     const RefinementMean mean = refinementMean(pointers, options.procrustesIterations);
+    const BendingEnergy energy = bendingEnergyAgainstMean(mean, landmarkPointers, common,
+                                                          icosphereVertexCount(options.slidingLevel), options.smoothing);
     for (int i = 0; i < count; ++i) {
       if (iteration == 0) meanBefore += mean.distances[i] / count;
-      const std::vector<Vec3> wanted = groupwiseTargets(pointers, landmarkPointers, i);
-      const RefinementStep step = refineSpecimenStep(surface, spheres[i], remeshes[i], wanted, sampling, basis, options);
+      std::vector<Vec3> own;
+      for (size_t j : common) own.push_back(*landmarks3d[i][j]);
+      const RefinementStep step =
+          refineSpecimenStep(surface, spheres[i], remeshes[i], own, energy, sampling, basis, options);
       if (!step.accepted) continue;
       ++accepted;
-      EXPECT_LT(step.distanceAfter, step.distanceBefore);
+      EXPECT_LT(step.energyAfter, step.energyBefore);
       EXPECT_EQ(step.folds.foldedTriangles, 0);
       EXPECT_EQ(measureSphereFolds(surface.triangles, spheres[i], step.sphere).foldedTriangles, 0);
       // The landmarks do not move: the field is exactly zero there, and a point on a landmark
@@ -111,6 +118,40 @@ TEST(GroupwiseRefinement, SlidesTowardsTheTruthWithoutMovingLandmarksOrFolding) 
   EXPECT_LT(truthAfter, 0.8 * truthBefore) << "before " << truthBefore << ", after " << truthAfter;
   // The composed map stays bijective.
   EXPECT_EQ(measureSphereFolds(surface.triangles, start0, spheres[0]).foldedTriangles, 0);
+}
+
+// Without smoothing, the energy is the bending energy of the interpolating thin-plate spline from
+// the reference onto the configuration (thin_plate_spline.h, an independent fit), zero for an
+// affine image of the reference; smoothing lowers it and keeps it non-negative.
+TEST(GroupwiseRefinement, BendingEnergyIsTheThinPlateSplinesAndVanishesOnAffineImages) {
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<Vec3> fixedReference, slidingReference;
+  for (int i = 0; i < 6; ++i) fixedReference.emplace_back(uniform(random), uniform(random), uniform(random));
+  for (int i = 0; i < 40; ++i) slidingReference.emplace_back(uniform(random), uniform(random), uniform(random));
+  const BendingEnergy exact = bendingEnergyAgainst(fixedReference, slidingReference, 0.0, 2);
+  const BendingEnergy smooth = bendingEnergyAgainst(fixedReference, slidingReference, 0.5, 2);
+  EXPECT_EQ(exact.form, bendingEnergyAgainst(fixedReference, slidingReference, 0.0, 1).form);  // threads
+
+  Eigen::Matrix3d linear;
+  linear << 1.1, 0.2, -0.1, 0.05, 0.9, 0.3, -0.2, 0.1, 1.2;
+  const Vec3 shift(0.3, -2.0, 1.0);
+  std::vector<Vec3> fixedImage, slidingImage;
+  for (const Vec3& p : fixedReference) fixedImage.push_back(linear * p + shift);
+  for (const Vec3& p : slidingReference) slidingImage.push_back(linear * p + shift);
+  EXPECT_NEAR(exact(fixedImage, slidingImage), 0.0, 1e-9);
+  EXPECT_NEAR(smooth(fixedImage, slidingImage), 0.0, 1e-9);
+
+  // A non-affine configuration: the spline's own bending energy, to rounding.
+  for (Vec3& p : slidingImage) p += 0.1 * Vec3(std::sin(3.0 * p.y()), std::cos(2.0 * p.z()), p.x() * p.x());
+  std::vector<Vec3> all = fixedReference, image = fixedImage;
+  all.insert(all.end(), slidingReference.begin(), slidingReference.end());
+  image.insert(image.end(), slidingImage.begin(), slidingImage.end());
+  const double spline = fitThinPlateSpline(all, image).bendingEnergy;
+  ASSERT_GT(spline, 1e-3);
+  EXPECT_NEAR(exact(fixedImage, slidingImage), spline, 1e-9 * spline);
+  EXPECT_GT(smooth(fixedImage, slidingImage), 0.0);
+  EXPECT_LT(smooth(fixedImage, slidingImage), exact(fixedImage, slidingImage));
 }
 
 TEST(GroupwiseRefinement, MeanOfCongruentRemeshesIsThemAndTheirDistanceIsZero) {

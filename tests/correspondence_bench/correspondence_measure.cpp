@@ -187,10 +187,10 @@ CorrespondenceBenchmarkResult measureCorrespondence(const CorrespondencePopulati
 BenchmarkCase smallestBenchmarkCase() {
   BenchmarkCase smallest;
   smallest.population.specimens = 3;
-  smallest.population.baseVertices = 2000;
+  smallest.population.baseVertices = 10000;
   smallest.population.landmarks = 30;
   smallest.measure.landmarkCounts = {6, 30};
-  smallest.measure.settings.samplingLevel = 3;
+  smallest.measure.settings.samplingLevel = 4;
   return smallest;
 }
 

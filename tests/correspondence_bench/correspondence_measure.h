@@ -100,8 +100,9 @@ CorrespondenceBenchmarkResult measureCorrespondence(const CorrespondencePopulati
                                                     const CorrespondenceMeasureOptions& options = {},
                                                     const Progress& progress = {});
 
-// The benchmark's smallest case, for tests: 3 specimens of the base simplified to 2,000 vertices,
-// 30 landmarks, `run` at sampling level 3 with 6 and 30 of them.
+// The benchmark's smallest case, for tests: 3 specimens of the base simplified to 10,000 vertices,
+// 30 landmarks, `run` at sampling level 4 with 6 and 30 of them. (At 2,000 vertices the surfaces'
+// faceting, 0.4 mm, and at level 3 the refinement's coarse field keep `run` behind the spline at 30.)
 struct BenchmarkCase {
   PopulationOptions population;
   CorrespondenceMeasureOptions measure;

@@ -158,25 +158,32 @@ TEST(CorrespondenceGenerator, PutsTheLandmarksAtFarthestPointSampledBaseVertices
     }
 }
 
-// The smallest real case: brain.ply simplified, a few specimens, low sampling level.
-TEST(CorrespondenceBenchmark, MeasuresRunAndTheThinPlateSplineOnTheBrain) {
+// Issue 17 on the benchmark's smallest real case (brain.ply simplified, 3 specimens, sampling
+// level 4, 6 and 30 landmarks): the measurement itself, then `run` with the group-wise refinement
+// (settings.refinement) closer to the truth than the landmark thin-plate spline + closest point at
+// both landmark counts, every landmark exact and no fold. Without the refinement it is not
+// (recorded). The kernel is the nearest-neighbour rule (the selection's 30-landmark shootings
+// would double the test's time; it is measured by the benchmark program).
+TEST(CorrespondenceBenchmark, RefinedRunBeatsTheThinPlateSplineOnTheBrain) {
   const fs::path brain = sharedDataFile("conformal-benchmark/brain.ply", MORPHOSPHERE_SOURCE_DIR);
   if (brain.empty()) GTEST_SKIP() << "../shared/data/conformal-benchmark/brain.ply is absent";
-  if (underAddressSanitizer()) GTEST_SKIP() << "a whole `run` of 3 specimens is too slow under ASan";
+  if (underAddressSanitizer()) GTEST_SKIP() << "two whole `run`s of 3 specimens are too slow under ASan";
   const BenchmarkCase smallest = smallestBenchmarkCase();
   const CorrespondencePopulation population = makePopulation(readMesh(brain), smallest.population);
   for (const PopulationSpecimen& specimen : population.specimens) {
     EXPECT_EQ(findSelfIntersections(specimen.surface).intersectingPairs, 0) << specimen.id;
     EXPECT_EQ(checkTopology(specimen.surface).genus, std::optional<int>(0)) << specimen.id;
   }
-  const CorrespondenceBenchmarkResult result = measureCorrespondence(population, smallest.measure);
-  ASSERT_EQ(result.rows.size(), 2u);
-  EXPECT_EQ(result.samplingVertices, 642);
-  for (const LandmarkCountResult& row : result.rows) {
-    SCOPED_TRACE(std::to_string(row.landmarks) + " landmarks");
+  CorrespondenceMeasureOptions measure = smallest.measure;
+  measure.settings.kernelSelection = ProjectSettings::KernelSelection::NearestNeighbourRule;
+  const CorrespondenceBenchmarkResult plain = measureCorrespondence(population, measure);
+  ASSERT_EQ(plain.rows.size(), 2u);
+  EXPECT_EQ(plain.samplingVertices, 2562);
+  for (const LandmarkCountResult& row : plain.rows) {
+    SCOPED_TRACE(std::to_string(row.landmarks) + " landmarks, unrefined");
     EXPECT_TRUE(row.failed.empty());
     EXPECT_EQ(row.pairs, 6);
-    EXPECT_EQ(row.run.millimetres.count, 6 * 642);
+    EXPECT_EQ(row.run.millimetres.count, 6 * 2562);
     EXPECT_LE(row.maxLandmarkResidualRad, 1e-9);
     EXPECT_EQ(row.foldedTriangles, 0);
     // Errors are real distances on a 200 mm brain: positive, below a tenth of its size.
@@ -187,38 +194,23 @@ TEST(CorrespondenceBenchmark, MeasuresRunAndTheThinPlateSplineOnTheBrain) {
     }
   }
   // More landmarks constrain the TPS more: its error drops.
-  EXPECT_LT(result.rows[1].thinPlateSpline.millimetres.mean, result.rows[0].thinPlateSpline.millimetres.mean);
-  // NOTE for the kernel / refinement work (issue 17): "run beats TPS" is not asserted here, because
-  // on this branch it does not yet hold (docs/correspondence.md, "Correspondence benchmark").
-}
+  EXPECT_LT(plain.rows[1].thinPlateSpline.millimetres.mean, plain.rows[0].thinPlateSpline.millimetres.mean);
 
-// Issue 17 on the smallest case: the group-wise refinement (settings.refinement) brings `run` far
-// closer to the truth at 6 and 30 landmarks, with every landmark exact and no fold. It does not
-// yet beat TPS + closest point on this population (docs/correspondence.md, "Correspondence
-// benchmark"), so that is recorded, not asserted. The kernel is the nearest-neighbour rule in both
-// runs (the selection's 30-landmark shootings would double the test's time; it is measured by the
-// benchmark program).
-TEST(CorrespondenceBenchmark, RefinementBringsRunCloserToTheTruthOnTheBrain) {
-  const fs::path brain = sharedDataFile("conformal-benchmark/brain.ply", MORPHOSPHERE_SOURCE_DIR);
-  if (brain.empty()) GTEST_SKIP() << "../shared/data/conformal-benchmark/brain.ply is absent";
-  if (underAddressSanitizer()) GTEST_SKIP() << "two whole `run`s of 3 specimens are too slow under ASan";
-  const BenchmarkCase smallest = smallestBenchmarkCase();
-  const CorrespondencePopulation population = makePopulation(readMesh(brain), smallest.population);
-  CorrespondenceMeasureOptions measure = smallest.measure;
-  measure.settings.kernelSelection = ProjectSettings::KernelSelection::NearestNeighbourRule;
-  const CorrespondenceBenchmarkResult plain = measureCorrespondence(population, measure);
   measure.settings.refinementIterations = 3;
   const CorrespondenceBenchmarkResult refined = measureCorrespondence(population, measure);
   ASSERT_EQ(refined.rows.size(), 2u);
   for (size_t r = 0; r < refined.rows.size(); ++r) {
     const LandmarkCountResult& row = refined.rows[r];
-    SCOPED_TRACE(std::to_string(row.landmarks) + " landmarks");
+    SCOPED_TRACE(std::to_string(row.landmarks) + " landmarks, refined");
     EXPECT_TRUE(row.failed.empty());
     EXPECT_LE(row.maxLandmarkResidualRad, 1e-9);
     EXPECT_EQ(row.foldedTriangles, 0);
     EXPECT_LT(row.run.millimetres.mean, 0.75 * plain.rows[r].run.millimetres.mean);
+    EXPECT_LT(row.run.millimetres.mean, 0.8 * row.thinPlateSpline.millimetres.mean);
     RecordProperty("run_over_tps_" + std::to_string(row.landmarks) + "_landmarks",
                    std::to_string(row.run.millimetres.mean / row.thinPlateSpline.millimetres.mean));
+    RecordProperty("unrefined_run_over_tps_" + std::to_string(row.landmarks) + "_landmarks",
+                   std::to_string(plain.rows[r].run.millimetres.mean / plain.rows[r].thinPlateSpline.millimetres.mean));
   }
 }
 

@@ -58,9 +58,9 @@ TEST(SampleStages, KernelWidthIsChosenByHoldOutPredictionAndReported) {
   EXPECT_EQ(rule.kernelWidth, defaultSphereKernelWidth(rule.consensus));
 }
 
-TEST(SampleStages, RefinementLowersTheDistanceToTheTargetWithoutMovingLandmarksOrFolding) {
+TEST(SampleStages, RefinementLowersTheBendingEnergyWithoutMovingLandmarksOrFolding) {
   const fs::path root = freshFolder("refinement");
-  Project project = test::smallSample(root / "project", 4);
+  Project project = test::smallSample(root / "project", 3);  // 642 semilandmarks keep the dense energy small
   project.settings.kernelWidth = 1.0;  // the refinement is tested, not the selection
   project.settings.refinementIterations = 2;
   const CorrespondenceRun run = runCorrespondencePipeline(project, root / "out");
@@ -70,8 +70,8 @@ TEST(SampleStages, RefinementLowersTheDistanceToTheTargetWithoutMovingLandmarksO
     const nlohmann::json& r = s["refinement"];
     const std::vector<double> distances = r["distance_to_mean"].get<std::vector<double>>();
     ASSERT_EQ(distances.size(), 3u);  // the Procrustes distance to the mean, reported beside
-    // Every step lowers the distance to the group's target (refused otherwise).
-    const auto steps = r["distance_to_target"].get<std::vector<std::pair<double, double>>>();
+    // Every step lowers the bending energy against its iteration's mean (refused otherwise).
+    const auto steps = r["bending_energy"].get<std::vector<std::pair<double, double>>>();
     ASSERT_EQ(steps.size(), 2u);
     for (const auto& [before, after] : steps) EXPECT_LE(after, before) << s["id"];
     EXPECT_LT(steps.back().second, steps.front().first) << s["id"];
