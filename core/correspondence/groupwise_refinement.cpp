@@ -164,7 +164,7 @@ double BendingEnergy::operator()(const std::vector<Vec3>& fixed, const std::vect
 }
 
 BendingEnergy bendingEnergyAgainst(const std::vector<Vec3>& fixedReference, const std::vector<Vec3>& slidingReference,
-                                   double smoothing, int threads) {
+                                   double smoothing, int threads, const Progress& progress) {
   std::vector<Vec3> points = fixedReference;
   points.insert(points.end(), slidingReference.begin(), slidingReference.end());
   const int n = static_cast<int>(points.size());
@@ -184,6 +184,7 @@ BendingEnergy bendingEnergyAgainst(const std::vector<Vec3>& fixedReference, cons
   parallelForChunks(
       n, threads > 0 ? threads : hardwareThreadCount(),
       [&](std::int64_t begin, std::int64_t end, std::int64_t) {
+        progress.throwIfCancelled();  // a form of 2,600 points takes seconds
         Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(n + 4, end - begin);
         for (std::int64_t c = begin; c < end; ++c) unit(c, c - begin) = 1.0;
         energy.form.middleCols(begin, end - begin) = lu.solve(unit).topRows(n);
@@ -206,7 +207,7 @@ std::vector<size_t> commonLandmarks(const std::vector<const std::vector<std::opt
 BendingEnergy bendingEnergyAgainstMean(const RefinementMean& mean,
                                        const std::vector<const std::vector<std::optional<Vec3>>*>& landmarks,
                                        const std::vector<size_t>& common, int count, double smoothingFactor,
-                                       int threads) {
+                                       int threads, const Progress& progress) {
   if (count > static_cast<int>(mean.mean.size()))
     throw InvalidInputError("Group-wise refinement: more semilandmarks asked for than the remeshes have.");
   std::vector<Vec3> fixed;
@@ -217,7 +218,7 @@ BendingEnergy bendingEnergyAgainstMean(const RefinementMean& mean,
     fixed.push_back(sum / static_cast<double>(landmarks.size()));
   }
   const std::vector<Vec3> sliding(mean.mean.begin(), mean.mean.begin() + count);
-  return bendingEnergyAgainst(fixed, sliding, smoothingFactor * rmsRadius(sliding), threads);
+  return bendingEnergyAgainst(fixed, sliding, smoothingFactor * rmsRadius(sliding), threads, progress);
 }
 
 RefinementStep refineSpecimenStep(const TriangleMesh& surface, const std::vector<Vec3>& sphere,

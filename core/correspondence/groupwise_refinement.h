@@ -92,7 +92,7 @@ struct BendingEnergy {
   double operator()(const std::vector<Vec3>& fixed, const std::vector<Vec3>& sliding) const;
 };
 BendingEnergy bendingEnergyAgainst(const std::vector<Vec3>& fixedReference, const std::vector<Vec3>& slidingReference,
-                                   double smoothing, int threads = 0);
+                                   double smoothing, int threads = 0, const Progress& progress = {});
 
 // The landmark indices that every specimen has (the energy's fixed points).
 std::vector<size_t> commonLandmarks(const std::vector<const std::vector<std::optional<Vec3>>*>& landmarks);
@@ -103,7 +103,7 @@ std::vector<size_t> commonLandmarks(const std::vector<const std::vector<std::opt
 BendingEnergy bendingEnergyAgainstMean(const RefinementMean& mean,
                                        const std::vector<const std::vector<std::optional<Vec3>>*>& landmarks,
                                        const std::vector<size_t>& common, int count, double smoothingFactor,
-                                       int threads = 0);
+                                       int threads = 0, const Progress& progress = {});
 
 struct RefinementStep {
   bool accepted = false;

@@ -85,7 +85,7 @@ void refineSample(const std::vector<SpecimenResults*>& specimens, const Triangle
     const RefinementMean mean = refinementMean(remeshes, options.procrustesIterations);
     for (size_t i = 0; i < n; ++i) refined[i].distanceToMean.push_back(mean.distances[i]);
     // One energy from this iteration's remeshes, before any specimen moves.
-    const BendingEnergy energy = bendingEnergyAgainstMean(mean, landmarks, common, slidingCount, options.smoothing, threads);
+    const BendingEnergy energy = bendingEnergyAgainstMean(mean, landmarks, common, slidingCount, options.smoothing, threads, p);
     forEachSpecimen(static_cast<int>(n), workers, p.sub(0.2, 1.0), "refinement", [&](int i, const Progress& sp) {
       const SpecimenResults& s = *specimens[i];
       std::vector<Vec3> fixed;

@@ -6,6 +6,7 @@
 // energy itself is checked against the thin-plate spline of the shape analysis.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <random>
 
@@ -152,6 +153,16 @@ TEST(GroupwiseRefinement, BendingEnergyIsTheThinPlateSplinesAndVanishesOnAffineI
   EXPECT_NEAR(exact(fixedImage, slidingImage), spline, 1e-9 * spline);
   EXPECT_GT(smooth(fixedImage, slidingImage), 0.0);
   EXPECT_LT(smooth(fixedImage, slidingImage), exact(fixedImage, slidingImage));
+}
+
+// The form of a level-4 sampling takes seconds to build: a cancelled run stops inside it.
+TEST(GroupwiseRefinement, BuildingTheEnergyStopsWhenCancelled) {
+  const std::vector<Vec3> points = makeIcosphere(2).vertices;
+  const std::vector<Vec3> fixed(points.begin(), points.begin() + 6), sliding(points.begin() + 6, points.end());
+  std::atomic<bool> cancel{true};
+  EXPECT_THROW(bendingEnergyAgainst(fixed, sliding, 0.1, 2, Progress(nullptr, &cancel)), CancelledError);
+  cancel = false;
+  EXPECT_EQ(bendingEnergyAgainst(fixed, sliding, 0.1, 2, Progress(nullptr, &cancel)).form.rows(), 162);
 }
 
 TEST(GroupwiseRefinement, MeanOfCongruentRemeshesIsThemAndTheirDistanceIsZero) {

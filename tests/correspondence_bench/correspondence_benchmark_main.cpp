@@ -122,19 +122,26 @@ int main(int argc, char** argv) {
     }
     std::string scales;
     for (const double s : population.deformation.scales) scales += (scales.empty() ? "" : " / ") + std::to_string(s).substr(0, 5);
+    const std::string refinement = measure.settings.refinementIterations > 0
+                                       ? "refinement " + std::to_string(measure.settings.refinementIterations) + " iterations"
+                                       : "no refinement";
     char header[1024];
     std::snprintf(header, sizeof header,
                   "Population: %d specimens from `%s` simplified to %d vertices (seed %llu): linear part I + A "
                   "(|A_ij| <= %.2f), then Gaussian-bump fields of widths %s x the diagonal, %d bumps each, "
                   "Lipschitz %.2f each; each specimen remeshed independently (edge length x 1 +- %.2f). "
-                  "`run` at sampling level %d (%d semilandmarks), kernel width %s; %d ordered pairs; "
+                  "`run` at sampling level %d (%d semilandmarks), kernel width %s (%s), %s; %d ordered pairs; "
                   "size = mean bounding-box diagonal %.1f mm.\n\n",
                   result.specimens, basePath.filename().string().c_str(), result.baseVertices,
                   static_cast<unsigned long long>(population.seed), population.deformation.affineStrength,
                   scales.c_str(), population.deformation.bumpsPerScale, population.deformation.lipschitzPerScale,
                   population.edgeJitter, result.samplingLevel, result.samplingVertices,
                   measure.settings.kernelWidth ? "as set" : "by default",
-                  result.rows.empty() ? 0 : result.rows.front().pairs, result.sizeDiagonal);
+                  measure.settings.kernelWidth ? "settings.kernel_width"
+                  : measure.settings.kernelSelection == ProjectSettings::KernelSelection::NearestNeighbourRule
+                      ? "nearest_neighbour_rule"
+                      : "cross_validation",
+                  refinement.c_str(), result.rows.empty() ? 0 : result.rows.front().pairs, result.sizeDiagonal);
     const std::string block = std::string(header) + correspondenceTable(result);
     std::cout << block;
     if (!doc.empty()) writeTableIntoDoc(doc, block);
