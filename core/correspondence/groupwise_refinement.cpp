@@ -149,12 +149,6 @@ void flowSlidingField(const SlidingField& field, double scale, int steps, std::v
     }
 }
 
-double rmsDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  double sum = 0.0;
-  for (size_t q = 0; q < a.size(); ++q) sum += (a[q] - b[q]).squaredNorm();
-  return std::sqrt(sum / std::max<size_t>(1, a.size()));
-}
-
 double BendingEnergy::operator()(const std::vector<Vec3>& fixed, const std::vector<Vec3>& sliding) const {
   const int n = static_cast<int>(form.rows());
   Eigen::MatrixX3d y(n, 3);

@@ -116,9 +116,6 @@ struct RefinementStep {
   SphereFoldReport folds;            // of the step: h(M) -> h'(M)
 };
 
-// RMS distance between corresponding points.
-double rmsDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b);
-
 // One step of a specimen (steps 2-3 above). `sphere` is h(M) of `surface`, `remesh` its current
 // remesh on `samplingSphere` (whose first vertices are the energy's semilandmarks), `landmarks`
 // the specimen's landmarks of the energy's fixed points (3D), `basis` from makeSlidingField.

@@ -110,6 +110,13 @@ int icosphereTriangleCount(int level) {
   return 20 * (1 << (2 * level));
 }
 
+int icosphereLevelOfVertexCount(int vertexCount) {
+  for (int level = 0; level <= kMaxIcosphereLevel; ++level)
+    if (icosphereVertexCount(level) == vertexCount) return level;
+  throw InvalidInputError(std::to_string(vertexCount) + " vertices is not the vertex count of an icosphere of level 0.." +
+                          std::to_string(kMaxIcosphereLevel) + ".");
+}
+
 TriangleMesh makeIcosphere(int level) {
   checkLevel(level);
   TriangleMesh mesh = makeIcosahedron();

@@ -21,6 +21,8 @@ constexpr int kMaxIcosphereLevel = 8;
 int icosphereVertexCount(int level);
 // 20 * 4^level. Throws InvalidInputError outside 0..8.
 int icosphereTriangleCount(int level);
+// The level whose icosphere has `vertexCount` vertices. Throws InvalidInputError for any other count.
+int icosphereLevelOfVertexCount(int vertexCount);
 
 // Throws InvalidInputError when level is outside 0..kMaxIcosphereLevel.
 TriangleMesh makeIcosphere(int level);

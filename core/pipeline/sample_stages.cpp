@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "core/correspondence/sphere_geometry.h"
-#include "core/common/parallel_for.h"
 #include "core/mesh/icosphere.h"
 #include "core/mesh/surface_point.h"
 #include "core/pipeline/parallel_specimens.h"
@@ -60,7 +59,7 @@ void refineSample(const std::vector<SpecimenResults*>& specimens, const Triangle
   options.iterations = iterations;
   // The semilandmarks of the energy are a level of the sampling sphere (its first vertices), and
   // the field's centres stay coarser than them (at least 4x fewer).
-  const int samplingLevel = static_cast<int>(std::lround(std::log((samplingSphere.vertexCount() - 2) / 10.0) / std::log(4.0)));
+  const int samplingLevel = icosphereLevelOfVertexCount(samplingSphere.vertexCount());
   const int slidingLevel = std::min(options.slidingLevel, samplingLevel);
   const int slidingCount = icosphereVertexCount(slidingLevel);
   options.basisLevel = std::max(0, std::min(options.basisLevel, slidingLevel - 1));
@@ -76,7 +75,6 @@ void refineSample(const std::vector<SpecimenResults*>& specimens, const Triangle
   std::vector<const std::vector<std::optional<Vec3>>*> landmarks(n);
   for (size_t i = 0; i < n; ++i) landmarks[i] = &specimens[i]->input.landmarkPositions;
   const std::vector<size_t> common = commonLandmarks(landmarks);
-  const int threads = workers > 0 ? workers : hardwareThreadCount();
   std::vector<const std::vector<Vec3>*> remeshes(n);
   for (size_t i = 0; i < n; ++i) remeshes[i] = &refined[i].remesh.remesh.vertices;
   for (int iteration = 0; iteration < iterations; ++iteration) {
@@ -85,7 +83,7 @@ void refineSample(const std::vector<SpecimenResults*>& specimens, const Triangle
     const RefinementMean mean = refinementMean(remeshes, options.procrustesIterations);
     for (size_t i = 0; i < n; ++i) refined[i].distanceToMean.push_back(mean.distances[i]);
     // One energy from this iteration's remeshes, before any specimen moves.
-    const BendingEnergy energy = bendingEnergyAgainstMean(mean, landmarks, common, slidingCount, options.smoothing, threads, p);
+    const BendingEnergy energy = bendingEnergyAgainstMean(mean, landmarks, common, slidingCount, options.smoothing, workers, p);
     forEachSpecimen(static_cast<int>(n), workers, p.sub(0.2, 1.0), "refinement", [&](int i, const Progress& sp) {
       const SpecimenResults& s = *specimens[i];
       std::vector<Vec3> fixed;

@@ -20,6 +20,13 @@
 namespace ms {
 namespace {
 
+// RMS distance between corresponding points.
+double rmsDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double sum = 0.0;
+  for (size_t q = 0; q < a.size(); ++q) sum += (a[q] - b[q]).squaredNorm();
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
 // A closed surface with features to slide on: the icosphere pushed out by smooth bumps.
 TriangleMesh bumpySurface(int level) {
   TriangleMesh mesh = makeIcosphere(level);

@@ -35,6 +35,9 @@ TEST(Icosphere, CountsFollowTheClosedForm) {
   }
   EXPECT_EQ(ms::icosphereVertexCount(7), 163842);
   EXPECT_EQ(ms::icosphereVertexCount(8), 655362);
+  for (int level = 0; level <= ms::kMaxIcosphereLevel; ++level)
+    EXPECT_EQ(ms::icosphereLevelOfVertexCount(ms::icosphereVertexCount(level)), level);
+  EXPECT_THROW(ms::icosphereLevelOfVertexCount(163841), ms::InvalidInputError);
 }
 
 TEST(Icosphere, RejectsLevelsOutsideTheRange) {
