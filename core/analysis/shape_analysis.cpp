@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "core/analysis/group_means.h"
@@ -12,6 +13,7 @@
 
 #include "core/common/errors.h"
 #include "core/common/parallel_for.h"
+#include "core/io/mesh_io.h"
 #include "core/mesh/triangle_bvh.h"
 
 namespace ms {
@@ -27,9 +29,8 @@ std::string specimenLabel(const ShapeAnalysisInput& input, std::size_t i) {
   return "specimen " + std::to_string(i + 1) + " ('" + input.ids[i] + "')";
 }
 
-void validate(const ShapeAnalysisInput& input) {
+void validateRemeshesInMemory(const ShapeAnalysisInput& input) {
   const std::size_t n = input.remeshes.size();
-  if (n == 0) throw InvalidInputError("Shape analysis needs at least one specimen.");
   if (input.ids.size() != n || input.groups.size() != n) {
     throw InvalidInputError("Shape analysis: " + std::to_string(n) + " remeshes but " + std::to_string(input.ids.size()) +
                             " ids and " + std::to_string(input.groups.size()) + " groups.");
@@ -47,7 +48,28 @@ void validate(const ShapeAnalysisInput& input) {
                               specimenLabel(input, 0) + "; all remeshes must share one connectivity.");
     }
   }
-  requireClosedOrientedConnectivity(first.triangles, first.vertexCount(), "The shared remesh connectivity");
+}
+
+void validateStreamedRemeshes(const ShapeAnalysisInput& input) {
+  if (!input.remeshes.empty())
+    throw InvalidInputError("Shape analysis: the input has both remeshes in memory and streamed remeshes; give one.");
+  if (input.groups.size() != input.ids.size()) {
+    throw InvalidInputError("Shape analysis: " + std::to_string(input.ids.size()) + " ids but " +
+                            std::to_string(input.groups.size()) + " groups.");
+  }
+  if (!input.streamed->positions) throw InvalidInputError("Shape analysis: the streamed remeshes have no reader.");
+}
+
+void validate(const ShapeAnalysisInput& input) {
+  if (input.specimenCount() == 0 && input.remeshes.empty())
+    throw InvalidInputError("Shape analysis needs at least one specimen.");
+  if (input.streamed) {
+    validateStreamedRemeshes(input);
+  } else {
+    validateRemeshesInMemory(input);
+  }
+  const std::size_t n = input.specimenCount();
+  requireClosedOrientedConnectivity(input.sharedTriangles(), input.sharedVertexCount(), "The shared remesh connectivity");
   if (!input.landmarks.empty()) {
     if (input.landmarks.size() != n) {
       throw InvalidInputError("Shape analysis: landmarks are given for " + std::to_string(input.landmarks.size()) +
@@ -61,6 +83,16 @@ void validate(const ShapeAnalysisInput& input) {
       }
     }
   }
+}
+
+std::vector<Vec3> readStreamedPositions(const ShapeAnalysisInput& input, std::size_t i) {
+  std::vector<Vec3> positions = input.streamed->positions(i);
+  if (static_cast<int>(positions.size()) != input.streamed->vertexCount) {
+    throw InvalidInputError("Shape analysis: " + specimenLabel(input, i) + " has " + std::to_string(positions.size()) +
+                            " vertices, the shared connectivity " + std::to_string(input.streamed->vertexCount) +
+                            "; all remeshes must share one connectivity.");
+  }
+  return positions;
 }
 
 MeanShape makeMean(const std::string& name, const std::vector<int>& members, const ShapeAnalysisResult& result) {
@@ -122,6 +154,41 @@ GroupComparison compareGroups(const ComparePair& pair, const ShapeAnalysisResult
 
 }  // namespace
 
+const std::vector<Triangle>& ShapeAnalysisInput::sharedTriangles() const {
+  if (streamed) return streamed->triangles;
+  if (remeshes.empty()) throw InvalidInputError("Shape analysis needs at least one specimen.");
+  return remeshes.front().triangles;
+}
+
+int ShapeAnalysisInput::sharedVertexCount() const {
+  if (streamed) return streamed->vertexCount;
+  if (remeshes.empty()) throw InvalidInputError("Shape analysis needs at least one specimen.");
+  return remeshes.front().vertexCount();
+}
+
+StreamedRemeshes streamRemeshFiles(std::vector<std::filesystem::path> files) {
+  if (files.empty()) throw InvalidInputError("Shape analysis needs at least one remesh file.");
+  TriangleMesh first = readPly(files.front());
+  auto shared = std::make_shared<const std::vector<Triangle>>(first.triangles);
+  StreamedRemeshes streamed;
+  streamed.triangles = std::move(first.triangles);
+  streamed.vertexCount = first.vertexCount();
+  const int vertexCount = streamed.vertexCount;
+  const std::string firstName = files.front().string();
+  streamed.positions = [files = std::move(files), shared, vertexCount, firstName](std::size_t i) {
+    const std::filesystem::path& file = files.at(i);
+    TriangleMesh mesh = readPly(file);
+    if (mesh.vertexCount() != vertexCount || mesh.triangles != *shared) {
+      throw InvalidInputError("Shape analysis: " + file.string() + " has " + std::to_string(mesh.vertexCount()) +
+                              " vertices and " + std::to_string(mesh.triangleCount()) + " triangles, not the " +
+                              std::to_string(vertexCount) + " vertices and " + std::to_string(shared->size()) +
+                              " triangles of " + firstName + "; all remeshes must share one connectivity.");
+    }
+    return std::move(mesh.vertices);
+  };
+  return streamed;
+}
+
 ShapeAnalysisResult analyzeShapes(const ShapeAnalysisInput& input, const ShapeAnalysisOptions& options,
                                   const Progress& progress) {
   const Clock::time_point start = Clock::now();
@@ -132,21 +199,29 @@ ShapeAnalysisResult analyzeShapes(const ShapeAnalysisInput& input, const ShapeAn
   result.ids = input.ids;
   result.groups = input.groups;
   result.landmarkNames = input.landmarkNames;
-  result.triangles = input.remeshes.front().triangles;
+  result.triangles = input.sharedTriangles();
   result.pcShapeStandardDeviations = options.pcShapeStandardDeviations;
   result.timings.validation = secondsSince(stageStart);
-  const std::size_t n = input.remeshes.size();
+  const std::size_t n = input.specimenCount();
 
-  // 1. Unit volume.
+  // 1. Unit volume (streamed remeshes are read here, once each, and only the scaled copy is kept).
   stageStart = Clock::now();
   std::vector<std::vector<Vec3>> configurations(n);
   result.scaling.resize(n);
   progress.step(0.0, "Shape analysis: unit volume");
   parallelFor(static_cast<std::int64_t>(n), options.threads, [&](std::int64_t i) {
     progress.throwIfCancelled();
-    const UnitVolumeScaling s = unitVolumeScaling(input.remeshes[i].vertices, result.triangles, specimenLabel(input, i));
+    std::vector<Vec3> streamed;
+    if (input.streamed) streamed = readStreamedPositions(input, i);
+    const std::vector<Vec3>& positions = input.streamed ? streamed : input.remeshes[i].vertices;
+    const UnitVolumeScaling s = unitVolumeScaling(positions, result.triangles, specimenLabel(input, i));
     result.scaling[i] = {s.volume, s.scale};
-    configurations[i] = scaled(input.remeshes[i].vertices, s.scale);
+    if (input.streamed) {
+      for (Vec3& p : streamed) p *= s.scale;
+      configurations[i] = std::move(streamed);
+    } else {
+      configurations[i] = scaled(positions, s.scale);
+    }
   }, 1);
   result.timings.scaling = secondsSince(stageStart);
 

@@ -10,6 +10,7 @@
 //      from-mean (thin_plate_spline.h) and its closest-point distance to the to-mean (surface_distance.h).
 // See docs/analysis.md for equations, sign conventions and output files.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,10 +32,22 @@ struct ComparePair {
   std::string to;
 };
 
+// The remeshes of a study too large to hold twice, read one specimen at a time: the analysis asks
+// for each specimen's positions once (from up to `threads` threads at once) and keeps only its
+// unit-volume copy, so 500 level-7 specimens need one 2 GB copy instead of two.
+struct StreamedRemeshes {
+  std::vector<Triangle> triangles;  // the shared connectivity (closed, outward)
+  int vertexCount = 0;
+  // Specimen i's positions (vertexCount of them); may throw, e.g. a file error that names the file.
+  std::function<std::vector<Vec3>(std::size_t specimen)> positions;
+};
+
 struct ShapeAnalysisInput {
   // Consistent remeshes (closed, outward, one connectivity). remeshes[0].triangles is the shared
   // triangle list; every other remesh's triangles must equal it or be empty (saves memory).
+  // Empty when `streamed` is set.
   std::vector<TriangleMesh> remeshes;
+  std::optional<StreamedRemeshes> streamed;  // instead of remeshes
   std::vector<std::string> ids;     // one per specimen, used in CSV rows and the report
   std::vector<std::string> groups;  // one per specimen; "" = no group (still in the grand mean and PCA)
   std::vector<std::string> landmarkNames;  // template order
@@ -43,7 +56,16 @@ struct ShapeAnalysisInput {
   std::vector<std::vector<std::optional<Vec3>>> landmarks;
   // Groups to compare; default (nullopt): the first two groups in the order the specimens list them.
   std::optional<ComparePair> compare;
+
+  std::size_t specimenCount() const { return ids.size(); }
+  const std::vector<Triangle>& sharedTriangles() const;
+  int sharedVertexCount() const;
 };
+
+// Streams the remesh files (PLY, as remesh/<id>.ply of a results folder), in this order. Each must
+// have the first file's vertex count and triangles, else InvalidInputError names the file; the
+// first file is read once here for the connectivity.
+StreamedRemeshes streamRemeshFiles(std::vector<std::filesystem::path> files);
 
 struct ShapeAnalysisOptions {
   double pcShapeStandardDeviations = 2.0;  // k: PC shapes are mean ± k·√λ·v

@@ -161,10 +161,10 @@ std::string groupFileStem(const std::string& group) {
 
 void writeShapeAnalysisOutputs(const std::filesystem::path& dir, const ShapeAnalysisInput& input,
                                const ShapeAnalysisResult& result, int threads) {
-  if (result.ids.size() != input.remeshes.size() || result.procrustes.aligned.size() != result.ids.size()) {
+  if (result.ids.size() != input.specimenCount() || result.procrustes.aligned.size() != result.ids.size()) {
     throw InvalidInputError("writeShapeAnalysisOutputs: the result does not belong to this input (" +
                             std::to_string(result.ids.size()) + " analysed specimens, " +
-                            std::to_string(input.remeshes.size()) + " in the input).");
+                            std::to_string(input.specimenCount()) + " in the input).");
   }
   // File names first: refuse collisions before anything is written.
   std::set<std::string> stems = {"all"};

@@ -101,15 +101,17 @@ std::vector<const SpecimenResults*> ProjectResults::corresponded() const {
 ShapeAnalysisInput ProjectResults::shapeAnalysisInput(const ProjectSettings& settings) const {
   ShapeAnalysisInput input;
   input.landmarkNames = landmarkNames;
-  for (const SpecimenResults* specimen : corresponded()) {
+  const std::vector<const SpecimenResults*> list = corresponded();
+  for (const SpecimenResults* specimen : list) {
     input.ids.push_back(specimen->entry.id);
     input.groups.push_back(specimen->entry.group);
     input.landmarks.push_back(specimen->input.landmarkPositions);
-    TriangleMesh remesh;
-    remesh.vertices = specimen->outputRemesh().remesh.vertices;
-    // Every remesh shares the icosphere's triangles: keep one copy (see ShapeAnalysisInput).
-    if (input.remeshes.empty()) remesh.triangles = specimen->outputRemesh().remesh.triangles;
-    input.remeshes.push_back(std::move(remesh));
+  }
+  // Streamed from the remeshes held here, one copy at a time (they share the icosphere's triangles).
+  if (!list.empty()) {
+    const TriangleMesh& first = list.front()->outputRemesh().remesh;
+    input.streamed = StreamedRemeshes{first.triangles, first.vertexCount(),
+                                      [list](std::size_t i) { return list.at(i)->outputRemesh().remesh.vertices; }};
   }
   setComparison(input, settings);
   return input;

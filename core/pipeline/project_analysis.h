@@ -87,7 +87,8 @@ struct ProjectResults {
   bool complete() const { return skipped.empty() && failed.empty(); }
   // The specimens in the output (corresponded()), project order.
   std::vector<const SpecimenResults*> corresponded() const;
-  // The shape analysis' input: the corresponded remeshes, groups and landmarks (one triangle list).
+  // The shape analysis' input: groups, landmarks, and the corresponded remeshes streamed from these
+  // results (so it reads them, and must be used while they stay as they are).
   ShapeAnalysisInput shapeAnalysisInput(const ProjectSettings& settings) const;
 };
 

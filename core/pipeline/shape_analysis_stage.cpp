@@ -11,11 +11,12 @@ ShapeAnalysisInput shapeAnalysisInput(const CorrespondenceRun& run, const Projec
     input.ids.push_back(specimen.id);
     input.groups.push_back(specimen.group);
     input.landmarks.push_back(specimen.landmarks);
-    TriangleMesh remesh;
-    remesh.vertices = specimen.remesh.vertices;
-    // Every remesh shares the icosphere's triangles: keep one copy (see ShapeAnalysisInput).
-    if (input.remeshes.empty()) remesh.triangles = specimen.remesh.triangles;
-    input.remeshes.push_back(std::move(remesh));
+  }
+  // Streamed from the run's remeshes, one copy at a time (they share the icosphere's triangles).
+  if (!run.specimens.empty()) {
+    const TriangleMesh& first = run.specimens.front().remesh;
+    input.streamed = StreamedRemeshes{first.triangles, first.vertexCount(),
+                                      [&run](std::size_t i) { return run.specimens.at(i).remesh.vertices; }};
   }
   setComparison(input, settings);
   return input;

@@ -12,7 +12,8 @@ namespace ms {
 // order the specimens list them.
 AnalysisStage shapeAnalysisStage(const ProjectSettings& settings, const ShapeAnalysisOptions& options = {});
 
-// The analysis input of a finished correspondence run (remeshes, groups, landmarks).
+// The analysis input of a finished correspondence run (groups, landmarks, and the remeshes streamed
+// from `run`, which must outlive its use).
 ShapeAnalysisInput shapeAnalysisInput(const CorrespondenceRun& run, const ProjectSettings& settings);
 
 // input.compare from settings.compare (InvalidInputError when only one of from / to is set).

@@ -9,6 +9,7 @@
 #include "core/analysis/shape_analysis.h"
 #include "core/analysis/unit_volume.h"
 #include "core/common/errors.h"
+#include "core/io/mesh_io.h"
 
 namespace ms {
 namespace {
@@ -178,6 +179,76 @@ TEST(ShapeAnalysis, RefusesInconsistentInput) {
   bad = good;
   for (Vec3& p : bad.remeshes[2].vertices) p.x() = -p.x();  // mirrored: inward-oriented
   EXPECT_THROW(analyzeShapes(bad), InvalidInputError);
+}
+
+// The remesh files of a sample, written in double precision (so they hold the same numbers).
+std::vector<std::filesystem::path> writeRemeshFiles(const ShapeAnalysisInput& input, const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(MORPHOSPHERE_BINARY_DIR) / "test_output" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::vector<std::filesystem::path> files;
+  for (std::size_t i = 0; i < input.remeshes.size(); ++i) {
+    files.push_back(dir / (input.ids[i] + ".ply"));
+    writePly(files.back(), TriangleMesh{input.remeshes[i].vertices, input.remeshes.front().triangles});
+  }
+  return files;
+}
+
+TEST(ShapeAnalysis, StreamedRemeshFilesGiveTheSameBitsAsRemeshesInMemory) {
+  const ShapeAnalysisInput inMemory = twoGroupSample(3, 13);
+  ShapeAnalysisInput streamed = inMemory;
+  streamed.remeshes.clear();
+  streamed.streamed = streamRemeshFiles(writeRemeshFiles(inMemory, "streamed_remeshes"));
+  const ShapeAnalysisResult a = analyzeShapes(inMemory);
+  const ShapeAnalysisResult b = analyzeShapes(streamed);
+  for (std::size_t i = 0; i < inMemory.remeshes.size(); ++i) EXPECT_EQ(a.scaling[i].scale, b.scaling[i].scale);
+  EXPECT_EQ(a.procrustes.aligned, b.procrustes.aligned);
+  EXPECT_EQ(a.pca.eigenvalues, b.pca.eigenvalues);
+  EXPECT_TRUE(a.pca.scores == b.pca.scores);
+  EXPECT_EQ(a.grandMean.positions, b.grandMean.positions);
+  ASSERT_TRUE(a.comparison && b.comparison);
+  EXPECT_EQ(a.comparison->fields.logAreaRatio, b.comparison->fields.logAreaRatio);
+  EXPECT_EQ(a.comparison->tpsToTarget.mean, b.comparison->tpsToTarget.mean);
+}
+
+TEST(ShapeAnalysis, StreamedRemeshesNameTheFileOrSpecimenThatDoesNotFit) {
+  const ShapeAnalysisInput inMemory = twoGroupSample(2, 17);
+  std::vector<std::filesystem::path> files = writeRemeshFiles(inMemory, "streamed_remeshes_bad");
+  ShapeAnalysisInput streamed = inMemory;
+  streamed.remeshes.clear();
+  auto messageOf = [&]() -> std::string {
+    try {
+      analyzeShapes(streamed);
+    } catch (const InvalidInputError& error) {
+      return error.what();
+    }
+    return "no error";
+  };
+  // A file with other triangles (one flipped) than the first.
+  TriangleMesh flipped{inMemory.remeshes[2].vertices, inMemory.remeshes.front().triangles};
+  std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
+  writePly(files[2], flipped);
+  streamed.streamed = streamRemeshFiles(files);
+  EXPECT_NE(messageOf().find(files[2].string()), std::string::npos) << messageOf();
+  // A missing file: the reader's own error, which names it.
+  files[2] = files[2].parent_path() / "absent.ply";
+  streamed.streamed = streamRemeshFiles(files);
+  try {
+    analyzeShapes(streamed);
+    ADD_FAILURE() << "a missing remesh file was not reported";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("absent.ply"), std::string::npos) << error.what();
+  }
+  // A reader that returns too few positions: the specimen is named.
+  streamed.streamed->positions = [&](std::size_t i) {
+    std::vector<Vec3> positions = inMemory.remeshes[i].vertices;
+    if (i == 1) positions.pop_back();
+    return positions;
+  };
+  EXPECT_NE(messageOf().find("specimen 2 ('specimen_1')"), std::string::npos) << messageOf();
+  // Both kinds of input at once is refused rather than one silently ignored.
+  streamed.remeshes = inMemory.remeshes;
+  EXPECT_NE(messageOf().find("both"), std::string::npos) << messageOf();
 }
 
 TEST(ShapeAnalysis, GivesTheSameBitsOnOneOrSeveralThreads) {
