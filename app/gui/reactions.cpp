@@ -53,7 +53,7 @@ StandardViewReaction::StandardViewReaction(QAction* action, AppContext& context,
     : ContextAction(action, context), view_(view) {}
 
 void StandardViewReaction::onTriggered() {
-  context().scene.view().setStandardView(view_);
+  context().specimenView.setStandardView(view_);
   context().scene.refresh();
 }
 

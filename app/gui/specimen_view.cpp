@@ -128,6 +128,11 @@ void SpecimenView::fitCamera() {
   }
 }
 
+void SpecimenView::setStandardView(viz::StandardView view) {
+  cameraTouched_ = true;
+  scene_.view().setStandardView(view);
+}
+
 void SpecimenView::showReport() {
   if (const Specimen* s = currentSpecimen(document_, selection_)) {
     report_.setHtml(checkReportHtml(*s));
@@ -159,11 +164,14 @@ void SpecimenView::setShowEdges(bool show) {
 
 void SpecimenView::setColorBy(const std::string& field) {
   colorBy_ = field;
+  // A camera the user has not moved is fitted again: the colour bar comes (or goes) with the
+  // colouring, and the fit keeps its side of the view free.
   if (const ShownSurface* surface = currentShownSurface()) {
     applyColorBy(surface->id, currentSpecimen(document_, selection_)->scalars);
+    if (!cameraTouched_) fitCamera();
     scene_.refresh();
   } else {
-    show(/*fitCamera=*/false);
+    show(/*fitCamera=*/!cameraTouched_);
   }
   emit colorByChanged();
 }

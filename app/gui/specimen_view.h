@@ -37,6 +37,8 @@ public:
   // The current specimen's canonical lateral view (View > Reset Camera). It stays framed as the
   // view changes size (docks opening, the window resized) until the user turns or zooms.
   void fitCamera();
+  // A standard view (View menu): a camera the user chose, kept as the view changes size or colour.
+  void setStandardView(viz::StandardView view);
 
   // Edges and colour change the shown surface in place (no new upload of a large mesh), or come
   // with the next show().

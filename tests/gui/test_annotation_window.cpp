@@ -452,7 +452,7 @@ TEST(AnnotationWindow, ColourByAndEdgesChangeTheShownSurface) {
   };
   QAction* heightEntry = entry(QStringLiteral("height"));
   ASSERT_NE(heightEntry, nullptr) << "the field is offered under View > Colour By";
-  window.scene().view().setStandardView(ms::viz::StandardView::PlusX);  // the equator (height 1) in the middle
+  window.specimenView().setStandardView(ms::viz::StandardView::PlusX);  // the equator (height 1) in the middle
   const auto [solidRed, solidBlue] = middle();
   EXPECT_GT(solidRed, solidBlue) << "the solid surface is a warm grey";
   heightEntry->trigger();

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/common/errors.h"
@@ -105,12 +107,15 @@ bool uniformNeighbourhood(const RgbImage& image, int x, int y) {
   return true;
 }
 
-void expectPickingMatchesTheImage(double pixelRatio) {
+void expectPickingMatchesTheImage(double pixelRatio, const Vec2& windowCentre = Vec2::Zero()) {
   TriangleColouredSphere scene;
   const int width = 240;
   const int height = 180;
   scene.view.setDevicePixelRatio(pixelRatio);
   scene.view.setViewportSize(width, height);  // device pixels
+  ms::viz::CameraPose pose = scene.view.camera();
+  pose.windowCentre = windowCentre;
+  scene.view.setCamera(pose);
   const RgbImage image = scene.view.renderImage(width, height);
   int checked = 0;
   int background = 0;
@@ -154,6 +159,13 @@ TEST(ScenePicking, PickedTriangleIsTheOneDrawnUnderThePixel) {
 TEST(ScenePicking, LogicalPixelsAreScaledByTheDevicePixelRatio) {
   REQUIRE_DISPLAY();
   expectPickingMatchesTheImage(2.0);
+}
+
+// A fit that keeps the scalar bar's side free draws the focal point off the middle: picking and
+// worldToDisplay follow the shifted frustum.
+TEST(ScenePicking, FollowsAWindowCentreOffTheMiddle) {
+  REQUIRE_DISPLAY();
+  expectPickingMatchesTheImage(1.0, Vec2(0.3, -0.15));
 }
 
 TEST(ScenePicking, FrontMostSurfaceWinsAndRaysAreUnit) {
@@ -205,6 +217,63 @@ TEST(SceneCamera, FittingPresetsAndRotationAxes) {
   EXPECT_LT((view.camera().position - other.position).norm(), 1e-12);
   EXPECT_THROW(view.setCameraFitting(Vec3(0, 0, 1), Vec3(0, 0, 2)), ms::InvalidInputError);
   EXPECT_THROW(view.setDevicePixelRatio(0.0), ms::InvalidInputError);
+}
+
+// Columns [first, last] where `a` differs from `b` (an image, or a colour everywhere) by more than
+// `threshold`, over rows [top, bottom).
+template <typename Reference>
+std::pair<int, int> differingColumns(const RgbImage& a, const Reference& b, int top, int bottom, int threshold) {
+  int first = a.width, last = -1;
+  for (int y = top; y < bottom; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      std::array<int, 3> other{};
+      if constexpr (std::is_same_v<Reference, RgbImage>) {
+        other = pixel(b, x, y);
+      } else {
+        other = b;
+      }
+      if (difference(pixel(a, x, y), other) > threshold) {
+        first = std::min(first, x);
+        last = std::max(last, x);
+      }
+    }
+  }
+  return {first, last};
+}
+
+// A fitted camera leaves the scalar bar's side free where the centred scene would reach under the
+// bar (narrow, square and small views), and keeps the scene centred where it would not (a wide
+// view: figures keep their layout).
+TEST(SceneCamera, AFitKeepsTheScalarBarsSideFreeWhereTheSceneWouldReachUnderIt) {
+  REQUIRE_DISPLAY();
+  const Rgb green{0.0, 1.0, 0.0};  // far from every viridis colour, lit or not
+  for (const auto& [width, height] : std::vector<std::pair<int, int>>{{360, 640}, {600, 600}, {240, 180}, {1600, 900}}) {
+    SCOPED_TRACE(std::to_string(width) + " x " + std::to_string(height));
+    SceneView view;
+    view.setBackground(green);
+    view.setOrientationAxesVisible(false);
+    view.setViewportSize(width, height);
+    const ms::TriangleMesh sphere = ms::makeIcosphere(3);
+    const auto id = view.addSurface(sphere);
+    ms::viz::ScalarColoring coloring;
+    coloring.name = "height";
+    for (const Vec3& v : sphere.vertices) coloring.values.push_back(v.z());
+    view.setScalars(id, coloring);
+    view.setCameraFitting(Vec3(1, 0, 0), Vec3(0, 0, 1));
+    const RgbImage withBar = view.renderImage(width, height);
+    coloring.showScalarBar = false;
+    view.setScalars(id, coloring);  // the camera stays
+    const RgbImage plain = view.renderImage(width, height);
+    const auto [surfaceLeft, surfaceRight] = differingColumns(plain, bytes(green), 0, height, 40);
+    // The bar and its tick labels, below its title (the bar's box spans 14-80 % of the height from the bottom).
+    const auto [barLeft, barRight] = differingColumns(withBar, plain, height * 22 / 100, height * 84 / 100, 40);
+    ASSERT_GE(surfaceRight, 0);
+    ASSERT_GE(barRight, 0);
+    EXPECT_LT(surfaceRight, barLeft) << "the surface reaches under the scalar bar";
+    EXPECT_GT(surfaceRight - surfaceLeft, std::min(width, height) / 3) << "the surface is not shrunk away";
+    const bool wide = width == 1600;
+    EXPECT_EQ(view.camera().windowCentre.x() == 0.0, wide) << "centred only where it already cleared the bar";
+  }
 }
 
 int leftEdge(const RgbImage& image, int row) {

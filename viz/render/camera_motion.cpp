@@ -18,8 +18,13 @@ Vec3 toVec(const double* v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 
-void fitCamera(vtkCamera& camera, const BoundingBox& box, double aspect) {
-  const double narrow = aspect > 0.0 && aspect < 1.0 ? aspect : 1.0;  // horizontal extent / vertical
+void fitCamera(vtkCamera& camera, const BoundingBox& box, double aspect, double reservedRight) {
+  const double reserved = std::clamp(reservedRight, 0.0, 0.9);
+  const double usableAspect = aspect > 0.0 ? aspect * (1.0 - reserved) : 1.0;
+  const double narrow = std::min(usableAspect, 1.0);  // horizontal extent / vertical
+  // vtkCamera draws the focal point at x = -c in normalized device coordinates for window centre c:
+  // the middle of the free part [-1, 1 - 2 reserved].
+  camera.SetWindowCenter(reserved, 0.0);
   const Vec3 centre = 0.5 * (box.min + box.max);
   const double radius = std::max(0.5 * box.diagonal(), 1e-9);
   Vec3 direction = toVec(camera.GetDirectionOfProjection());  // from camera to focal point
@@ -36,7 +41,7 @@ void fitCamera(vtkCamera& camera, const BoundingBox& box, double aspect) {
   camera.SetClippingRange(std::max(distance - 2 * radius, 1e-3 * distance), distance + 2 * radius);
 }
 
-void placeCamera(vtkCamera& camera, const BoundingBox& box, StandardView view, double aspect) {
+void placeCamera(vtkCamera& camera, const BoundingBox& box, StandardView view, double aspect, double reservedRight) {
   Vec3 fromCentre(0, 0, 1);
   Vec3 up(0, 1, 0);
   switch (view) {
@@ -48,17 +53,18 @@ void placeCamera(vtkCamera& camera, const BoundingBox& box, StandardView view, d
     case StandardView::MinusZ: fromCentre = {0, 0, -1}; up = {0, 1, 0}; break;
     case StandardView::Isometric: fromCentre = Vec3(1, -1, 1).normalized(); up = {0, 0, 1}; break;
   }
-  placeCamera(camera, box, fromCentre, up, aspect);
+  placeCamera(camera, box, fromCentre, up, aspect, reservedRight);
 }
 
-void placeCamera(vtkCamera& camera, const BoundingBox& box, const Vec3& fromCentre, const Vec3& up, double aspect) {
+void placeCamera(vtkCamera& camera, const BoundingBox& box, const Vec3& fromCentre, const Vec3& up, double aspect,
+                 double reservedRight) {
   const Vec3 centre = 0.5 * (box.min + box.max);
   const Vec3 position = centre + fromCentre;
   const Vec3 orthogonalUp = (up - up.dot(fromCentre) * fromCentre).normalized();
   camera.SetFocalPoint(centre.data());
   camera.SetPosition(position.data());
   camera.SetViewUp(orthogonalUp.data());
-  fitCamera(camera, box, aspect);
+  fitCamera(camera, box, aspect, reservedRight);
 }
 
 void rotateCamera(vtkCamera& camera, int dx, int dy, int width, int height) {

@@ -24,7 +24,26 @@ constexpr double kBarBottom = 0.14;
 constexpr double kBarHeight = 0.66;
 constexpr double kTitleRight = 0.975;
 
+int tickFontSizeFor(int height) { return std::max(11, static_cast<int>(std::lround(0.025 * height))); }
+
+// The colour bar's own width and its box's (the bar and the tick labels left of it), sized from
+// the font so that nothing is clipped at the image edge: labels like "-0.500" are about 3.6 em wide.
+double barPixelsFor(int height) { return std::max(12.0, 0.032 * height); }
+double barBoxPixelsFor(int height) { return barPixelsFor(height) + 4.2 * tickFontSizeFor(height); }
+
 }  // namespace
+
+double scalarBarLeftPixels(int width, int height) { return kTitleRight * width - barBoxPixelsFor(height); }
+
+double scalarBarReservation(const SceneContent& content, int width, int height) {
+  if (!showsScalarBar(content) || width < 1 || height < 1) return 0.0;
+  // A gap of 2 % of the width between the scene and the bar's labels.
+  const double freeRight = scalarBarLeftPixels(width, height) - 0.02 * width;
+  // A fit puts the scene's bounding sphere within the smaller of the two half-extents.
+  const double centredRight = 0.5 * width + 0.5 * std::min(width, height);
+  if (centredRight <= freeRight) return 0.0;
+  return std::clamp(1.0 - freeRight / width, 0.0, 0.5);
+}
 
 void RendererProps::adaptToImage(const SceneContent& content, int width, int height) {
   // Sizes are stated for a 1000-pixel-high image and scale with the height, never below legible.
@@ -47,8 +66,7 @@ void RendererProps::adaptToImage(const SceneContent& content, int width, int hei
   }
   labelOffset_ = labelSize / 2;
   const int titleSize = std::max(13, static_cast<int>(std::lround(0.03 * height)));
-  const int tickSize = std::max(11, static_cast<int>(std::lround(0.025 * height)));
-  tickFontSize_ = tickSize;
+  const int tickSize = tickFontSizeFor(height);
   for (const auto& prop : scalarBar_.props) {
     if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
       bar->GetLabelTextProperty()->SetFontSize(tickSize);
@@ -147,11 +165,9 @@ void RendererProps::placeOverlays(int fullWidth, int fullHeight, int x0, int y0,
   barBox_.reset();
   for (const auto& prop : scalarBar_.props) {
     if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
-      // The box holds the colour bar and the tick labels left of it, sized from the font so that
-      // nothing is clipped at the image edge: labels like "-0.500" are about 3.6 em wide.
-      const double barPixels = std::max(12.0, 0.032 * fullHeight);
-      const double boxPixels = barPixels + 4.2 * tickFontSize_;
-      const double left = kTitleRight - boxPixels / fullWidth;
+      const double barPixels = barPixelsFor(fullHeight);
+      const double boxPixels = barBoxPixelsFor(fullHeight);
+      const double left = scalarBarLeftPixels(fullWidth, fullHeight) / fullWidth;
       bar->GetPositionCoordinate()->SetValue(toTileX(left), toTileY(kBarBottom));
       bar->SetWidth(boxPixels / tileWidth);
       bar->SetHeight(kBarHeight * fullHeight / tileHeight);

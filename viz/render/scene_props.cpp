@@ -248,6 +248,8 @@ std::vector<vtkSmartPointer<vtkProp>> scalarBarProps(const SceneContent& content
 
 }  // namespace
 
+bool showsScalarBar(const SceneContent& content) { return scalarBarSurface(content) != nullptr; }
+
 std::optional<BoundingBox> sceneBounds(const SceneContent& content) {
   std::optional<BoundingBox> result;
   auto include = [&result](const Vec3& p) {

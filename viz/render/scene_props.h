@@ -126,6 +126,15 @@ vtkSmartPointer<vtkLookupTable> lookupTable(ColorMap map, double minimum, double
 // Bounds of the visible surfaces, lines, arrows and the landmarks; nullopt when the scene is empty.
 std::optional<BoundingBox> sceneBounds(const SceneContent& content);
 
+// Whether the scene shows a scalar bar (a visible surface coloured by a field that asks for one).
+bool showsScalarBar(const SceneContent& content);
+// The left edge, in pixels from the image's left, of the scalar bar's box (tick labels and bar) in
+// an image of this size: the bar and its fonts are sized from the height, its right end from the width.
+double scalarBarLeftPixels(int width, int height);
+// The fraction of the width on the right that a fit keeps free of the scene (0 when the scene,
+// centred, already clears the scalar bar; never more than half the width).
+double scalarBarReservation(const SceneContent& content, int width, int height);
+
 // Text drawn over `content`'s background: dark on light backgrounds, light on dark ones.
 Rgb textColorFor(const SceneContent& content);
 
@@ -171,7 +180,6 @@ private:
   Built scalarBar_;
   unsigned scalarBarKey_ = 0;  // content.scalarBarVersion it was built for
   bool lightsAdded_ = false;
-  int tickFontSize_ = 12;
   int labelOffset_ = 8;
   std::vector<std::pair<vtkActor*, double>> ribbonWidths_;  // line ribbons' widths in pixels (adaptToImage)
   std::vector<bool> labelShown_;  // per label actor, from the last placeLabels

@@ -105,6 +105,9 @@ struct CameraPose {
   Vec3 focalPoint = Vec3::Zero();
   Vec3 viewUp = Vec3(0, 1, 0);
   double viewAngleDegrees = 30.0;  // vertical
+  // The focal point is drawn at normalized device coordinates -windowCentre (0: the middle). A fit
+  // moves it left of the middle when the scalar bar's box would otherwise cover the scene.
+  Vec2 windowCentre = Vec2::Zero();
 };
 
 // Camera placements looking at the scene centre from the named side (+X: camera on the +X axis).

@@ -10,11 +10,13 @@ namespace ms::viz {
 using detail::toVec;
 
 void SceneView::resetCamera() {
-  if (const auto bounds = detail::sceneBounds(impl_->content)) detail::fitCamera(*impl_->camera, *bounds, impl_->aspect());
+  if (const auto bounds = detail::sceneBounds(impl_->content))
+    detail::fitCamera(*impl_->camera, *bounds, impl_->aspect(), impl_->scalarBarReservation());
 }
 
 void SceneView::setStandardView(StandardView view) {
-  if (const auto bounds = detail::sceneBounds(impl_->content)) detail::placeCamera(*impl_->camera, *bounds, view, impl_->aspect());
+  if (const auto bounds = detail::sceneBounds(impl_->content))
+    detail::placeCamera(*impl_->camera, *bounds, view, impl_->aspect(), impl_->scalarBarReservation());
 }
 
 CameraPose SceneView::camera() const {
@@ -23,6 +25,8 @@ CameraPose SceneView::camera() const {
   pose.focalPoint = toVec(impl_->camera->GetFocalPoint());
   pose.viewUp = toVec(impl_->camera->GetViewUp());
   pose.viewAngleDegrees = impl_->camera->GetViewAngle();
+  const double* centre = impl_->camera->GetWindowCenter();
+  pose.windowCentre = Vec2(centre[0], centre[1]);
   return pose;
 }
 
@@ -30,14 +34,15 @@ void SceneView::setCamera(const CameraPose& pose) {
   const Vec3 direction = pose.focalPoint - pose.position;
   if (!pose.position.allFinite() || !pose.focalPoint.allFinite() || !pose.viewUp.allFinite() ||
       !(direction.norm() > 0.0) || !(direction.normalized().cross(pose.viewUp).norm() > 1e-9) ||
-      !(pose.viewAngleDegrees > 0.0 && pose.viewAngleDegrees < 180.0)) {
+      !(pose.viewAngleDegrees > 0.0 && pose.viewAngleDegrees < 180.0) || !pose.windowCentre.allFinite()) {
     throw InvalidInputError("A camera needs distinct finite position and focal point, a view-up not parallel to the "
-                            "viewing direction and a view angle in (0, 180) degrees.");
+                            "viewing direction, a view angle in (0, 180) degrees and a finite window centre.");
   }
   impl_->camera->SetPosition(pose.position.data());
   impl_->camera->SetFocalPoint(pose.focalPoint.data());
   impl_->camera->SetViewUp(pose.viewUp.data());
   impl_->camera->SetViewAngle(pose.viewAngleDegrees);
+  impl_->camera->SetWindowCenter(pose.windowCentre.x(), pose.windowCentre.y());
   impl_->camera->OrthogonalizeViewUp();
   impl_->cameraPlaced = true;
 }
@@ -49,7 +54,7 @@ void SceneView::setCameraFitting(const Vec3& direction, const Vec3& up) {
   }
   const auto bounds = detail::sceneBounds(impl_->content);
   const BoundingBox box = bounds ? *bounds : BoundingBox{Vec3::Constant(-1), Vec3::Constant(1)};
-  detail::placeCamera(*impl_->camera, box, direction.normalized(), up, impl_->aspect());
+  detail::placeCamera(*impl_->camera, box, direction.normalized(), up, impl_->aspect(), impl_->scalarBarReservation());
   impl_->cameraPlaced = true;
 }
 
@@ -65,6 +70,7 @@ void SceneView::setDevicePixelRatio(double ratio) {
 void SceneView::setViewportSize(int width, int height) {
   impl_->width = std::max(width, 1);
   impl_->height = std::max(height, 1);
+  impl_->sizeKnown = true;
 }
 
 std::pair<Vec3, Vec3> SceneView::displayToWorldRay(double x, double y) const { return impl_->ray(x, y); }

@@ -79,6 +79,7 @@ struct SceneView::Impl {
   bool showAxes = false;
   int width = 1;   // viewport in device pixels
   int height = 1;
+  bool sizeKnown = false;  // set by setViewportSize (or a resize): until then fits reserve nothing
   double pixelRatio = 1.0;
 
   enum class Motion { None, Rotate, Pan, Zoom };
@@ -136,6 +137,8 @@ struct SceneView::Impl {
     return r;
   }
   double aspect() const { return static_cast<double>(width) / height; }
+  double scalarBarReservation() const { return sizeKnown ? detail::scalarBarReservation(content, width, height) : 0.0; }
+  Vec2 windowCentre() const { return {camera->GetWindowCenter()[0], camera->GetWindowCenter()[1]}; }
   double tanHalfAngle() const { return std::tan(camera->GetViewAngle() * M_PI / 360.0); }
 
   // Normalized device coordinates [-1, 1] (y up) of a logical position, and back.
@@ -145,7 +148,7 @@ struct SceneView::Impl {
     return {2.0 * dx / width - 1.0, 2.0 * dy / height - 1.0};
   }
   std::pair<Vec3, Vec3> ray(double x, double y) const {
-    const Vec2 ndc = ndcOf(x, y);
+    const Vec2 ndc = ndcOf(x, y) + windowCentre();  // the frustum spans [c - 1, c + 1] (see fitCamera)
     const Eigen::Matrix3d r = rotation();
     const Vec3 right = r.row(0).transpose();
     const Vec3 up = r.row(1).transpose();
@@ -166,12 +169,12 @@ struct SceneView::Impl {
     const Vec3 local = rotation() * (point - detail::toVec(camera->GetPosition()));  // x right, y up, z back
     if (camera->GetParallelProjection()) {
       const double scale = camera->GetParallelScale();
-      return Vec2(local.x() / (scale * aspect), local.y() / scale);
+      return Vec2(local.x() / (scale * aspect), local.y() / scale) - windowCentre();
     }
     const double depth = -local.z();
     if (!(depth > 0.0)) return std::nullopt;
     const double t = tanHalfAngle();
-    return Vec2(local.x() / (depth * t * aspect), local.y() / (depth * t));
+    return Vec2(local.x() / (depth * t * aspect), local.y() / (depth * t)) - windowCentre();
   }
 
   // Whether no visible surface lies between the camera and `point` (beyond `tolerance` of it).

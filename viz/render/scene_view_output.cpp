@@ -53,7 +53,10 @@ std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int i
         tileCamera->SetParallelScale(camera->GetParallelScale() * fraction);
         const double centreX = 2.0 * (x0 + 0.5 * tileWidth) / imageWidth - 1.0;
         const double centreY = 2.0 * (y0 + 0.5 * tileHeight) / imageHeight - 1.0;
-        tileCamera->SetWindowCenter(centreX * imageWidth / tileWidth, centreY * imageHeight / tileHeight);
+        // The tile's middle in the full frustum, which is itself offset by the camera's window centre.
+        const double* fullCentre = camera->GetWindowCenter();
+        tileCamera->SetWindowCenter((centreX + fullCentre[0]) * imageWidth / tileWidth,
+                                    (centreY + fullCentre[1]) * imageHeight / tileHeight);
         target.renderer->SetActiveCamera(tileCamera);
         resetClippingRange(*target.renderer);
       }

@@ -81,11 +81,12 @@ void ResultsScene::fitCamera(int width, int height, int reservedRight) {
   // 25 % room: the landmark labels stand beside their points, the near side looks larger.
   const double margin = 1.25;
   const double distance = margin * std::max(half.y(), half.x() * height / usable) / tanHalf + half.z();
-  const double worldPerPixel = 2.0 * distance * tanHalf / height;  // at the focal plane
-  // The shape's centre in the middle of the usable part (the reserve on the right stays free).
-  pose.focalPoint = mid.x() * right + mid.y() * up + mid.z() * back + right * (0.5 * (width - usable) * worldPerPixel);
+  // The shape's centre in the middle of the usable part (the reserve on the right stays free), by
+  // the window centre, so that turning the camera still turns the shape about its own centre.
+  pose.focalPoint = mid.x() * right + mid.y() * up + mid.z() * back;
   pose.position = pose.focalPoint + back * distance;
   pose.viewUp = up;
+  pose.windowCentre = Vec2((width - usable) / width, 0.0);
   view_.setCamera(pose);
 }
 
