@@ -27,7 +27,7 @@ bool SpecimenView::eventFilter(QObject* watched, QEvent* event) {
   if (watched == &scene_ && type == QEvent::Resize && !cameraTouched_)
     QMetaObject::invokeMethod(this, [this] {
       if (cameraTouched_) return;
-      fitCamera();
+      refitUntouched();
       scene_.refresh();
     }, Qt::QueuedConnection);
   return QObject::eventFilter(watched, event);
@@ -94,8 +94,18 @@ void SpecimenView::applyColorBy(viz::SceneView::SurfaceId surface, const std::ve
   view.clearScalars(surface);
 }
 
+void SpecimenView::refitUntouched() {
+  if (cameraTouched_) return;
+  if (standardView_) {
+    scene_.view().setStandardView(*standardView_);
+  } else {
+    fitCamera();
+  }
+}
+
 void SpecimenView::fitCamera() {
   cameraTouched_ = false;
+  standardView_.reset();
   const Specimen* s = currentSpecimen(document_, selection_);
   if (s == nullptr || !s->mesh || s->mesh->vertices.empty()) {
     scene_.view().resetCamera();
@@ -129,7 +139,8 @@ void SpecimenView::fitCamera() {
 }
 
 void SpecimenView::setStandardView(viz::StandardView view) {
-  cameraTouched_ = true;
+  cameraTouched_ = false;
+  standardView_ = view;
   scene_.view().setStandardView(view);
 }
 
@@ -168,10 +179,11 @@ void SpecimenView::setColorBy(const std::string& field) {
   // colouring, and the fit keeps its side of the view free.
   if (const ShownSurface* surface = currentShownSurface()) {
     applyColorBy(surface->id, currentSpecimen(document_, selection_)->scalars);
-    if (!cameraTouched_) fitCamera();
+    refitUntouched();
     scene_.refresh();
   } else {
-    show(/*fitCamera=*/!cameraTouched_);
+    show(/*fitCamera=*/false);
+    refitUntouched();
   }
   emit colorByChanged();
 }

@@ -6,6 +6,7 @@
 // as the figures, turned towards superior and anterior so that no landmark sits on the outline.
 #include <QObject>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,7 +38,8 @@ public:
   // The current specimen's canonical lateral view (View > Reset Camera). It stays framed as the
   // view changes size (docks opening, the window resized) until the user turns or zooms.
   void fitCamera();
-  // A standard view (View menu): a camera the user chose, kept as the view changes size or colour.
+  // A standard view (View menu): fitted again, like the canonical view, as the view changes size or
+  // colour until the user turns or zooms.
   void setStandardView(viz::StandardView view);
 
   // Edges and colour change the shown surface in place (no new upload of a large mesh), or come
@@ -67,6 +69,8 @@ private:
   const ShownSurface* currentShownSurface() const;
   viz::SurfaceStyle surfaceStyle() const;
   void applyColorBy(viz::SceneView::SurfaceId surface, const std::vector<ScalarField>& fields);
+  // The last fit again (canonical or standard view) unless the user has turned or zoomed since.
+  void refitUntouched();
 
   ProjectDocument& document_;
   AnnotationSelection& selection_;
@@ -75,6 +79,7 @@ private:
   QLabel& meshInfo_;
   bool showEdges_ = false;
   bool cameraTouched_ = false;
+  std::optional<viz::StandardView> standardView_;  // the last fit was this standard view
   std::string colorBy_;
   ShownSurface shown_;
 };

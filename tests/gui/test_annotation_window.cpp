@@ -429,12 +429,21 @@ TEST(AnnotationWindow, ColourByAndEdgesChangeTheShownSurface) {
   window.openFiles({QString::fromStdString((folder / "field.ply").string())});
   ASSERT_TRUE(waitFor([&] { return window.scene().view().surfaceCount() > 0; }));
   ASSERT_TRUE(waitFor([&] { return !window.tasks().busy(); }));
-  // Mean red and blue of the middle of the view, which the sphere fills.
+  // Mean red and blue of the middle of the sphere as the view shows it (the fit may move it left of
+  // the view's middle, to keep the colour bar's side free).
   const auto middle = [&] {
-    const ms::viz::RgbImage image = window.scene().view().renderImage(200, 150);
+    ms::viz::SceneView& view = window.scene().view();
+    const double ratio = window.scene().devicePixelRatioF();
+    const int viewWidth = static_cast<int>(std::lround(window.scene().width() * ratio));
+    const int viewHeight = static_cast<int>(std::lround(window.scene().height() * ratio));
+    const ms::viz::RgbImage image = view.renderImage(viewWidth, viewHeight);
+    const auto centre = view.worldToDisplay(ms::Vec3::Zero());
+    EXPECT_TRUE(centre.has_value());
+    const int cx = static_cast<int>(centre.value_or(ms::Vec2(viewWidth / 2.0, viewHeight / 2.0)).x() * ratio);
+    const int cy = static_cast<int>(centre.value_or(ms::Vec2(viewWidth / 2.0, viewHeight / 2.0)).y() * ratio);
     double red = 0.0, blue = 0.0;
-    for (int y = 60; y < 90; ++y) {
-      for (int x = 85; x < 115; ++x) {
+    for (int y = cy - 15; y < cy + 15; ++y) {
+      for (int x = cx - 15; x < cx + 15; ++x) {
         red += image.at(x, y)[0];
         blue += image.at(x, y)[2];
       }
@@ -455,9 +464,12 @@ TEST(AnnotationWindow, ColourByAndEdgesChangeTheShownSurface) {
   window.specimenView().setStandardView(ms::viz::StandardView::PlusX);  // the equator (height 1) in the middle
   const auto [solidRed, solidBlue] = middle();
   EXPECT_GT(solidRed, solidBlue) << "the solid surface is a warm grey";
+  EXPECT_EQ(window.scene().view().camera().windowCentre.x(), 0.0) << "no colour bar: the sphere is centred";
   heightEntry->trigger();
   const auto [fieldRed, fieldBlue] = middle();
   EXPECT_GT(fieldBlue, fieldRed + 40) << "the middle of the height field (z = 0) is viridis teal";
+  EXPECT_GT(window.scene().view().camera().windowCentre.x(), 0.05)
+      << "the standard view is fitted again, left of the colour bar, in this narrow view";
   saveScreenshot(window, "annotation_colour_by_height.png");
   window.specimenView().setShowEdges(true);
   EXPECT_LT(middle().second, fieldBlue - 20) << "edges darken the coloured surface";
@@ -466,6 +478,7 @@ TEST(AnnotationWindow, ColourByAndEdgesChangeTheShownSurface) {
   EXPECT_NEAR(middle().second, fieldBlue, 1.0);
   window.setColorBy("");
   EXPECT_NEAR(middle().first, solidRed, 1.0);
+  EXPECT_EQ(window.scene().view().camera().windowCentre.x(), 0.0) << "the bar gone, the sphere is centred again";
   EXPECT_EQ(window.scene().view().surfaceCount(), 1);
   ASSERT_NE(entry(QStringLiteral("Solid Colour")), nullptr);
   EXPECT_TRUE(entry(QStringLiteral("Solid Colour"))->isChecked()) << "the menu's check follows the colour";
