@@ -29,6 +29,12 @@ SceneWidget::SceneWidget(QWidget* parent) : QWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
   setMinimumSize(320, 240);
+  wheelRest_.setSingleShot(true);
+  wheelRest_.setInterval(kWheelRestMilliseconds);
+  connect(&wheelRest_, &QTimer::timeout, this, [this] {
+    view_.setInteracting(false);
+    refresh();
+  });
 }
 
 SceneWidget::~SceneWidget() { view_.detachFromWindow(); }  // before Qt destroys the native window
@@ -99,6 +105,8 @@ void SceneWidget::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void SceneWidget::wheelEvent(QWheelEvent* event) {
+  view_.setInteracting(true);
+  wheelRest_.start();
   view_.wheel(event->angleDelta().y() / 120.0);  // one notch = 120 eighths of a degree
   refresh();
   event->accept();

@@ -1,6 +1,7 @@
 #pragma once
 // The 3D view: a native child window handed to the viz facade, which renders into it with its own
 // OpenGL context. Qt input is forwarded to the facade's camera; no VTK event loop, no VTK headers.
+#include <QTimer>
 #include <QWidget>
 
 #include "viz/render/scene_view.h"
@@ -36,6 +37,10 @@ private:
 
   viz::SceneView view_;
   bool attachFailed_ = false;
+  // A burst of wheel steps is a camera motion (large surfaces drawn as stand-ins) until the wheel
+  // has rested this long; then the view is drawn whole.
+  static constexpr int kWheelRestMilliseconds = 250;
+  QTimer wheelRest_;
 };
 
 }  // namespace ms::gui

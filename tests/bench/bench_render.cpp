@@ -367,6 +367,43 @@ void BM_FirstFrame2M(benchmark::State& state) {
   }
 }
 
+// A frame of a camera drag over a 2,000,000-triangle surface (the window's size, read back): drawn
+// whole (range 0), or as the stand-in the view draws while the camera moves (range 1; built before
+// the loop, on the drag's first frame). counter triangles: what was drawn.
+void BM_DragFrame2M(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  const bool standIn = state.range(0) == 1;
+  ms::viz::SceneView view;
+  view.addSurface(twoMillionTriangles());
+  view.setViewportSize(1280, 800);
+  view.setStandardView(ms::viz::StandardView::Isometric);
+  view.renderImage(1280, 800);
+  if (standIn) view.setInteracting(true);
+  view.renderImage(1280, 800);
+  for (auto _ : state) {
+    view.wheel(0.01);  // a new camera each frame
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
+  }
+  state.counters["triangles"] = static_cast<double>(view.lastDrawnSurfaceTriangles());
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The drag's first frame: the stand-in built (vertex clustering) and uploaded, then drawn.
+void BM_DragFirstFrame2M(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  for (auto _ : state) {
+    state.PauseTiming();
+    ms::viz::SceneView view;
+    view.addSurface(twoMillionTriangles());
+    view.setViewportSize(1280, 800);
+    view.renderImage(1280, 800);
+    state.ResumeTiming();
+    view.mousePress(ms::viz::MouseButton::Left, 0, 400, {});
+    view.mouseMove(4, 400);
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
+  }
+}
+
 void BM_PickTreeBuild2M(benchmark::State& state) {
   const ms::TriangleMesh& mesh = twoMillionTriangles();
   for (auto _ : state) benchmark::DoNotOptimize(ms::TriangleBvh(mesh));
@@ -404,6 +441,8 @@ BENCHMARK(BM_MorphFrame1280x800_BareVtk)->Unit(benchmark::kMillisecond)->UseReal
 BENCHMARK(BM_CameraFrame1280x800_BareVtkUnlit)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_AddSurface2M)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_FirstFrame2M)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_DragFrame2M)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DragFirstFrame2M)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_PickTreeBuild2M)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Pick2M)->Unit(benchmark::kMicrosecond);
 

@@ -573,6 +573,25 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
   clock.restart();
   window->specimenView().show(/*fitCamera=*/false);  // what turning edges off did before: the surface anew
   const double rebuilt = clock.nsecsElapsed() * 1e-9;
+  // A camera drag across the view: every frame of it draws the surface's stand-in (the first one
+  // builds it), the release draws it whole again.
+  ms::gui::SceneWidget& scene = window->scene();
+  const QPointF start(scene.width() * 0.3, scene.height() * 0.5);
+  mouse(scene, QEvent::MouseButtonPress, start, Qt::LeftButton);
+  std::vector<double> dragFrames;
+  for (int step = 1; step <= 8; ++step) {
+    clock.restart();
+    mouse(scene, QEvent::MouseMove, start + QPointF(12.0 * step, 3.0 * step), Qt::LeftButton);
+    dragFrames.push_back(clock.nsecsElapsed() * 1e-9);
+    EXPECT_LT(scene.view().lastDrawnSurfaceTriangles(), 400000u) << "drag frame " << step << " draws the stand-in";
+  }
+  clock.restart();
+  mouse(scene, QEvent::MouseButtonRelease, start + QPointF(96.0, 24.0), Qt::NoButton);
+  const double releaseFrame = clock.nsecsElapsed() * 1e-9;
+  EXPECT_EQ(scene.view().lastDrawnSurfaceTriangles(), 1310720u) << "the release draws the whole surface";
+  EXPECT_FALSE(scene.view().interacting());
+  const double firstDragFrame = dragFrames.front();
+  dragFrames.erase(dragFrames.begin());
   std::printf("[ timing ] 1,310,720 triangles, medians of %d: open to shown %.2f s (read job %.2f s, then on the GUI "
               "thread add + upload + first render %.2f s), to checked %.2f s, largest event-loop gap %.0f ms; alone: "
               "read %.2f s, topology check %.2f s, upload + first render %.2f s\n",
@@ -580,6 +599,9 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
               median(checking), median(uploading));
   std::printf("[ timing ] edges on %.0f ms, off %.0f ms (in place); the surface shown anew %.0f ms\n", 1e3 * edgesOn,
               1e3 * edgesOff, 1e3 * rebuilt);
+  std::printf("[ timing ] camera drag: first frame (stand-in built) %.0f ms, then median %.0f ms per frame; release "
+              "(whole) %.0f ms\n",
+              1e3 * firstDragFrame, 1e3 * median(dragFrames), 1e3 * releaseFrame);
   saveScreenshot(*window, "open_level8.png");
 }
 

@@ -21,6 +21,7 @@
 #include "core/common/errors.h"
 #include "core/mesh/surface_point.h"
 #include "core/mesh/icosphere.h"
+#include "tests/render/image_compare.h"
 #include "tests/render/pixel_checks.h"
 #include "tests/render/require_display.h"
 #include "tests/render/test_meshes.h"
@@ -274,6 +275,79 @@ TEST(SceneCamera, AFitKeepsTheScalarBarsSideFreeWhereTheSceneWouldReachUnderIt) 
     const bool wide = width == 1600;
     EXPECT_EQ(view.camera().windowCentre.x() == 0.0, wide) << "centred only where it already cleared the bar";
   }
+}
+
+RgbImage rgbFromRgba(const std::vector<std::uint8_t>& rgba, int width, int height) {
+  RgbImage image;
+  image.width = width;
+  image.height = height;
+  image.pixels.resize(static_cast<std::size_t>(3) * width * height);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(width) * height; ++k)
+    for (int c = 0; c < 3; ++c) image.pixels[3 * k + c] = rgba[4 * k + c];
+  return image;
+}
+
+// While the camera moves, a large surface is drawn as its vertex-clustered stand-in; the frame after
+// the motion draws it whole again, pixel for pixel as before; picking and figures always use the
+// whole surface; small surfaces and morphs are never replaced.
+TEST(SceneInteraction, ALargeSurfaceIsDrawnAsItsStandInWhileTheCameraMovesAndWholeAfter) {
+  REQUIRE_DISPLAY();
+  SceneView view;
+  view.setViewportSize(320, 240);
+  const ms::TriangleMesh sphere = ms::makeIcosphere(5);  // 20,480 triangles
+  const auto id = view.addSurface(sphere);
+  ms::viz::ScalarColoring coloring;
+  coloring.name = "height";
+  coloring.showScalarBar = false;
+  for (const Vec3& v : sphere.vertices) coloring.values.push_back(v.z());
+  view.setScalars(id, coloring);
+  ms::TriangleMesh small = ms::makeIcosphere(2);  // 320 triangles, beside it
+  for (Vec3& p : small.vertices) p = 0.3 * p + Vec3(1.3, 0.0, 0.0);
+  view.addSurface(small);
+  view.setInteractionStandIns(10000, 2000);
+  view.setCameraFitting(Vec3(0.3, -1.0, 0.4), Vec3(0, 0, 1));
+  const RgbImage whole = view.renderImage(320, 240);
+  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 20480u + 320u);
+
+  view.mousePress(ms::viz::MouseButton::Left, 160, 120, {});
+  EXPECT_TRUE(view.interacting());
+  const RgbImage coarse = view.renderImage(320, 240);
+  const std::size_t moving = view.lastDrawnSurfaceTriangles();
+  EXPECT_GT(moving, 320u + 1000u);
+  EXPECT_LT(moving, 320u + 4000u) << "the large surface is drawn as a stand-in of about 2,000 triangles";
+  const std::filesystem::path artifacts = std::filesystem::path(MORPHOSPHERE_BINARY_DIR) / "test-artifacts" / "render";
+  std::filesystem::create_directories(artifacts);
+  ms::test::writePngImage(whole, artifacts / "stand_in_whole.png");
+  ms::test::writePngImage(coarse, artifacts / "stand_in_moving.png");
+  const ms::test::ImageDifference d = ms::test::compareImages(coarse, whole, 40);
+  EXPECT_LT(d.fractionDifferent, 0.03) << "the stand-in looks like the surface (largest difference " << d.maxDifference << ")";
+  EXPECT_LT(d.meanDifference, 3.0);
+  // Picking is on the whole surface: the picked point lies on one of its triangles.
+  const auto picked = view.pick(160, 120);
+  ASSERT_TRUE(picked);
+  EXPECT_EQ(picked->surface, id);
+  EXPECT_LT((ms::evaluateSurfacePoint(sphere, picked->point) - picked->position).norm(), 1e-9);
+  // A figure exported meanwhile is whole.
+  const std::vector<std::uint8_t> figure = view.renderRgba(320, 240, false, 0);
+  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 20480u + 320u);
+  EXPECT_EQ(ms::test::compareImages(rgbFromRgba(figure, 320, 240), whole, 0).maxDifference, 0);
+
+  view.mouseRelease(ms::viz::MouseButton::Left, 160, 120);
+  EXPECT_FALSE(view.interacting());
+  EXPECT_EQ(ms::test::compareImages(view.renderImage(320, 240), whole, 0).maxDifference, 0) << "whole again";
+  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 20480u + 320u);
+
+  // A wheel burst, bracketed by setInteracting; a morphing surface is always drawn whole.
+  view.setInteracting(true);
+  view.renderImage(320, 240);
+  EXPECT_LT(view.lastDrawnSurfaceTriangles(), 320u + 4000u);
+  std::vector<Vec3> end = sphere.vertices;
+  for (Vec3& p : end) p *= 1.1;
+  view.setSurfaceMorph(id, end);
+  view.renderImage(320, 240);
+  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 20480u + 320u);
+  view.setInteracting(false);
+  EXPECT_THROW(view.setInteractionStandIns(0, 100), ms::InvalidInputError);
 }
 
 int leftEdge(const RgbImage& image, int row) {

@@ -170,6 +170,45 @@ const TriangleBvh& SurfaceLayer::pickTree() const {
   return *bvh;
 }
 
+const SurfaceStandIn* SurfaceLayer::standIn(const StandInOptions& options) const {
+  if (morph || texture != nullptr || static_cast<int>(mesh.triangles.size()) < options.minimumTriangles) return nullptr;
+  if (!standInCache) {
+    auto built = std::make_unique<SurfaceStandIn>();
+    built->clustered = clusterVertices(mesh, std::max(options.triangles, 4));
+    built->normals = clusterNormals(built->clustered, normals);
+    TriangleMesh& coarse = built->clustered.mesh;
+    vtkNew<vtkCellArray> cells;
+    for (const Triangle& t : coarse.triangles) {
+      const vtkIdType ids[3] = {t[0], t[1], t[2]};
+      cells->InsertNextCell(3, ids);
+    }
+    vtkNew<vtkPoints> points;
+    points->SetData(wrap(coarse.vertices, "Points"));
+    built->polyData = vtkSmartPointer<vtkPolyData>::New();
+    built->polyData->SetPoints(points);
+    built->polyData->SetPolys(cells);
+    built->polyData->GetPointData()->SetNormals(wrap(built->normals, "Normals"));
+    standInCache = std::move(built);
+  }
+  // The surface's scalars, averaged per cluster when they changed since.
+  auto* scalars = coloring ? vtkDoubleArray::SafeDownCast(polyData->GetPointData()->GetScalars()) : nullptr;
+  vtkPointData* standInData = standInCache->polyData->GetPointData();
+  if (!scalars) {
+    standInData->SetScalars(nullptr);
+    standInCache->scalarsTime = 0;
+  } else if (scalars->GetMTime() != standInCache->scalarsTime) {
+    const std::vector<double> values(scalars->GetPointer(0), scalars->GetPointer(0) + scalars->GetNumberOfValues());
+    const std::vector<double> means = clusterMeans(standInCache->clustered, values);
+    vtkNew<vtkDoubleArray> averaged;
+    averaged->SetName(scalars->GetName());
+    averaged->SetNumberOfValues(static_cast<vtkIdType>(means.size()));
+    std::copy(means.begin(), means.end(), averaged->GetPointer(0));
+    standInData->SetScalars(averaged);
+    standInCache->scalarsTime = scalars->GetMTime();
+  }
+  return standInCache.get();
+}
+
 const BoundingBox& SurfaceLayer::bounds() const {
   if (!box) box = boundingBox(mesh);
   return *box;

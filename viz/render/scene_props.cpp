@@ -49,14 +49,14 @@ void styleText(vtkTextProperty& text, const Rgb& color, int size, bool bold) {
   text.SetFontFamilyToArial();
 }
 
-vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(surface.polyData);
+// The mapper of a surface (or of its stand-in, drawing `polyData`).
+vtkSmartPointer<vtkPolyDataMapper> surfaceMapper(const SurfaceLayer& surface, vtkPolyData* polyData) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(polyData);
   // Surfaces are pushed back in depth a little so lines lying on them are never hidden (the lines'
   // own offset pulls them forward: see lineActor).
   mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(1.0, 1.0);
-  const bool textured = surface.texture != nullptr;
-  if (surface.coloring && !textured) {
+  if (surface.coloring && surface.texture == nullptr) {
     mapper->SetLookupTable(surface.lookup);
     mapper->UseLookupTableScalarRangeOn();  // setScalarRange changes the shared table only
     mapper->SetScalarModeToUsePointData();
@@ -67,6 +67,12 @@ vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
   } else {
     mapper->ScalarVisibilityOff();
   }
+  return mapper;
+}
+
+vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
+  const vtkSmartPointer<vtkPolyDataMapper> mapper = surfaceMapper(surface, surface.polyData);
+  const bool textured = surface.texture != nullptr;
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   vtkProperty* property = actor->GetProperty();
@@ -292,6 +298,7 @@ RendererProps::~RendererProps() {
   }
   removeAll(landmarks_);
   removeAll(scalarBar_);
+  for (auto& [id, standIn] : standIns_) renderer_.RemoveViewProp(standIn.actor);
 }
 
 void RendererProps::removeAll(Built& built) {
@@ -364,6 +371,56 @@ void RendererProps::sync(const SceneContent& content) {
   }
   if (landmarks_.version != content.landmarkVersion) replace(landmarks_, landmarkProps(content), content.landmarkVersion);
   if (scalarBar_.version != content.scalarBarVersion) replace(scalarBar_, scalarBarProps(content), content.scalarBarVersion);
+}
+
+std::size_t RendererProps::drawStandIns(const SceneContent& content, bool moving) {
+  for (auto it = standIns_.begin(); it != standIns_.end();) {
+    if (surfaces_.count(it->first) == 0) {
+      renderer_.RemoveViewProp(it->second.actor);
+      it = standIns_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  for (auto& [id, built] : surfaces_) {
+    const SurfaceLayer& layer = content.surfaces.at(id);
+    auto* actor = built.props.empty() ? nullptr : vtkActor::SafeDownCast(built.props.front());
+    if (!actor) continue;
+    const SurfaceStandIn* standIn = moving ? layer.standIn(content.standIns) : nullptr;
+    const auto existing = standIns_.find(id);
+    if (!standIn) {
+      actor->SetVisibility(true);
+      if (existing != standIns_.end()) existing->second.actor->SetVisibility(false);
+      continue;
+    }
+    if (existing == standIns_.end() || existing->second.surfaceActor.Get() != actor ||
+        existing->second.polyData.Get() != standIn->polyData.Get()) {
+      if (existing != standIns_.end()) renderer_.RemoveViewProp(existing->second.actor);
+      // The whole surface's property (colour, opacity, culling, edges, material); VTK's own
+      // lighting, since the stand-in need not be closed.
+      StandInActor entry;
+      entry.actor = vtkSmartPointer<vtkActor>::New();
+      entry.actor->SetMapper(surfaceMapper(layer, standIn->polyData));
+      entry.actor->SetProperty(actor->GetProperty());
+      entry.actor->PickableOff();
+      entry.surfaceActor = actor;
+      entry.polyData = standIn->polyData;
+      renderer_.AddViewProp(entry.actor);
+      standIns_[id] = entry;
+    }
+    standIns_[id].actor->SetVisibility(true);
+    actor->SetVisibility(false);
+  }
+  // What the renderer will draw, read back from the actors.
+  std::size_t drawn = 0;
+  for (auto& [id, built] : surfaces_) {
+    auto* actor = built.props.empty() ? nullptr : vtkActor::SafeDownCast(built.props.front());
+    if (actor && actor->GetVisibility()) drawn += content.surfaces.at(id).mesh.triangles.size();
+  }
+  for (const auto& [id, standIn] : standIns_) {
+    if (standIn.actor->GetVisibility()) drawn += static_cast<std::size_t>(standIn.polyData->GetNumberOfPolys());
+  }
+  return drawn;
 }
 
 }  // namespace ms::viz::detail

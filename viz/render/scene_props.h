@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/mesh/triangle_bvh.h"
+#include "core/mesh/vertex_clustering.h"
 #include "viz/render/line_ribbons.h"
 #include "viz/render/scene_view.h"
 
@@ -41,6 +42,22 @@ struct GpuMorph {
   // tree; pick() stays exact (the layer's own tree at the current t).
   mutable std::unique_ptr<TriangleBvh> startBvh;
   mutable std::unique_ptr<TriangleBvh> endBvh;
+};
+
+// Drawn instead of a large surface while the camera moves (SceneView::setInteracting): the surface
+// vertex-clustered (core/mesh/vertex_clustering.h), with its normals and scalars averaged per
+// cluster. Built on the first such frame, dropped with the positions.
+struct SurfaceStandIn {
+  ClusteredMesh clustered;
+  std::vector<Vec3> normals;  // wrapped by the normals array
+  vtkSmartPointer<vtkPolyData> polyData;
+  vtkMTimeType scalarsTime = 0;  // of the surface's scalars it last averaged
+};
+
+// Which surfaces get a stand-in while the camera moves, and its size (SceneView::setInteractionStandIns).
+struct StandInOptions {
+  int minimumTriangles = 400000;
+  int triangles = 120000;
 };
 
 struct SurfaceLayer {
@@ -70,9 +87,14 @@ struct SurfaceLayer {
   std::vector<const TriangleBvh*> occluderTrees() const;
   const TriangleBvh& pickTree() const;
   const BoundingBox& bounds() const;
+  // The stand-in drawn while the camera moves, its scalars brought up to date; null for a surface
+  // below options.minimumTriangles or one with a morph or a texture (always drawn whole).
+  const SurfaceStandIn* standIn(const StandInOptions& options) const;
+  mutable std::unique_ptr<SurfaceStandIn> standInCache;
   void positionsChanged() {
     bvh.reset();
     box.reset();
+    standInCache.reset();
   }
 };
 
@@ -101,6 +123,7 @@ struct SceneContent {
   LandmarkStyle landmarkStyle;
   unsigned landmarkVersion = 1;
   unsigned scalarBarVersion = 1;  // which surface has a bar, its title
+  StandInOptions standIns;
   Rgb background{0.32, 0.34, 0.43};
   std::optional<Rgb> backgroundTop;
 };
@@ -161,6 +184,9 @@ public:
   // Shows or hides every text (landmark labels, scalar bar title and tick labels).
   void setTextVisible(bool visible);
   void placeOverlays(int fullWidth, int fullHeight, int x0, int y0, int tileWidth, int tileHeight);
+  // Draws each large surface as its stand-in (moving: true) or whole (false); returns the
+  // triangles of the visible surfaces as they will be drawn.
+  std::size_t drawStandIns(const SceneContent& content, bool moving);
 
 private:
   struct Built {
@@ -174,6 +200,13 @@ private:
 
   vtkRenderer& renderer_;
   std::map<int, Built> surfaces_;
+  struct StandInActor {
+    vtkSmartPointer<vtkActor> actor;
+    // Held, so that a rebuilt surface or stand-in is never mistaken for these at the same address.
+    vtkSmartPointer<vtkActor> surfaceActor;  // the whole surface's actor whose property it shares
+    vtkSmartPointer<vtkPolyData> polyData;   // the stand-in it draws
+  };
+  std::map<int, StandInActor> standIns_;
   std::map<int, Built> lines_;
   std::map<int, Built> arrows_;
   Built landmarks_;

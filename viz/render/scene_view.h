@@ -221,6 +221,21 @@ public:
   // Solid background, or a vertical gradient from `bottom` to `top`.
   void setBackground(const Rgb& bottom, const std::optional<Rgb>& top = std::nullopt);
 
+  // --- moving the camera over a large surface --------------------------------------------------
+  // While the camera moves (a drag, from mousePress to mouseRelease, or between setInteracting(true)
+  // and setInteracting(false), e.g. around a burst of wheel steps), each surface of at least
+  // `minimumTriangles` triangles is drawn as a stand-in of about `triangles` (vertex clustering,
+  // built on the first such frame; surfaces with a morph or a texture are always drawn whole), so
+  // the view keeps up with the mouse on a scanned mesh of millions of triangles; the first frame
+  // after the motion draws it whole again. Picking and projections always use the whole surface;
+  // figures (exportFigure, exportPng, renderRgba) are always whole.
+  void setInteracting(bool interacting);
+  bool interacting() const;
+  void setInteractionStandIns(int minimumTriangles, int triangles);
+  // Triangles of the surfaces the last frame drew (render() or renderImage), stand-ins counted as
+  // drawn.
+  std::size_t lastDrawnSurfaceTriangles() const;
+
   // --- camera ----------------------------------------------------------------------------------
   void resetCamera();  // whole scene in view, keeps the viewing direction
   void setStandardView(StandardView view);

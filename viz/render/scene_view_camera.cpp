@@ -133,6 +133,21 @@ void SceneView::mouseRelease(MouseButton /*button*/, int x, int y) {
   impl_->motion = Impl::Motion::None;
 }
 
+void SceneView::setInteracting(bool interacting) { impl_->interactingExplicitly = interacting; }
+
+bool SceneView::interacting() const { return impl_->interacting(); }
+
+void SceneView::setInteractionStandIns(int minimumTriangles, int triangles) {
+  if (minimumTriangles < 1 || triangles < 4) {
+    throw InvalidInputError("Stand-ins need a positive triangle threshold and at least 4 triangles; got " +
+                            std::to_string(minimumTriangles) + " and " + std::to_string(triangles) + ".");
+  }
+  impl_->content.standIns = {minimumTriangles, triangles};
+  for (auto& [id, layer] : impl_->content.surfaces) layer.standInCache.reset();
+}
+
+std::size_t SceneView::lastDrawnSurfaceTriangles() const { return impl_->lastDrawnSurfaceTriangles; }
+
 void SceneView::wheel(double steps) { detail::zoomCamera(*impl_->camera, std::pow(1.1, steps)); }
 
 }  // namespace ms::viz

@@ -84,6 +84,9 @@ struct SceneView::Impl {
 
   enum class Motion { None, Rotate, Pan, Zoom };
   Motion motion = Motion::None;
+  bool interactingExplicitly = false;  // setInteracting
+  std::size_t lastDrawnSurfaceTriangles = 0;
+  bool interacting() const { return interactingExplicitly || motion != Motion::None; }
   int lastX = 0;
   int lastY = 0;
 
@@ -214,8 +217,10 @@ struct SceneView::Impl {
     return anchors;
   }
 
-  void syncTarget(detail::Target& target, int imageWidth, int imageHeight) {
+  // standIns: large surfaces drawn as their stand-ins (the camera is moving), else whole.
+  void syncTarget(detail::Target& target, int imageWidth, int imageHeight, bool standIns) {
     target.props->sync(content);
+    lastDrawnSurfaceTriangles = target.props->drawStandIns(content, standIns);
     target.renderer->SetActiveCamera(camera);
     resetClippingRange(*target.renderer);
     target.props->adaptToImage(content, imageWidth, imageHeight);
@@ -260,10 +265,11 @@ struct SceneView::Impl {
   }
 
   // The scene at width x height, 3 or 4 channels, rows in the given order (VTK's and the figure
-  // writers' bottom first, or images' top first); tiles no larger than tileLimit.
+  // writers' bottom first, or images' top first); tiles no larger than tileLimit; standIns: see
+  // syncTarget (figures never).
   enum class RowOrder { BottomFirst, TopFirst };
   std::vector<std::uint8_t> renderOffscreen(int imageWidth, int imageHeight, bool rgba, bool transparent, int tileLimit,
-                                            RowOrder order);
+                                            RowOrder order, bool standIns = false);
 };
 
 }  // namespace ms::viz

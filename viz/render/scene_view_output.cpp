@@ -10,7 +10,7 @@
 namespace ms::viz {
 
 std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int imageHeight, bool rgba, bool transparent,
-                                                           int tileLimit, RowOrder order) {
+                                                           int tileLimit, RowOrder order, bool standIns) {
   using Clock = std::chrono::steady_clock;
   detail::requireFigureSize(imageWidth, imageHeight);
   timings = RenderTimings{};
@@ -21,7 +21,7 @@ std::vector<std::uint8_t> SceneView::Impl::renderOffscreen(int imageWidth, int i
   const int channels = rgba ? 4 : 3;
   detail::Target& target = offscreen;
   const auto syncStart = Clock::now();
-  syncTarget(target, imageWidth, imageHeight);
+  syncTarget(target, imageWidth, imageHeight, standIns);
   timings.renderSeconds += std::chrono::duration<double>(Clock::now() - syncStart).count();
   target.renderer->SetBackgroundAlpha(transparent ? 0.0 : 1.0);
   if (transparent) target.renderer->GradientBackgroundOff();
@@ -115,7 +115,7 @@ bool SceneView::isAttached() const { return impl_->attached.window != nullptr; }
 void SceneView::render() {
   detail::Target& target = impl_->attached;
   if (!target.window) return;
-  impl_->syncTarget(target, impl_->width, impl_->height);
+  impl_->syncTarget(target, impl_->width, impl_->height, impl_->interacting());
   target.props->placeOverlays(impl_->width, impl_->height, 0, 0, impl_->width, impl_->height);
   target.props->placeLabels(impl_->content, impl_->labelAnchors(impl_->width, impl_->height), impl_->width, impl_->height, 0, 0);
   target.axes->SetDraw(impl_->showAxes);
@@ -126,7 +126,8 @@ void SceneView::render() {
 
 RgbImage SceneView::renderImage(int width, int height) const {
   RgbImage result;
-  result.pixels = impl_->renderOffscreen(width, height, false, false, 0, Impl::RowOrder::TopFirst);
+  // What the window shows: the stand-ins while the camera moves.
+  result.pixels = impl_->renderOffscreen(width, height, false, false, 0, Impl::RowOrder::TopFirst, impl_->interacting());
   result.width = width;
   result.height = height;
   return result;
@@ -174,7 +175,7 @@ void SceneView::exportFigure(const FigureOutput& out) const {
   impl_->ensureOffscreen();
   detail::Target& target = impl_->offscreen;
   target.window->SetSize(out.width, out.height);
-  impl_->syncTarget(target, out.width, out.height);
+  impl_->syncTarget(target, out.width, out.height, /*standIns=*/false);
   target.props->placeOverlays(out.width, out.height, 0, 0, out.width, out.height);
   target.props->placeLabels(impl_->content, impl_->labelAnchors(out.width, out.height), out.width, out.height, 0, 0);
   if (target.axes) target.axes->SetDraw(false);
