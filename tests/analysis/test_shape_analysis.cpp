@@ -181,6 +181,22 @@ TEST(ShapeAnalysis, RefusesInconsistentInput) {
   EXPECT_THROW(analyzeShapes(bad), InvalidInputError);
 }
 
+// Every number of two analyses, bit for bit: scales, alignment, PCA, means and the comparison.
+void expectTheSameBits(const ShapeAnalysisResult& a, const ShapeAnalysisResult& b) {
+  ASSERT_EQ(a.scaling.size(), b.scaling.size());
+  for (std::size_t i = 0; i < a.scaling.size(); ++i) EXPECT_EQ(a.scaling[i].scale, b.scaling[i].scale);
+  EXPECT_EQ(a.procrustes.aligned, b.procrustes.aligned);
+  EXPECT_EQ(a.procrustes.sumOfSquaresPerIteration, b.procrustes.sumOfSquaresPerIteration);
+  EXPECT_EQ(a.pca.eigenvalues, b.pca.eigenvalues);
+  EXPECT_TRUE(a.pca.scores == b.pca.scores);
+  EXPECT_EQ(a.pca.directions, b.pca.directions);
+  EXPECT_EQ(a.grandMean.positions, b.grandMean.positions);
+  ASSERT_TRUE(a.comparison && b.comparison);
+  EXPECT_EQ(a.comparison->fields.logAreaRatio, b.comparison->fields.logAreaRatio);
+  EXPECT_EQ(a.comparison->tpsToTarget.mean, b.comparison->tpsToTarget.mean);
+  EXPECT_EQ(a.comparison->tpsToTarget.max, b.comparison->tpsToTarget.max);
+}
+
 // The remesh files of a sample, written in double precision (so they hold the same numbers).
 std::vector<std::filesystem::path> writeRemeshFiles(const ShapeAnalysisInput& input, const std::string& name) {
   const std::filesystem::path dir = std::filesystem::path(MORPHOSPHERE_BINARY_DIR) / "test_output" / name;
@@ -199,16 +215,7 @@ TEST(ShapeAnalysis, StreamedRemeshFilesGiveTheSameBitsAsRemeshesInMemory) {
   ShapeAnalysisInput streamed = inMemory;
   streamed.remeshes.clear();
   streamed.streamed = streamRemeshFiles(writeRemeshFiles(inMemory, "streamed_remeshes"));
-  const ShapeAnalysisResult a = analyzeShapes(inMemory);
-  const ShapeAnalysisResult b = analyzeShapes(streamed);
-  for (std::size_t i = 0; i < inMemory.remeshes.size(); ++i) EXPECT_EQ(a.scaling[i].scale, b.scaling[i].scale);
-  EXPECT_EQ(a.procrustes.aligned, b.procrustes.aligned);
-  EXPECT_EQ(a.pca.eigenvalues, b.pca.eigenvalues);
-  EXPECT_TRUE(a.pca.scores == b.pca.scores);
-  EXPECT_EQ(a.grandMean.positions, b.grandMean.positions);
-  ASSERT_TRUE(a.comparison && b.comparison);
-  EXPECT_EQ(a.comparison->fields.logAreaRatio, b.comparison->fields.logAreaRatio);
-  EXPECT_EQ(a.comparison->tpsToTarget.mean, b.comparison->tpsToTarget.mean);
+  expectTheSameBits(analyzeShapes(inMemory), analyzeShapes(streamed));
 }
 
 TEST(ShapeAnalysis, StreamedRemeshesNameTheFileOrSpecimenThatDoesNotFit) {
@@ -269,16 +276,8 @@ TEST(ShapeAnalysis, GivesTheSameBitsOnOneOrSeveralThreads) {
     one.threads = 1;
     three.threads = 3;
     const ShapeAnalysisResult a = analyzeShapes(input, one);
-    const ShapeAnalysisResult b = analyzeShapes(input, three);
-    EXPECT_EQ(a.procrustes.aligned, b.procrustes.aligned) << "level " << level;
-    EXPECT_EQ(a.procrustes.sumOfSquaresPerIteration, b.procrustes.sumOfSquaresPerIteration);
-    EXPECT_EQ(a.pca.eigenvalues, b.pca.eigenvalues);
-    EXPECT_TRUE(a.pca.scores == b.pca.scores);
-    EXPECT_EQ(a.pca.directions, b.pca.directions);
-    EXPECT_EQ(a.grandMean.positions, b.grandMean.positions);
-    ASSERT_TRUE(a.comparison && b.comparison);
-    EXPECT_EQ(a.comparison->tpsToTarget.mean, b.comparison->tpsToTarget.mean);
-    EXPECT_EQ(a.comparison->tpsToTarget.max, b.comparison->tpsToTarget.max);
+    SCOPED_TRACE("level " + std::to_string(level));
+    expectTheSameBits(a, analyzeShapes(input, three));
   }
 }
 
