@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -18,8 +19,10 @@ constexpr std::int64_t kAxisCells = std::int64_t{1} << 21;
 std::uint64_t cellKey(const Vec3& p, const Vec3& origin, double cell) {
   std::uint64_t key = 0;
   for (int axis = 0; axis < 3; ++axis) {
-    const auto index = static_cast<std::int64_t>(std::floor((p[axis] - origin[axis]) / cell));
-    key = (key << 21) | static_cast<std::uint64_t>(std::clamp<std::int64_t>(index, 0, kAxisCells - 1));
+    // Clamped as a double, before the conversion: a non-finite coordinate goes to cell 0.
+    const double q = std::floor((p[axis] - origin[axis]) / cell);
+    const double index = std::isfinite(q) ? std::clamp(q, 0.0, static_cast<double>(kAxisCells - 1)) : 0.0;
+    key = (key << 21) | static_cast<std::uint64_t>(index);
   }
   return key;
 }
@@ -46,14 +49,21 @@ ClusteredMesh clusterVertices(const TriangleMesh& mesh, int targetTriangles) {
                                                    std::to_string(targetTriangles) + ".");
   if (mesh.vertices.empty() || mesh.triangles.empty()) throw InvalidInputError("Vertex clustering needs a non-empty mesh.");
   ClusteredMesh result;
-  Vec3 low = mesh.vertices.front(), high = low;
+  // The grid from the finite vertices only (a broken vertex must not spoil the others' cells).
+  Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity()), high = -low;
   for (const Vec3& p : mesh.vertices) {
+    if (!p.allFinite()) continue;
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
   }
+  if (!(low.x() <= high.x())) low = high = Vec3::Zero();
   // A closed surface of area A cut by cells of edge h occupies about A / h² cells and keeps about
   // twice as many triangles.
-  const double area = surfaceArea(mesh);
+  double area = 0.0;
+  for (int t = 0; t < mesh.triangleCount(); ++t) {
+    const double a = triangleArea(mesh, t);
+    if (std::isfinite(a)) area += a;
+  }
   const double extent = std::max((high - low).maxCoeff(), 1e-300);
   double cell = std::sqrt(std::max(area, 1e-300) / (0.5 * targetTriangles));
   cell = std::max(cell, extent / static_cast<double>(kAxisCells - 1));

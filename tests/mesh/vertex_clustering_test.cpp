@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/common/errors.h"
 #include "core/mesh/icosphere.h"
@@ -51,6 +52,11 @@ TEST(VertexClustering, RefusesATinyTargetAnEmptyMeshAndMismatchedFields) {
   const ClusteredMesh coarse = clusterVertices(sphere, 100);
   EXPECT_THROW(clusterMeans(coarse, {1.0, 2.0}), InvalidInputError);
   EXPECT_THROW(clusterNormals(coarse, {}), InvalidInputError);
+  // A non-finite vertex (a broken file) still gives a stand-in, not undefined behaviour.
+  TriangleMesh broken = makeIcosphere(3);
+  broken.vertices[5] = Vec3(std::nan(""), 0.0, std::numeric_limits<double>::infinity());
+  const ClusteredMesh stillDrawn = clusterVertices(broken, 200);
+  EXPECT_GT(stillDrawn.mesh.triangleCount(), 0);
 }
 
 }  // namespace
