@@ -337,6 +337,17 @@ TEST(SceneInteraction, ALargeSurfaceIsDrawnAsItsStandInWhileTheCameraMovesAndWho
   EXPECT_EQ(ms::test::compareImages(view.renderImage(320, 240), whole, 0).maxDifference, 0) << "whole again";
   EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 20480u + 320u);
 
+  // The mesh's edges are not drawn on its stand-in, whose triangles are not the mesh's.
+  ms::viz::SurfaceStyle edged;
+  edged.showEdges = true;
+  view.setStyle(id, edged);
+  const RgbImage withEdges = view.renderImage(320, 240);
+  EXPECT_GT(ms::test::compareImages(withEdges, whole, 40).fractionDifferent, 0.05) << "edges drawn on the whole surface";
+  view.mousePress(ms::viz::MouseButton::Left, 160, 120, {});
+  EXPECT_LT(ms::test::compareImages(view.renderImage(320, 240), whole, 40).fractionDifferent, 0.03);
+  view.mouseRelease(ms::viz::MouseButton::Left, 160, 120);
+  view.setStyle(id, {});
+
   // A wheel burst, bracketed by setInteracting; a morphing surface is always drawn whole.
   view.setInteracting(true);
   view.renderImage(320, 240);

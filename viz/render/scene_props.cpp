@@ -396,12 +396,14 @@ std::size_t RendererProps::drawStandIns(const SceneContent& content, bool moving
     if (existing == standIns_.end() || existing->second.surfaceActor.Get() != actor ||
         existing->second.polyData.Get() != standIn->polyData.Get()) {
       if (existing != standIns_.end()) renderer_.RemoveViewProp(existing->second.actor);
-      // The whole surface's property (colour, opacity, culling, edges, material); VTK's own
-      // lighting, since the stand-in need not be closed.
+      // The whole surface's property (colour, opacity, culling, material) but not its edges,
+      // which would show the stand-in's triangles as if they were the mesh's; VTK's own lighting,
+      // since the stand-in need not be closed.
       StandInActor entry;
       entry.actor = vtkSmartPointer<vtkActor>::New();
       entry.actor->SetMapper(surfaceMapper(layer, standIn->polyData));
-      entry.actor->SetProperty(actor->GetProperty());
+      entry.actor->GetProperty()->DeepCopy(actor->GetProperty());
+      entry.actor->GetProperty()->EdgeVisibilityOff();
       entry.actor->PickableOff();
       entry.surfaceActor = actor;
       entry.polyData = standIn->polyData;

@@ -203,7 +203,7 @@ private:
   struct StandInActor {
     vtkSmartPointer<vtkActor> actor;
     // Held, so that a rebuilt surface or stand-in is never mistaken for these at the same address.
-    vtkSmartPointer<vtkActor> surfaceActor;  // the whole surface's actor whose property it shares
+    vtkSmartPointer<vtkActor> surfaceActor;  // the whole surface's actor whose property it copies
     vtkSmartPointer<vtkPolyData> polyData;   // the stand-in it draws
   };
   std::map<int, StandInActor> standIns_;
