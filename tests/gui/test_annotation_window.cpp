@@ -585,6 +585,7 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
     dragFrames.push_back(clock.nsecsElapsed() * 1e-9);
     EXPECT_LT(scene.view().lastDrawnSurfaceTriangles(), 400000u) << "drag frame " << step << " draws the stand-in";
   }
+  saveScreenshot(*window, "open_level8_mid_drag.png");
   clock.restart();
   mouse(scene, QEvent::MouseButtonRelease, start + QPointF(96.0, 24.0), Qt::NoButton);
   const double releaseFrame = clock.nsecsElapsed() * 1e-9;
