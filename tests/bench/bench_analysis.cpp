@@ -77,14 +77,13 @@ private:
   std::normal_distribution<double> normal_{0.0, 1.0};  // one object: it keeps the second of each pair
 };
 
-// The input without its remeshes: ids, groups, landmarks of n specimens.
-ms::ShapeAnalysisInput describeSpecimen(ms::ShapeAnalysisInput input, int i, const std::vector<ms::Vec3>& positions) {
+// Specimen i's id, group and landmarks (not its remesh) appended to the input.
+void describeSpecimen(ms::ShapeAnalysisInput& input, int i, const std::vector<ms::Vec3>& positions) {
   std::vector<std::optional<ms::Vec3>> landmarks;
   for (int v : SampleGenerator::kLandmarkVertices) landmarks.emplace_back(positions[v]);
   input.landmarks.push_back(std::move(landmarks));
   input.ids.push_back("specimen_" + std::to_string(i));
   input.groups.push_back(i % 2 == 0 ? "A" : "B");
-  return input;
 }
 
 ms::ShapeAnalysisInput withLandmarkNames() {
@@ -101,7 +100,7 @@ ms::ShapeAnalysisInput generatedSample(int n) {
     ms::TriangleMesh mesh;
     mesh.vertices = generator.next(i % 2);
     if (i == 0) mesh.triangles = generator.sphere().triangles;  // shared connectivity, stored once
-    input = describeSpecimen(std::move(input), i, mesh.vertices);
+    describeSpecimen(input, i, mesh.vertices);
     input.remeshes.push_back(std::move(mesh));
   }
   return input;
@@ -116,7 +115,7 @@ ms::ShapeAnalysisInput writtenSample(int n, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   for (int i = 0; i < n; ++i) {
     ms::TriangleMesh mesh{generator.next(i % 2), generator.sphere().triangles};
-    input = describeSpecimen(std::move(input), i, mesh.vertices);
+    describeSpecimen(input, i, mesh.vertices);
     files.push_back(dir / (input.ids.back() + ".ply"));
     ms::writePly(files.back(), mesh);
   }

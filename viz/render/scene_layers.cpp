@@ -34,6 +34,31 @@ vtkSmartPointer<vtkDoubleArray> wrap(std::vector<Vec3>& values, const char* name
   return array;
 }
 
+// Triangles on points and normals that the VTK arrays wrap in place (the vectors must outlive it
+// and not move).
+vtkSmartPointer<vtkPolyData> wrappedSurface(std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
+                                            std::vector<Vec3>& normals) {
+  vtkNew<vtkIdTypeArray> offsets;
+  vtkNew<vtkIdTypeArray> connectivity;
+  const vtkIdType count = static_cast<vtkIdType>(triangles.size());
+  offsets->SetNumberOfValues(count + 1);
+  connectivity->SetNumberOfValues(3 * count);
+  for (vtkIdType t = 0; t < count; ++t) {
+    offsets->SetValue(t, 3 * t);
+    for (int k = 0; k < 3; ++k) connectivity->SetValue(3 * t + k, triangles[static_cast<std::size_t>(t)][k]);
+  }
+  offsets->SetValue(count, 3 * count);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  vtkNew<vtkPoints> points;
+  points->SetData(wrap(positions, "Points"));
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  polyData->SetPoints(points);
+  polyData->SetPolys(cells);
+  polyData->GetPointData()->SetNormals(wrap(normals, "Normals"));
+  return polyData;
+}
+
 // See SurfaceLayer::closedOrientation: the topology check's own edge pairing (every edge run once
 // each way, no face repeating a vertex), then the sign of the enclosed volume.
 int closedOrientation(const TriangleMesh& mesh) {
@@ -59,25 +84,7 @@ void initializeSurface(SurfaceLayer& layer, TriangleMesh mesh) {
   }
   layer.mesh = std::move(mesh);
   layer.normals = vertexNormals(layer.mesh);  // smooth shading from the core's area-weighted normals
-  vtkNew<vtkCellArray> cells;
-  {
-    vtkNew<vtkIdTypeArray> offsets;
-    vtkNew<vtkIdTypeArray> connectivity;
-    offsets->SetNumberOfValues(layer.mesh.triangleCount() + 1);
-    connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(layer.mesh.triangleCount()));
-    for (int t = 0; t < layer.mesh.triangleCount(); ++t) {
-      offsets->SetValue(t, 3 * static_cast<vtkIdType>(t));
-      for (int k = 0; k < 3; ++k) connectivity->SetValue(3 * static_cast<vtkIdType>(t) + k, layer.mesh.triangles[t][k]);
-    }
-    offsets->SetValue(layer.mesh.triangleCount(), 3 * static_cast<vtkIdType>(layer.mesh.triangleCount()));
-    cells->SetData(offsets, connectivity);
-  }
-  vtkNew<vtkPoints> points;
-  points->SetData(wrap(layer.mesh.vertices, "Points"));
-  layer.polyData = vtkSmartPointer<vtkPolyData>::New();
-  layer.polyData->SetPoints(points);
-  layer.polyData->SetPolys(cells);
-  layer.polyData->GetPointData()->SetNormals(wrap(layer.normals, "Normals"));
+  layer.polyData = wrappedSurface(layer.mesh.vertices, layer.mesh.triangles, layer.normals);
   layer.lookup = lookupTable(ColorMap::Viridis, 0.0, 1.0);
   layer.closedOrientation = closedOrientation(layer.mesh);
 }
@@ -177,17 +184,7 @@ const SurfaceStandIn* SurfaceLayer::standIn(const StandInOptions& options) const
     built->clustered = clusterVertices(mesh, std::max(options.triangles, 4));
     built->normals = clusterNormals(built->clustered, normals);
     TriangleMesh& coarse = built->clustered.mesh;
-    vtkNew<vtkCellArray> cells;
-    for (const Triangle& t : coarse.triangles) {
-      const vtkIdType ids[3] = {t[0], t[1], t[2]};
-      cells->InsertNextCell(3, ids);
-    }
-    vtkNew<vtkPoints> points;
-    points->SetData(wrap(coarse.vertices, "Points"));
-    built->polyData = vtkSmartPointer<vtkPolyData>::New();
-    built->polyData->SetPoints(points);
-    built->polyData->SetPolys(cells);
-    built->polyData->GetPointData()->SetNormals(wrap(built->normals, "Normals"));
+    built->polyData = wrappedSurface(coarse.vertices, coarse.triangles, built->normals);
     standInCache = std::move(built);
   }
   // The surface's scalars, averaged per cluster when they changed since.

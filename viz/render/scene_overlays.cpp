@@ -35,10 +35,16 @@ double barBoxPixelsFor(int height) { return barPixelsFor(height) + 4.2 * tickFon
 
 double scalarBarLeftPixels(int width, int height) { return kTitleRight * width - barBoxPixelsFor(height); }
 
-double scalarBarReservation(const SceneContent& content, int width, int height) {
+double scalarBarReservedPixels(const SceneContent& content, int width, int height) {
   if (!showsScalarBar(content) || width < 1 || height < 1) return 0.0;
-  // A gap of 2 % of the width between the scene and the bar's labels.
-  const double freeRight = scalarBarLeftPixels(width, height) - 0.02 * width;
+  // The bar's box and a gap of 2 % of the width between the scene and the bar's labels.
+  return width - (scalarBarLeftPixels(width, height) - 0.02 * width);
+}
+
+double scalarBarReservation(const SceneContent& content, int width, int height) {
+  const double reserved = scalarBarReservedPixels(content, width, height);
+  if (!(reserved > 0.0)) return 0.0;
+  const double freeRight = width - reserved;
   // A fit puts the scene's bounding sphere within the smaller of the two half-extents.
   const double centredRight = 0.5 * width + 0.5 * std::min(width, height);
   if (centredRight <= freeRight) return 0.0;

@@ -154,6 +154,8 @@ bool showsScalarBar(const SceneContent& content);
 // The left edge, in pixels from the image's left, of the scalar bar's box (tick labels and bar) in
 // an image of this size: the bar and its fonts are sized from the height, its right end from the width.
 double scalarBarLeftPixels(int width, int height);
+// The pixels on the right the scalar bar's box and its gap to the scene take (0 without a bar).
+double scalarBarReservedPixels(const SceneContent& content, int width, int height);
 // The fraction of the width on the right that a fit keeps free of the scene (0 when the scene,
 // centred, already clears the scalar bar; never more than half the width).
 double scalarBarReservation(const SceneContent& content, int width, int height);

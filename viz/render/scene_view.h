@@ -244,6 +244,10 @@ public:
   // Camera at centre + d * direction looking at the scene centre, `up` (made orthogonal) upwards,
   // the whole scene in view. Throws InvalidInputError for a zero direction or up parallel to it.
   void setCameraFitting(const Vec3& direction, const Vec3& up);
+  // The device pixels on the right of the viewport that the scalar bar's box and its gap to the
+  // scene take (0 without a bar): what the fits above keep free when the scene would reach there,
+  // for a caller that frames the scene itself.
+  double scalarBarReservedPixels() const;
   // Rows: the camera's right, up and back (towards the viewer) axes in world coordinates, so
   // cameraRotation() * p gives p in camera axes.
   Eigen::Matrix3d cameraRotation() const;

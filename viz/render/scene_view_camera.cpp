@@ -58,6 +58,10 @@ void SceneView::setCameraFitting(const Vec3& direction, const Vec3& up) {
   impl_->cameraPlaced = true;
 }
 
+double SceneView::scalarBarReservedPixels() const {
+  return detail::scalarBarReservedPixels(impl_->content, impl_->width, impl_->height);
+}
+
 Eigen::Matrix3d SceneView::cameraRotation() const { return impl_->rotation(); }
 
 void SceneView::setDevicePixelRatio(double ratio) {

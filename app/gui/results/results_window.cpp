@@ -128,9 +128,9 @@ void ResultsWindow::fitCamerasLater() {
 void ResultsWindow::fitCameras() {
   if (!mainScene_) return;
   cameraTouched_ = false;
-  // The scalar bar's box: its labels and bar (about 100 px) and the margin to the edge (2.5 %).
-  // Landmark labels stand to the right of their points: room for a name like "occipital_pole".
-  const int bar = model_->field() ? 100 + mainView_->width() / 40 : 0;
+  // The scalar bar's box, as the view sizes it (device pixels), and room for the landmark labels
+  // that stand to the right of their points (a name like "occipital_pole").
+  const int bar = static_cast<int>(std::ceil(mainView_->view().scalarBarReservedPixels() / mainView_->devicePixelRatioF()));
   const int labels = 70;
   mainScene_->fitCamera(mainView_->width(), mainView_->height(), bar + labels);
   mainView_->refresh();
