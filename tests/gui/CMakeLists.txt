@@ -21,7 +21,7 @@ add_dependencies(test_gui morphosphere)
 
 # The real main window driven in-process (and as a child process killed mid-edit).
 morphosphere_test(test_annotation_window
-  SOURCES test_annotation_window.cpp
+  SOURCES test_annotation_window.cpp test_annotation_view.cpp
   LIBS ms_gui ms_core_sample
   LABELS "app;gui")
 

@@ -1,23 +1,14 @@
 // The real main window under a display (xvfb-run), driven by simulated mouse events: open the
 // bundled sample, place a landmark by clicking where a known surface point shows, drag it, undo
-// and redo, save and reopen, and recover an edit after the program was killed (SIGKILL).
+// and redo, save and reopen, recover an edit after the program was killed (SIGKILL), and run the
+// analysis from the window (the view of a surface: test_annotation_view.cpp).
 // Screenshots of the annotation state go to <build>/test-artifacts/gui/.
 #include <gtest/gtest.h>
 
 #include <QApplication>
 #include <QAction>
-#include <QDir>
-#include <QElapsedTimer>
-#include <QMenu>
 #include <QFile>
-#include <QMouseEvent>
 #include <QProcess>
-#include <QScreen>
-#include <QStandardPaths>
-#include <QTableView>
-#include <QTextStream>
-#include <QThread>
-#include <QTimer>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -32,14 +23,11 @@
 #include "app/gui/results/results_window.h"
 #include "core/io/mesh_io.h"
 #include "core/landmarks/landmark_io.h"
-#include "core/mesh/icosphere.h"
-#include "core/topology/topology_check.h"
-#include "viz/io/mesh_loader.h"
 #include "core/pipeline/project_analysis.h"
 #include "core/common/atomic_file.h"
 #include "core/project/project.h"
 #include "core/sample/sample_project.h"
-#include "tests/common/sanitizers.h"
+#include "tests/gui/annotation_window_support.h"
 #include "tests/render/require_display.h"
 
 namespace {
@@ -48,71 +36,7 @@ namespace fs = std::filesystem;
 using ms::gui::AnnotatedPoint;
 using ms::gui::MainWindow;
 using ms::gui::PointState;
-
-char programName[] = "test_annotation_window";
-char* arguments[] = {programName, nullptr};  // argv is null-terminated
-
-// One QApplication for the process, made only when there is a display; settings and recovery
-// files go to a scratch home, not the user's.
-QApplication* application(const fs::path& home) {
-  // Never destroyed: tearing Qt down after VTK's statics at exit crashes; the process ends anyway.
-  static QApplication* app = nullptr;
-  if (app == nullptr) {
-    // A child process (the kill test) inherits its parent's scratch home: the same recovery folder.
-    if (std::getenv("MORPHOSPHERE_TEST_CHILD_DIR") == nullptr) {
-      fs::create_directories(home);
-      qputenv("XDG_CONFIG_HOME", QByteArray::fromStdString((home / "config").string()));
-      qputenv("XDG_DATA_HOME", QByteArray::fromStdString((home / "data").string()));
-      qputenv("XDG_CACHE_HOME", QByteArray::fromStdString((home / "cache").string()));  // conformal maps
-    }
-    static int argc = 1;
-    app = new QApplication(argc, arguments);
-    QApplication::setOrganizationName(QStringLiteral("MorphoSphere"));
-    QApplication::setApplicationName(QStringLiteral("MorphoSphere"));
-  }
-  return app;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("morphosphere_annotation_" + name + "_" +
-                                                       std::to_string(QCoreApplication::applicationPid()));
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
-
-// Runs the event loop until `done` or the timeout; false on timeout.
-template <typename Predicate>
-bool waitFor(Predicate done, int timeoutMs = 20000) {
-  QElapsedTimer timer;
-  timer.start();
-  while (!done()) {
-    if (timer.elapsed() > timeoutMs) return false;
-    QApplication::processEvents(QEventLoop::AllEvents, 20);
-    QThread::msleep(5);
-  }
-  return true;
-}
-
-void mouse(QWidget& widget, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
-  const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
-  QMouseEvent event(type, at, widget.mapToGlobal(at), button, buttons, Qt::NoModifier);
-  QApplication::sendEvent(&widget, &event);
-}
-
-void click(QWidget& widget, QPointF at) {
-  mouse(widget, QEvent::MouseButtonPress, at, Qt::LeftButton);
-  mouse(widget, QEvent::MouseButtonRelease, at, Qt::NoButton);
-}
-
-void saveScreenshot(MainWindow& window, const std::string& name) {
-  const fs::path folder = fs::path(MORPHOSPHERE_BINARY_DIR) / "test-artifacts" / "gui";
-  fs::create_directories(folder);
-  window.scene().refresh();
-  QApplication::processEvents();
-  const QPixmap pixmap = window.screen()->grabWindow(window.winId());
-  EXPECT_TRUE(pixmap.save(QString::fromStdString((folder / name).string()), "PNG")) << name;
-}
+using namespace ms::test::annotation;
 
 // A window on the sample project (one specimen per group, coarse meshes), opened and shown.
 struct OpenWindow {
@@ -399,211 +323,6 @@ TEST(AnnotationWindow, RunUsesUnsavedEditsAndProposesThroughTheSphere) {
   results.results().hide();  // it opened by itself after the run, over the main window
   waitFor([] { return false; }, 200);
   saveScreenshot(window, "annotation_proposed_after_run_1256x668.png");
-}
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
-
-// Not a timing assertion: a 1,310,720-triangle surface (icosphere level 8) from File > Open to the
-// surface on screen and to its topology check's report, and the largest gap of the event loop
-// meanwhile (a 10 ms heartbeat); then the phases alone (read, check, upload + first render).
-// Medians of three.
-// View > Colour By and Show Edges change the shown surface in place; the menu's check follows a
-// colour set from elsewhere (the Prepare dialog, --color-by).
-TEST(AnnotationWindow, ColourByAndEdgesChangeTheShownSurface) {
-  REQUIRE_DISPLAY();
-  const fs::path folder = scratch("colour");
-  application(folder / "home");
-  const ms::TriangleMesh sphere = ms::makeIcosphere(4);
-  ms::VertexAttributes attributes;
-  ms::ScalarField height{"height", {}};
-  for (const ms::Vec3& v : sphere.vertices) height.values.push_back(v.z() + 1.0);
-  attributes.scalars.push_back(height);
-  ms::writePly(folder / "field.ply", sphere, attributes);
-  MainWindow window(true);
-  window.resize(1000, 700);
-  window.show();
-  ASSERT_TRUE(waitFor([&] { return window.scene().view().isAttached(); }));
-  window.openFiles({QString::fromStdString((folder / "field.ply").string())});
-  ASSERT_TRUE(waitFor([&] { return window.scene().view().surfaceCount() > 0; }));
-  ASSERT_TRUE(waitFor([&] { return !window.tasks().busy(); }));
-  // Mean red and blue of the middle of the sphere as the view shows it (the fit may move it left of
-  // the view's middle, to keep the colour bar's side free).
-  const auto middle = [&] {
-    ms::viz::SceneView& view = window.scene().view();
-    const double ratio = window.scene().devicePixelRatioF();
-    const int viewWidth = static_cast<int>(std::lround(window.scene().width() * ratio));
-    const int viewHeight = static_cast<int>(std::lround(window.scene().height() * ratio));
-    const ms::viz::RgbImage image = view.renderImage(viewWidth, viewHeight);
-    const auto centre = view.worldToDisplay(ms::Vec3::Zero());
-    EXPECT_TRUE(centre.has_value());
-    const int cx = static_cast<int>(centre.value_or(ms::Vec2(viewWidth / 2.0, viewHeight / 2.0)).x() * ratio);
-    const int cy = static_cast<int>(centre.value_or(ms::Vec2(viewWidth / 2.0, viewHeight / 2.0)).y() * ratio);
-    double red = 0.0, blue = 0.0;
-    for (int y = cy - 15; y < cy + 15; ++y) {
-      for (int x = cx - 15; x < cx + 15; ++x) {
-        red += image.at(x, y)[0];
-        blue += image.at(x, y)[2];
-      }
-    }
-    return std::make_pair(red / 900.0, blue / 900.0);
-  };
-  QMenu* colourBy = nullptr;
-  for (QMenu* menu : window.findChildren<QMenu*>())
-    if (menu->title() == QStringLiteral("&Colour By")) colourBy = menu;
-  ASSERT_NE(colourBy, nullptr);
-  const auto entry = [&](const QString& text) -> QAction* {  // of the menu as it is now
-    for (QAction* action : colourBy->actions())
-      if (action->text() == text) return action;
-    return nullptr;
-  };
-  QAction* heightEntry = entry(QStringLiteral("height"));
-  ASSERT_NE(heightEntry, nullptr) << "the field is offered under View > Colour By";
-  window.specimenView().setStandardView(ms::viz::StandardView::PlusX);  // the equator (height 1) in the middle
-  const auto [solidRed, solidBlue] = middle();
-  EXPECT_GT(solidRed, solidBlue) << "the solid surface is a warm grey";
-  EXPECT_EQ(window.scene().view().camera().windowCentre.x(), 0.0) << "no colour bar: the sphere is centred";
-  heightEntry->trigger();
-  const auto [fieldRed, fieldBlue] = middle();
-  EXPECT_GT(fieldBlue, fieldRed + 40) << "the middle of the height field (z = 0) is viridis teal";
-  EXPECT_GT(window.scene().view().camera().windowCentre.x(), 0.05)
-      << "the standard view is fitted again, left of the colour bar, in this narrow view";
-  saveScreenshot(window, "annotation_colour_by_height.png");
-  window.specimenView().setShowEdges(true);
-  EXPECT_LT(middle().second, fieldBlue - 20) << "edges darken the coloured surface";
-  saveScreenshot(window, "annotation_colour_by_height_edges.png");
-  window.specimenView().setShowEdges(false);
-  EXPECT_NEAR(middle().second, fieldBlue, 1.0);
-  window.setColorBy("");
-  EXPECT_NEAR(middle().first, solidRed, 1.0);
-  EXPECT_EQ(window.scene().view().camera().windowCentre.x(), 0.0) << "the bar gone, the sphere is centred again";
-  EXPECT_EQ(window.scene().view().surfaceCount(), 1);
-  ASSERT_NE(entry(QStringLiteral("Solid Colour")), nullptr);
-  EXPECT_TRUE(entry(QStringLiteral("Solid Colour"))->isChecked()) << "the menu's check follows the colour";
-  EXPECT_FALSE(entry(QStringLiteral("height"))->isChecked());
-  fs::remove_all(folder);
-}
-
-TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
-  REQUIRE_DISPLAY();
-  const fs::path folder = scratch("big");
-  application(folder / "home");
-  const fs::path file = folder / "level8.ply";
-  ms::writePly(file, ms::makeIcosphere(8));
-  auto window = std::make_unique<MainWindow>(true);
-  window->resize(1256, 668);
-  window->show();
-  ASSERT_TRUE(waitFor([&] { return window->scene().view().isAttached(); }));
-  std::vector<double> shown, checked, gaps, reading, checking, uploading, readInWindow, applyInWindow;
-  // Under AddressSanitizer the times mean nothing: one pass checks the code paths.
-  const int runs = ms::test::underAddressSanitizer() ? 1 : 3;
-  for (int run = 0; run < runs; ++run) {
-    window->newProject();
-    QApplication::processEvents();
-    QElapsedTimer clock, beat;
-    double gap = 0.0;
-    QTimer heartbeat;
-    heartbeat.setInterval(10);
-    QObject::connect(&heartbeat, &QTimer::timeout, [&] {
-      gap = std::max(gap, beat.nsecsElapsed() * 1e-6);
-      beat.restart();
-    });
-    // In the window's own flow: the read job's result reaches the document (rows inserted), then
-    // the GUI thread adds, uploads and draws it; the job ends after that (finished).
-    double checkStarted = -1.0, readApplied = -1.0;
-    const auto onStarted = QObject::connect(&window->specimens(), &QAbstractItemModel::rowsAboutToBeInserted, [&] {
-      if (checkStarted < 0) checkStarted = clock.nsecsElapsed() * 1e-9;
-    });
-    const auto onFinished = QObject::connect(&window->tasks(), &ms::gui::TaskRunner::finished, [&] {
-      if (readApplied < 0) readApplied = clock.nsecsElapsed() * 1e-9;
-    });
-    clock.start();
-    beat.start();
-    heartbeat.start();
-    window->openFiles({QString::fromStdString(file.string())});
-    ASSERT_TRUE(waitFor([&] { return window->scene().view().surfaceCount() > 0; }, 60000));
-    shown.push_back(clock.nsecsElapsed() * 1e-9);
-    ASSERT_TRUE(waitFor([&] { return window->specimens().count() == 1 && window->specimens().specimen(0).report.has_value(); }, 60000));
-    checked.push_back(clock.nsecsElapsed() * 1e-9);
-    heartbeat.stop();
-    QObject::disconnect(onStarted);
-    QObject::disconnect(onFinished);
-    gaps.push_back(gap);
-    readInWindow.push_back(checkStarted);
-    applyInWindow.push_back(readApplied - checkStarted);
-    EXPECT_TRUE(window->specimens().specimen(0).report->validGenus0);
-    EXPECT_EQ(window->specimens().specimen(0).mesh->triangleCount(), 1310720);
-    ASSERT_TRUE(waitFor([&] { return !window->tasks().busy(); }));
-
-    clock.restart();
-    const ms::TriangleMesh read = ms::viz::loadMesh(file);
-    reading.push_back(clock.nsecsElapsed() * 1e-9);
-    clock.restart();
-    const ms::TopologyReport report = ms::checkTopology(read);
-    checking.push_back(clock.nsecsElapsed() * 1e-9);
-    ms::viz::SceneView& view = window->scene().view();
-    view.clear();
-    clock.restart();
-    view.addSurface(read);
-    window->scene().refresh();
-    uploading.push_back(clock.nsecsElapsed() * 1e-9);
-  }
-  // Edges on and off change the shown surface in place: drawn again, not added and uploaded again.
-  const auto meanBrightness = [&] {
-    const ms::viz::RgbImage image = window->scene().view().renderImage(200, 150);
-    double sum = 0.0;
-    for (int y = 50; y < 100; ++y)
-      for (int x = 75; x < 125; ++x) sum += image.at(x, y)[0] + image.at(x, y)[1] + image.at(x, y)[2];
-    return sum / (3 * 50 * 50);
-  };
-  window->specimenView().show(/*fitCamera=*/true);
-  const double solid = meanBrightness();
-  QElapsedTimer clock;
-  clock.start();
-  window->specimenView().setShowEdges(true);
-  const double edgesOn = clock.nsecsElapsed() * 1e-9;
-  EXPECT_LT(meanBrightness(), 0.8 * solid) << "edges drawn over the surface darken its middle";
-  clock.restart();
-  window->specimenView().setShowEdges(false);
-  const double edgesOff = clock.nsecsElapsed() * 1e-9;
-  EXPECT_NEAR(meanBrightness(), solid, 1.0);
-  EXPECT_EQ(window->scene().view().surfaceCount(), 1);
-  clock.restart();
-  window->specimenView().show(/*fitCamera=*/false);  // what turning edges off did before: the surface anew
-  const double rebuilt = clock.nsecsElapsed() * 1e-9;
-  // A camera drag across the view: every frame of it draws the surface's stand-in (the first one
-  // builds it), the release draws it whole again.
-  ms::gui::SceneWidget& scene = window->scene();
-  const QPointF start(scene.width() * 0.3, scene.height() * 0.5);
-  mouse(scene, QEvent::MouseButtonPress, start, Qt::LeftButton);
-  std::vector<double> dragFrames;
-  for (int step = 1; step <= 8; ++step) {
-    clock.restart();
-    mouse(scene, QEvent::MouseMove, start + QPointF(12.0 * step, 3.0 * step), Qt::LeftButton);
-    dragFrames.push_back(clock.nsecsElapsed() * 1e-9);
-    EXPECT_LT(scene.view().lastDrawnSurfaceTriangles(), 400000u) << "drag frame " << step << " draws the stand-in";
-  }
-  saveScreenshot(*window, "open_level8_mid_drag.png");
-  clock.restart();
-  mouse(scene, QEvent::MouseButtonRelease, start + QPointF(96.0, 24.0), Qt::NoButton);
-  const double releaseFrame = clock.nsecsElapsed() * 1e-9;
-  EXPECT_EQ(scene.view().lastDrawnSurfaceTriangles(), 1310720u) << "the release draws the whole surface";
-  EXPECT_FALSE(scene.view().interacting());
-  const double firstDragFrame = dragFrames.front();
-  dragFrames.erase(dragFrames.begin());
-  std::printf("[ timing ] 1,310,720 triangles, medians of %d: open to shown %.2f s (read job %.2f s, then on the GUI "
-              "thread add + upload + first render %.2f s), to checked %.2f s, largest event-loop gap %.0f ms; alone: "
-              "read %.2f s, topology check %.2f s, upload + first render %.2f s\n",
-              runs, median(shown), median(readInWindow), median(applyInWindow), median(checked), median(gaps), median(reading),
-              median(checking), median(uploading));
-  std::printf("[ timing ] edges on %.0f ms, off %.0f ms (in place); the surface shown anew %.0f ms\n", 1e3 * edgesOn,
-              1e3 * edgesOff, 1e3 * rebuilt);
-  std::printf("[ timing ] camera drag: first frame (stand-in built) %.0f ms, then median %.0f ms per frame; release "
-              "(whole) %.0f ms\n",
-              1e3 * firstDragFrame, 1e3 * median(dragFrames), 1e3 * releaseFrame);
-  saveScreenshot(*window, "open_level8.png");
 }
 
 }  // namespace

@@ -10,6 +10,9 @@
 
 namespace ms::test {
 
+// The render tests' background: a mid blue, far from the surfaces' colours and the colour maps' ends.
+inline const viz::Rgb kBackground{0.2, 0.4, 0.6};
+
 inline std::array<int, 3> bytes(const viz::Rgb& c) {
   return {static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
           static_cast<int>(std::lround(c.b * 255))};

@@ -35,7 +35,7 @@ using ms::test::pixel;
       << "got (" << (actual)[0] << "," << (actual)[1] << "," << (actual)[2] << "), expected (" << (expected)[0] \
       << "," << (expected)[1] << "," << (expected)[2] << ")"
 
-const Rgb kBackground{0.2, 0.4, 0.6};
+using ms::test::kBackground;
 
 // Columns of the middle row that are not background.
 int coveredColumnsInMiddleRow(const RgbImage& image, const std::array<int, 3>& background) {

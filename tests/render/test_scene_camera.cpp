@@ -28,15 +28,13 @@ namespace {
 
 using ms::Vec2;
 using ms::Vec3;
+using ms::test::bytes;
+using ms::test::kBackground;
+using ms::test::pixel;
 using ms::viz::ColorMap;
 using ms::viz::Rgb;
 using ms::viz::RgbImage;
 using ms::viz::SceneView;
-
-const Rgb kBackground{0.2, 0.4, 0.6};
-
-using ms::test::bytes;
-using ms::test::pixel;
 constexpr auto difference = ms::test::maxChannelDifference;
 
 // Every triangle with its own three vertices, so a per-vertex scalar can be constant per triangle.

@@ -34,7 +34,7 @@ using ms::viz::Rgb;
 using ms::viz::RgbImage;
 using ms::viz::SceneView;
 
-const Rgb kBackground{0.2, 0.4, 0.6};
+using ms::test::kBackground;
 
 using ms::test::bytes;
 using ms::test::pixel;
