@@ -14,11 +14,20 @@
 
 namespace ms::gui {
 
+// A surface made ready for the view on the loading thread, so that showing a large mesh the first
+// time leaves the window's thread only the upload and the frame. Taken by that first show; of no
+// use once `from` is no longer the specimen's mesh.
+struct PreparedForView {
+  std::weak_ptr<const TriangleMesh> from;
+  std::optional<viz::PreparedSurface> surface;
+};
+
 struct Specimen {
   std::string id;
   std::string group;
   std::filesystem::path meshPath;
   std::shared_ptr<const TriangleMesh> mesh;  // null when it could not be read
+  std::shared_ptr<PreparedForView> preparedForView;  // null: prepared when shown
   MeshReadInfo readInfo;
   std::optional<TopologyReport> report;
   std::vector<ScalarField> scalars;      // per-vertex fields stored in the mesh file (PLY properties)

@@ -35,8 +35,10 @@ void dropShownProperties(std::vector<std::string>& notes, const std::vector<Scal
   }
 }
 
-// Reads and checks one mesh; read errors land in specimen.loadError, cancellation propagates.
-void readAndCheck(Specimen& specimen, const Progress& progress, std::vector<std::string>& failures, bool check = true) {
+// Reads and checks one mesh, and prepares its view when `prepareView` (for the specimen shown
+// first); read errors land in specimen.loadError, cancellation propagates.
+void readAndCheck(Specimen& specimen, const Progress& progress, std::vector<std::string>& failures, bool check,
+                  bool prepareView) {
   try {
     progress.step(0.0, "Reading " + specimen.meshPath.filename().string());
     MeshReadInfo info;
@@ -63,6 +65,11 @@ void readAndCheck(Specimen& specimen, const Progress& progress, std::vector<std:
       specimen.report = checkTopology(*mesh, {}, progress.sub(0.4, 1.0));
     }
     specimen.mesh = std::move(mesh);
+    if (prepareView) {
+      progress.step(check ? 0.95 : 0.5, "Preparing the view of " + specimen.meshPath.filename().string());
+      specimen.preparedForView = std::make_shared<PreparedForView>(
+          PreparedForView{specimen.mesh, viz::PreparedSurface(*specimen.mesh)});
+    }
   } catch (const CancelledError&) {
     throw;
   } catch (const Error& e) {
@@ -88,7 +95,7 @@ SpecimenLoadResult loadMeshSpecimens(const std::vector<std::filesystem::path>& f
     Specimen specimen;
     specimen.id = files[i].stem().string();
     specimen.meshPath = files[i];
-    readAndCheck(specimen, progress.sub(i / n, (i + 1) / n), result.failures, checkTopology);
+    readAndCheck(specimen, progress.sub(i / n, (i + 1) / n), result.failures, checkTopology, result.specimens.empty());
     if (specimen.mesh) result.specimens.push_back(std::move(specimen));
   }
   progress.step(1.0, "Done");
@@ -116,7 +123,7 @@ SpecimenLoadResult loadSpecimenMeshes(const std::vector<SpecimenEntry>& entries,
     specimen.group = entries[i].group;
     specimen.meshPath = entries[i].mesh;
     specimen.landmarkPath = entries[i].landmarks;
-    readAndCheck(specimen, progress.sub(i / n, (i + 1) / n), result.failures);
+    readAndCheck(specimen, progress.sub(i / n, (i + 1) / n), result.failures, /*check=*/true, i == 0);
     result.specimens.push_back(std::move(specimen));
   }
   progress.step(1.0, "Done");
@@ -137,7 +144,7 @@ SpecimenLoadResult loadProjectSpecimens(const std::filesystem::path& projectFile
     specimen.meshPath = entry.mesh;
     specimen.landmarkPath = entry.landmarks;
     specimen.landmarks.resize(static_cast<size_t>(project.landmarks.size()));
-    readAndCheck(specimen, progress.sub(i / n, (i + 0.9) / n), result.failures);
+    readAndCheck(specimen, progress.sub(i / n, (i + 0.9) / n), result.failures, /*check=*/true, i == 0);
     if (specimen.mesh && !entry.landmarks.empty()) {
       try {
         specimen.landmarks = landmarksOnSurface(*specimen.mesh, loadSpecimenLandmarkList(entry, project.landmarks),

@@ -44,6 +44,25 @@ const Specimen* currentSpecimen(const ProjectDocument& document, const Annotatio
   return row >= 0 && row < document.specimens().count() ? &document.specimens().specimen(row) : nullptr;
 }
 
+// The specimen's surface into the view: the one its loading job prepared when there is one for
+// this mesh (taken, so shown once), else prepared here.
+viz::SceneView::SurfaceId addSpecimenSurface(viz::SceneView& view, const Specimen& s, const viz::SurfaceStyle& style) {
+  PreparedForView* prepared = s.preparedForView.get();
+  if (prepared != nullptr && prepared->surface && prepared->from.lock() == s.mesh) {
+    viz::PreparedSurface surface = std::move(*prepared->surface);
+    prepared->surface.reset();
+    return view.addSurface(std::move(surface), style);
+  }
+  return view.addSurface(*s.mesh, style);
+}
+
+// A prepared surface not taken by its specimen's first show is of no more use: its memory goes.
+void dropPreparedSurfaces(const SpecimenModel& specimens) {
+  for (int i = 0; i < specimens.count(); ++i) {
+    if (PreparedForView* prepared = specimens.specimen(i).preparedForView.get()) prepared->surface.reset();
+  }
+}
+
 }  // namespace
 
 void SpecimenView::show(bool fitCamera) {
@@ -57,7 +76,7 @@ void SpecimenView::show(bool fitCamera) {
   } else {
     report_.setHtml(checkReportHtml(*s));
     if (s->mesh) {
-      shown_ = {s->mesh, view.addSurface(*s->mesh, surfaceStyle())};
+      shown_ = {s->mesh, addSpecimenSurface(view, *s, surfaceStyle())};
       applyColorBy(shown_.id, s->scalars);
       if (fitCamera) this->fitCamera();
       meshInfo_.setText(tr("%1: %2 vertices, %3 triangles")
@@ -68,6 +87,7 @@ void SpecimenView::show(bool fitCamera) {
       meshInfo_.clear();
     }
   }
+  dropPreparedSurfaces(document_.specimens());
   emit sceneRebuilt();  // the landmarks go on top and render
   emit shown(s != nullptr ? selection_.specimen() : -1);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <thread>
 
 #include "core/common/errors.h"
 #include "core/mesh/closest_point_on_triangle.h"
@@ -81,10 +82,49 @@ struct TriangleBvh::Best {
   }
 };
 
-TriangleBvh::TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles) {
+// The split works on the centroids themselves, not on indices into them: the partitions touch
+// memory in order.
+struct TriangleBvh::BuildItem {
+  Vec3 centroid;
+  int triangle;
+};
+
+// items[begin, end) split at their median centroid along the axis of the centroids' largest extent
+// (ties broken by triangle index: a strict total order, so the split is unique); returns the middle.
+int TriangleBvh::splitAtMedian(std::vector<BuildItem>& items, int begin, int end) {
+  Vec3 lo = items[begin].centroid, hi = lo;
+  for (int i = begin + 1; i < end; ++i) {
+    lo = lo.cwiseMin(items[i].centroid);
+    hi = hi.cwiseMax(items[i].centroid);
+  }
+  const Vec3 extent = hi - lo;
+  int axis = 0;
+  if (extent[1] > extent[axis]) axis = 1;
+  if (extent[2] > extent[axis]) axis = 2;
+  const int middle = begin + (end - begin) / 2;
+  std::nth_element(items.begin() + begin, items.begin() + middle, items.begin() + end,
+                   [axis](const BuildItem& a, const BuildItem& b) {
+                     const double ca = a.centroid[axis];
+                     const double cb = b.centroid[axis];
+                     return ca < cb || (ca == cb && a.triangle < b.triangle);
+                   });
+  return middle;
+}
+
+namespace {
+
+// Below this many triangles a second thread costs more than it saves.
+constexpr int kParallelBuildMinimum = 200000;
+
+// How many nodes the tree of `count` triangles has: it depends on the count alone.
+int nodeCount(int count) { return count <= kLeafSize ? 1 : 1 + nodeCount(count / 2) + nodeCount(count - count / 2); }
+
+}  // namespace
+
+TriangleBvh::TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles, int threads) {
   if (triangles.empty()) throw InvalidInputError("Closest-point search needs a surface with at least one triangle.");
   const int vertexCount = static_cast<int>(vertices.size());
-  std::vector<Vec3> centroids(triangles.size());
+  std::vector<BuildItem> items(triangles.size());
   double largestCoordinate = 0.0;
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     for (int corner : triangles[t]) {
@@ -99,12 +139,29 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Tr
       }
       largestCoordinate = std::max(largestCoordinate, vertices[corner].cwiseAbs().maxCoeff());
     }
-    centroids[t] = (vertices[triangles[t][0]] + vertices[triangles[t][1]] + vertices[triangles[t][2]]) / 3.0;
+    items[t] = {(vertices[triangles[t][0]] + vertices[triangles[t][1]] + vertices[triangles[t][2]]) / 3.0, static_cast<int>(t)};
   }
-  std::vector<int> order(triangles.size());
-  for (std::size_t t = 0; t < order.size(); ++t) order[t] = static_cast<int>(t);
-  nodes_.reserve(2 * triangles.size() / kLeafSize + 2);
-  build(order, 0, static_cast<int>(order.size()), centroids);
+  const int count = static_cast<int>(items.size());
+  nodes_.reserve(static_cast<std::size_t>(nodeCount(count)));
+  if (threads > 1 && count >= kParallelBuildMinimum) {
+    // The layout of the one-thread build (pre-order): the root, its left subtree, then its right
+    // one, which is built beside the left into its own list at the indices it will have.
+    nodes_.emplace_back();
+    const int middle = splitAtMedian(items, 0, count);
+    std::vector<Node> rightNodes;
+    const int rightOffset = 1 + nodeCount(middle);
+    int right = 0;
+    std::thread rightBuilder([&] { right = build(rightNodes, rightOffset, items, middle, count); });
+    const int left = build(nodes_, 0, items, 0, middle);
+    rightBuilder.join();
+    nodes_.insert(nodes_.end(), rightNodes.begin(), rightNodes.end());
+    nodes_[0].first = left;
+    nodes_[0].right = right;
+  } else {
+    build(nodes_, 0, items, 0, count);
+  }
+  std::vector<int> order(items.size());
+  for (std::size_t slot = 0; slot < items.size(); ++slot) order[slot] = items[slot].triangle;
 
   corners_.resize(order.size());
   originalIndex_ = order;
@@ -141,36 +198,21 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Tr
 
 // Builds the subtree of order[begin, end) (median split on the widest axis of the centroids);
 // children get larger indices than their parent.
-int TriangleBvh::build(std::vector<int>& order, int begin, int end, const std::vector<Vec3>& centroids) {
-  const int index = static_cast<int>(nodes_.size());
-  nodes_.emplace_back();
+int TriangleBvh::build(std::vector<Node>& nodes, int offset, std::vector<BuildItem>& items, int begin, int end) {
+  const int local = static_cast<int>(nodes.size());
+  nodes.emplace_back();
   if (end - begin <= kLeafSize) {
-    nodes_[index].first = begin;
-    nodes_[index].count = end - begin;
-    return index;
+    nodes[local].first = begin;
+    nodes[local].count = end - begin;
+    return offset + local;
   }
-  Vec3 lo = centroids[order[begin]], hi = lo;
-  for (int i = begin + 1; i < end; ++i) {
-    lo = lo.cwiseMin(centroids[order[i]]);
-    hi = hi.cwiseMax(centroids[order[i]]);
-  }
-  const Vec3 extent = hi - lo;
-  int axis = 0;
-  if (extent[1] > extent[axis]) axis = 1;
-  if (extent[2] > extent[axis]) axis = 2;
-  const int middle = begin + (end - begin) / 2;
-  // Ties are broken by triangle index: a strict total order, so the split is unique.
-  std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end, [&](int a, int b) {
-    const double ca = centroids[a][axis];
-    const double cb = centroids[b][axis];
-    return ca < cb || (ca == cb && a < b);
-  });
-  const int left = build(order, begin, middle, centroids);
-  const int right = build(order, middle, end, centroids);
-  nodes_[index].first = left;
-  nodes_[index].right = right;
-  nodes_[index].count = 0;
-  return index;
+  const int middle = splitAtMedian(items, begin, end);
+  const int left = build(nodes, offset, items, begin, middle);
+  const int right = build(nodes, offset, items, middle, end);
+  nodes[local].first = left;
+  nodes[local].right = right;
+  nodes[local].count = 0;
+  return offset + local;
 }
 
 // Depth-first, nearer child first. A subtree is skipped when its box is farther than the best so far

@@ -27,8 +27,9 @@ class TriangleBvh {
 public:
   // Copies the geometry (the inputs may change or go away afterwards). Throws InvalidInputError for
   // an empty triangle list, a corner index out of range or a non-finite corner, naming the triangle.
-  TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles);
-  explicit TriangleBvh(const TriangleMesh& mesh) : TriangleBvh(mesh.vertices, mesh.triangles) {}
+  // threads > 1 builds the two halves of a large tree at once (the same tree as on one).
+  TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles, int threads = 1);
+  explicit TriangleBvh(const TriangleMesh& mesh, int threads = 1) : TriangleBvh(mesh.vertices, mesh.triangles, threads) {}
 
   // The exact minimum over all triangles t of |p_t - q|^2, where p_t = sum_i w_i corner_i and
   // w = closestPointOnTriangle(q, corners of t): bit for bit what a brute-force loop computes.
@@ -61,7 +62,11 @@ private:
     int right = -1;  // inner: index of the right child
   };
   struct Best;
-  int build(std::vector<int>& order, int begin, int end, const std::vector<Vec3>& centroids);  // returns the node index
+  struct BuildItem;
+  // The subtree of items[begin, end) appended to `nodes`, whose first element has index `offset`
+  // in the whole tree; returns the subtree root's index.
+  static int build(std::vector<Node>& nodes, int offset, std::vector<BuildItem>& items, int begin, int end);
+  static int splitAtMedian(std::vector<BuildItem>& items, int begin, int end);
   template <bool kLowestIndex>
   void search(const Vec3& q, int hintTriangle, Best& best) const;
 

@@ -404,9 +404,10 @@ void BM_DragFirstFrame2M(benchmark::State& state) {
   }
 }
 
+// range: threads (2: what a prepared surface uses, viz::PreparedSurface).
 void BM_PickTreeBuild2M(benchmark::State& state) {
   const ms::TriangleMesh& mesh = twoMillionTriangles();
-  for (auto _ : state) benchmark::DoNotOptimize(ms::TriangleBvh(mesh));
+  for (auto _ : state) benchmark::DoNotOptimize(ms::TriangleBvh(mesh, static_cast<int>(state.range(0))));
   state.counters["triangles"] = mesh.triangleCount();
 }
 
@@ -443,7 +444,7 @@ BENCHMARK(BM_AddSurface2M)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_FirstFrame2M)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_DragFrame2M)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DragFirstFrame2M)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
-BENCHMARK(BM_PickTreeBuild2M)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_PickTreeBuild2M)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Pick2M)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -17,6 +17,7 @@
 #include "app/gui/main_window.h"
 #include "core/io/mesh_io.h"
 #include "core/mesh/icosphere.h"
+#include "core/mesh/surface_point.h"
 #include "core/topology/topology_check.h"
 #include "tests/common/sanitizers.h"
 #include "tests/gui/annotation_window_support.h"
@@ -119,7 +120,7 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
   window->resize(1256, 668);
   window->show();
   ASSERT_TRUE(waitFor([&] { return window->scene().view().isAttached(); }));
-  std::vector<double> shown, checked, gaps, reading, checking, uploading, readInWindow, applyInWindow;
+  std::vector<double> shown, checked, gaps, reading, checking, uploading, readInWindow, applyInWindow, firstPicks;
   // Under AddressSanitizer the times mean nothing: one pass checks the code paths.
   const int runs = ms::test::underAddressSanitizer() ? 1 : 3;
   for (int run = 0; run < runs; ++run) {
@@ -159,6 +160,12 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
     EXPECT_TRUE(window->specimens().specimen(0).report->validGenus0);
     EXPECT_EQ(window->specimens().specimen(0).mesh->triangleCount(), 1310720);
     ASSERT_TRUE(waitFor([&] { return !window->tasks().busy(); }));
+    // The first click after the open: the pick tree came ready with the surface, built by the read job.
+    clock.restart();
+    const auto hit = window->scene().view().pick(window->scene().width() / 2.0, window->scene().height() / 2.0);
+    firstPicks.push_back(clock.nsecsElapsed() * 1e-9);
+    ASSERT_TRUE(hit);
+    EXPECT_LT((ms::evaluateSurfacePoint(*window->specimens().specimen(0).mesh, hit->point) - hit->position).norm(), 1e-9);
 
     clock.restart();
     const ms::TriangleMesh read = ms::viz::loadMesh(file);
@@ -196,6 +203,9 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
   clock.restart();
   window->specimenView().show(/*fitCamera=*/false);  // what turning edges off did before: the surface anew
   const double rebuilt = clock.nsecsElapsed() * 1e-9;
+  clock.restart();  // shown anew on the GUI thread: its first pick builds the pick tree there
+  ASSERT_TRUE(window->scene().view().pick(window->scene().width() / 2.0, window->scene().height() / 2.0));
+  const double firstPickUnprepared = clock.nsecsElapsed() * 1e-9;
   // A camera drag across the view: every frame of it draws the surface's stand-in (the first one
   // builds it), the release draws it whole again.
   ms::gui::SceneWidget& scene = window->scene();
@@ -216,13 +226,14 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
   EXPECT_FALSE(scene.view().interacting());
   const double firstDragFrame = dragFrames.front();
   dragFrames.erase(dragFrames.begin());
-  std::printf("[ timing ] 1,310,720 triangles, medians of %d: open to shown %.2f s (read job %.2f s, then on the GUI "
-              "thread add + upload + first render %.2f s), to checked %.2f s, largest event-loop gap %.0f ms; alone: "
-              "read %.2f s, topology check %.2f s, upload + first render %.2f s\n",
-              runs, median(shown), median(readInWindow), median(applyInWindow), median(checked), median(gaps), median(reading),
-              median(checking), median(uploading));
-  std::printf("[ timing ] edges on %.0f ms, off %.0f ms (in place); the surface shown anew %.0f ms\n", 1e3 * edgesOn,
-              1e3 * edgesOff, 1e3 * rebuilt);
+  std::printf("[ timing ] 1,310,720 triangles, medians of %d: open to shown %.2f s (read job, the view prepared in it, "
+              "%.2f s, then on the GUI thread add + upload + first render %.2f s), to checked %.2f s, largest event-loop "
+              "gap %.0f ms, first pick %.1f ms; alone: read %.2f s, topology check %.2f s, add + upload + first render %.2f s\n",
+              runs, median(shown), median(readInWindow), median(applyInWindow), median(checked), median(gaps),
+              1e3 * median(firstPicks), median(reading), median(checking), median(uploading));
+  std::printf("[ timing ] edges on %.0f ms, off %.0f ms (in place); the surface shown anew %.0f ms, its first pick "
+              "(the tree built on the GUI thread) %.0f ms\n",
+              1e3 * edgesOn, 1e3 * edgesOff, 1e3 * rebuilt, 1e3 * firstPickUnprepared);
   std::printf("[ timing ] camera drag: first frame (stand-in built) %.0f ms, then median %.0f ms per frame; release "
               "(whole) %.0f ms\n",
               1e3 * firstDragFrame, 1e3 * median(dragFrames), 1e3 * releaseFrame);

@@ -103,6 +103,36 @@ TEST(TriangleBvh, MatchesBruteForceOnRandomlyDeformedSpheres) {
   }
 }
 
+// A tree large enough to be built by two threads answers as brute force does, and as the one-thread
+// tree does, closest points and ray hits alike.
+TEST(TriangleBvh, ABuildOnTwoThreadsAnswersAsBruteForceAndAsOneThread) {
+  TestRandom random{31};
+  TriangleMesh mesh = ms::makeIcosphere(7);  // 327,680 triangles: above the two-thread threshold
+  for (Vec3& v : mesh.vertices) v = v.cwiseProduct(Vec3(1.6, 0.9, 1.2)) + random.vector(0.002);
+  shuffleTriangles(mesh, random);
+  const TriangleBvh one(mesh, 1);
+  const TriangleBvh two(mesh, 2);
+  ASSERT_EQ(two.triangleCount(), mesh.triangleCount());
+  for (int q = 0; q < 20; ++q)
+    expectMatchesBruteForce(mesh, two, random.vector(q < 10 ? 1.5 : 4.0), random, "query " + std::to_string(q));
+  for (int q = 0; q < 2000; ++q) {
+    const Vec3 query = random.vector(q % 2 == 0 ? 1.8 : 0.6);
+    const TriangleHit a = one.closest(query);
+    const TriangleHit b = two.closest(query);
+    ASSERT_EQ(a.triangle, b.triangle) << q;
+    ASSERT_EQ(a.barycentric, b.barycentric) << q;
+    ASSERT_EQ(a.squaredDistance, b.squaredDistance) << q;
+    const Vec3 direction = random.vector(0.5) - query;
+    const auto hitOne = one.firstHit(query, direction);
+    const auto hitTwo = two.firstHit(query, direction);
+    ASSERT_EQ(hitOne.has_value(), hitTwo.has_value()) << q;
+    if (hitOne) {
+      ASSERT_EQ(hitOne->triangle, hitTwo->triangle) << q;
+      ASSERT_EQ(hitOne->barycentric, hitTwo->barycentric) << q;
+    }
+  }
+}
+
 TEST(TriangleBvh, MatchesBruteForceOnRandomTriangleSoupsWithDegenerateTriangles) {
   TestRandom random{5};
   TriangleMesh soup;

@@ -275,6 +275,54 @@ RgbImage rgbFromRgba(const std::vector<std::uint8_t>& rgba, int width, int heigh
 // While the camera moves, a large surface is drawn as its vertex-clustered stand-in; the frame after
 // the motion draws it whole again, pixel for pixel as before; picking and figures always use the
 // whole surface; small surfaces and morphs are never replaced.
+// A surface prepared away from the view (as the loading job does) is drawn, picked and stood in
+// for exactly as the same mesh added to a view; its stand-in follows the view's stand-in size.
+TEST(SceneInteraction, APreparedSurfaceIsDrawnPickedAndStoodInForAsTheMeshAddedToTheView) {
+  REQUIRE_DISPLAY();
+  ms::TriangleMesh mesh = ms::makeIcosphere(7);  // two spheres of 327,680 triangles: above the stand-in threshold
+  const ms::TriangleMesh second = mesh;
+  for (Vec3& v : mesh.vertices) v = v.cwiseProduct(Vec3(1.2, 0.9, 1.0));
+  const int offset = mesh.vertexCount();
+  for (const Vec3& v : second.vertices) mesh.vertices.push_back(0.5 * v + Vec3(1.6, 0.2, 0.0));
+  for (const ms::Triangle& t : second.triangles) mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+
+  ms::viz::PreparedSurface prepared(mesh);
+  SceneView fromPrepared, direct;
+  for (SceneView* view : {&fromPrepared, &direct}) {
+    view->setViewportSize(320, 240);
+    view->setInteractionStandIns(400000, 5000);  // before the prepared surface arrives with its own
+  }
+  const auto preparedId = fromPrepared.addSurface(std::move(prepared));
+  EXPECT_TRUE(prepared.empty());
+  EXPECT_THROW(fromPrepared.addSurface(std::move(prepared)), ms::InvalidInputError);
+  const auto directId = direct.addSurface(mesh);
+  for (SceneView* view : {&fromPrepared, &direct}) view->setCameraFitting(Vec3(0.3, -1.0, 0.4), Vec3(0, 0, 1));
+
+  const RgbImage image = fromPrepared.renderImage(320, 240);
+  EXPECT_EQ(ms::test::compareImages(image, direct.renderImage(320, 240), 0).maxDifference, 0);
+  int hits = 0;
+  for (int y = 10; y < 240; y += 10) {
+    for (int x = 10; x < 320; x += 10) {
+      const auto a = fromPrepared.pick(x, y);
+      const auto b = direct.pick(x, y);
+      ASSERT_EQ(a.has_value(), b.has_value()) << x << ", " << y;
+      if (!a) continue;
+      ++hits;
+      EXPECT_EQ(a->surface, preparedId);
+      EXPECT_EQ(b->surface, directId);
+      EXPECT_EQ(a->point.triangle, b->point.triangle) << x << ", " << y;
+      EXPECT_EQ(a->point.barycentric, b->point.barycentric) << x << ", " << y;
+    }
+  }
+  EXPECT_GT(hits, 100);
+
+  for (SceneView* view : {&fromPrepared, &direct}) view->setInteracting(true);
+  const RgbImage moving = fromPrepared.renderImage(320, 240);
+  EXPECT_LT(fromPrepared.lastDrawnSurfaceTriangles(), 10000u) << "the view's stand-in size, not the prepared default";
+  EXPECT_EQ(ms::test::compareImages(moving, direct.renderImage(320, 240), 0).maxDifference, 0);
+  EXPECT_EQ(fromPrepared.lastDrawnSurfaceTriangles(), direct.lastDrawnSurfaceTriangles());
+}
+
 TEST(SceneInteraction, ALargeSurfaceIsDrawnAsItsStandInWhileTheCameraMovesAndWholeAfter) {
   REQUIRE_DISPLAY();
   SceneView view;

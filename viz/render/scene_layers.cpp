@@ -179,9 +179,11 @@ const TriangleBvh& SurfaceLayer::pickTree() const {
 
 const SurfaceStandIn* SurfaceLayer::standIn(const StandInOptions& options) const {
   if (morph || texture != nullptr || static_cast<int>(mesh.triangles.size()) < options.minimumTriangles) return nullptr;
-  if (!standInCache) {
+  const int clusterTarget = std::max(options.triangles, 4);
+  if (!standInCache || standInCache->clusterTarget != clusterTarget) {
     auto built = std::make_unique<SurfaceStandIn>();
-    built->clustered = clusterVertices(mesh, std::max(options.triangles, 4));
+    built->clusterTarget = clusterTarget;
+    built->clustered = clusterVertices(mesh, clusterTarget);
     built->normals = clusterNormals(built->clustered, normals);
     TriangleMesh& coarse = built->clustered.mesh;
     built->polyData = wrappedSurface(coarse.vertices, coarse.triangles, built->normals);

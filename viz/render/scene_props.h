@@ -52,6 +52,7 @@ struct SurfaceStandIn {
   std::vector<Vec3> normals;  // wrapped by the normals array
   vtkSmartPointer<vtkPolyData> polyData;
   vtkMTimeType scalarsTime = 0;  // of the surface's scalars it last averaged
+  int clusterTarget = 0;         // the triangle count it was clustered for
 };
 
 // Which surfaces get a stand-in while the camera moves, and its size (SceneView::setInteractionStandIns).

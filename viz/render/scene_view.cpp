@@ -30,6 +30,24 @@ SceneView::~SceneView() {
   impl_->offscreen.release();
 }
 
+PreparedSurface::PreparedSurface(TriangleMesh mesh) : layer_(std::make_unique<detail::SurfaceLayer>()) {
+  detail::initializeSurface(*layer_, std::move(mesh));
+  layer_->bvh = std::make_unique<TriangleBvh>(layer_->mesh, /*threads=*/2);
+  layer_->standIn(detail::StandInOptions{});
+}
+PreparedSurface::PreparedSurface(PreparedSurface&&) noexcept = default;
+PreparedSurface& PreparedSurface::operator=(PreparedSurface&&) noexcept = default;
+PreparedSurface::~PreparedSurface() = default;
+
+SceneView::SurfaceId SceneView::addSurface(PreparedSurface&& surface, const SurfaceStyle& style) {
+  if (surface.empty()) throw InvalidInputError("This prepared surface was added to a view already.");
+  std::unique_ptr<detail::SurfaceLayer> prepared = std::move(surface.layer_);
+  return impl_->addLayer(impl_->content.surfaces, [&](detail::SurfaceLayer& layer) {
+    layer = std::move(*prepared);
+    layer.style = style;
+  });
+}
+
 SceneView::SurfaceId SceneView::addSurface(const TriangleMesh& mesh, const SurfaceStyle& style) {
   return impl_->addLayer(impl_->content.surfaces, [&](detail::SurfaceLayer& layer) {
     detail::initializeSurface(layer, mesh);

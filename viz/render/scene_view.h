@@ -143,6 +143,28 @@ struct RenderTimings {
 // Empty when an OpenGL window can be opened here (an X display is reachable), else the reason.
 std::string renderingUnavailableReason();
 
+namespace detail {
+struct SurfaceLayer;
+}
+
+// A surface made ready for a view without one: its normals, VTK arrays, orientation check and pick
+// tree, and for a surface of SceneView's default stand-in size its stand-in. Nothing here touches
+// a window, so it can be made on any thread (the job that read the mesh): adding it to a view then
+// leaves the window's thread only the upload and the frame. Adding it moves its content into the
+// view (empty() afterwards). Throws InvalidInputError as SceneView::addSurface does.
+class PreparedSurface {
+public:
+  explicit PreparedSurface(TriangleMesh mesh);
+  PreparedSurface(PreparedSurface&&) noexcept;
+  PreparedSurface& operator=(PreparedSurface&&) noexcept;
+  ~PreparedSurface();
+  bool empty() const { return layer_ == nullptr; }
+
+private:
+  friend class SceneView;
+  std::unique_ptr<detail::SurfaceLayer> layer_;
+};
+
 class SceneView {
 public:
   using SurfaceId = int;
@@ -162,6 +184,8 @@ public:
   // --- scene content -------------------------------------------------------------------------
   // Throws InvalidInputError when a triangle refers to a vertex that does not exist.
   SurfaceId addSurface(const TriangleMesh& mesh, const SurfaceStyle& style = {});
+  // The same from a prepared surface, which is left empty; throws InvalidInputError for an empty one.
+  SurfaceId addSurface(PreparedSurface&& surface, const SurfaceStyle& style = {});
   // Throws InvalidInputError when the value count differs from the surface's vertex count.
   void setScalars(SurfaceId surface, const ScalarColoring& coloring);
   // New vertex positions, same count (morph frames): points and normals are rewritten in place.
