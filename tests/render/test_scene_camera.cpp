@@ -321,6 +321,15 @@ TEST(SceneInteraction, APreparedSurfaceIsDrawnPickedAndStoodInForAsTheMeshAddedT
   EXPECT_LT(fromPrepared.lastDrawnSurfaceTriangles(), 10000u) << "the view's stand-in size, not the prepared default";
   EXPECT_EQ(ms::test::compareImages(moving, direct.renderImage(320, 240), 0).maxDifference, 0);
   EXPECT_EQ(fromPrepared.lastDrawnSurfaceTriangles(), direct.lastDrawnSurfaceTriangles());
+
+  // A surface without triangles (no pick tree) is prepared and added as addSurface takes it.
+  ms::TriangleMesh points;
+  points.vertices = {Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()};
+  SceneView empty;
+  empty.setViewportSize(64, 48);
+  empty.addSurface(ms::viz::PreparedSurface(points));
+  EXPECT_EQ(empty.surfaceCount(), 1);
+  EXPECT_FALSE(empty.pick(32, 24));
 }
 
 TEST(SceneInteraction, ALargeSurfaceIsDrawnAsItsStandInWhileTheCameraMovesAndWholeAfter) {

@@ -32,7 +32,13 @@ SceneView::~SceneView() {
 
 PreparedSurface::PreparedSurface(TriangleMesh mesh) : layer_(std::make_unique<detail::SurfaceLayer>()) {
   detail::initializeSurface(*layer_, std::move(mesh));
-  layer_->bvh = std::make_unique<TriangleBvh>(layer_->mesh, /*threads=*/2);
+  // The pick tree now rather than on the first click. A surface the tree refuses (no triangle, a
+  // non-finite corner) is still shown as addSurface would show it; its first pick says why.
+  try {
+    layer_->bvh = std::make_unique<TriangleBvh>(layer_->mesh, /*threads=*/2);
+  } catch (const InvalidInputError&) {
+    layer_->bvh.reset();
+  }
   layer_->standIn(detail::StandInOptions{});
 }
 PreparedSurface::PreparedSurface(PreparedSurface&&) noexcept = default;
