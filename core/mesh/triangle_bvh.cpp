@@ -143,23 +143,7 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Tr
   }
   const int count = static_cast<int>(items.size());
   nodes_.reserve(static_cast<std::size_t>(nodeCount(count)));
-  if (threads > 1 && count >= kParallelBuildMinimum) {
-    // The layout of the one-thread build (pre-order): the root, its left subtree, then its right
-    // one, which is built beside the left into its own list at the indices it will have.
-    nodes_.emplace_back();
-    const int middle = splitAtMedian(items, 0, count);
-    std::vector<Node> rightNodes;
-    const int rightOffset = 1 + nodeCount(middle);
-    int right = 0;
-    std::thread rightBuilder([&] { right = build(rightNodes, rightOffset, items, middle, count); });
-    const int left = build(nodes_, 0, items, 0, middle);
-    rightBuilder.join();
-    nodes_.insert(nodes_.end(), rightNodes.begin(), rightNodes.end());
-    nodes_[0].first = left;
-    nodes_[0].right = right;
-  } else {
-    build(nodes_, 0, items, 0, count);
-  }
+  build(nodes_, 0, items, 0, count, threads > 1 && count >= kParallelBuildMinimum);
   std::vector<int> order(items.size());
   for (std::size_t slot = 0; slot < items.size(); ++slot) order[slot] = items[slot].triangle;
 
@@ -196,9 +180,11 @@ TriangleBvh::TriangleBvh(const std::vector<Vec3>& vertices, const std::vector<Tr
   }
 }
 
-// Builds the subtree of order[begin, end) (median split on the widest axis of the centroids);
-// children get larger indices than their parent.
-int TriangleBvh::build(std::vector<Node>& nodes, int offset, std::vector<BuildItem>& items, int begin, int end) {
+// Median split on the widest axis of the centroids; children get larger indices than their parent
+// (pre-order). On two threads the right subtree is built beside the left into its own list, at the
+// indices it will have after the left one, so the tree is the one-thread tree.
+int TriangleBvh::build(std::vector<Node>& nodes, int offset, std::vector<BuildItem>& items, int begin, int end,
+                       bool twoThreads) {
   const int local = static_cast<int>(nodes.size());
   nodes.emplace_back();
   if (end - begin <= kLeafSize) {
@@ -207,8 +193,18 @@ int TriangleBvh::build(std::vector<Node>& nodes, int offset, std::vector<BuildIt
     return offset + local;
   }
   const int middle = splitAtMedian(items, begin, end);
-  const int left = build(nodes, offset, items, begin, middle);
-  const int right = build(nodes, offset, items, middle, end);
+  int left = 0, right = 0;
+  if (twoThreads) {
+    std::vector<Node> rightNodes;
+    const int rightOffset = offset + local + 1 + nodeCount(middle - begin);
+    std::thread rightBuilder([&] { right = build(rightNodes, rightOffset, items, middle, end, false); });
+    left = build(nodes, offset, items, begin, middle, false);
+    rightBuilder.join();
+    nodes.insert(nodes.end(), rightNodes.begin(), rightNodes.end());
+  } else {
+    left = build(nodes, offset, items, begin, middle, false);
+    right = build(nodes, offset, items, middle, end, false);
+  }
   nodes[local].first = left;
   nodes[local].right = right;
   nodes[local].count = 0;

@@ -64,8 +64,9 @@ private:
   struct Best;
   struct BuildItem;
   // The subtree of items[begin, end) appended to `nodes`, whose first element has index `offset`
-  // in the whole tree; returns the subtree root's index.
-  static int build(std::vector<Node>& nodes, int offset, std::vector<BuildItem>& items, int begin, int end);
+  // in the whole tree; returns the subtree root's index. twoThreads: its root's halves at once.
+  static int build(std::vector<Node>& nodes, int offset, std::vector<BuildItem>& items, int begin, int end,
+                   bool twoThreads);
   static int splitAtMedian(std::vector<BuildItem>& items, int begin, int end);
   template <bool kLowestIndex>
   void search(const Vec3& q, int hintTriangle, Best& best) const;

@@ -146,8 +146,7 @@ void SceneView::setInteractionStandIns(int minimumTriangles, int triangles) {
     throw InvalidInputError("Stand-ins need a positive triangle threshold and at least 4 triangles; got " +
                             std::to_string(minimumTriangles) + " and " + std::to_string(triangles) + ".");
   }
-  impl_->content.standIns = {minimumTriangles, triangles};
-  for (auto& [id, layer] : impl_->content.surfaces) layer.standInCache.reset();
+  impl_->content.standIns = {minimumTriangles, triangles};  // a stand-in of another size is made again when drawn
 }
 
 std::size_t SceneView::lastDrawnSurfaceTriangles() const { return impl_->lastDrawnSurfaceTriangles; }
