@@ -117,6 +117,22 @@ int icosphereLevelOfVertexCount(int vertexCount) {
                           std::to_string(kMaxIcosphereLevel) + ".");
 }
 
+std::optional<std::vector<Triangle>> coarserSubdivisionTriangles(const std::vector<Triangle>& triangles) {
+  if (triangles.empty() || triangles.size() % 4 != 0) return std::nullopt;
+  std::vector<Triangle> coarse(triangles.size() / 4);
+  for (std::size_t f = 0; f < coarse.size(); ++f) {
+    const Triangle& t0 = triangles[4 * f];
+    const Triangle& t1 = triangles[4 * f + 1];
+    const Triangle& t2 = triangles[4 * f + 2];
+    const Triangle& t3 = triangles[4 * f + 3];
+    const int a = t0[0], b = t1[1], c = t2[2], ab = t0[1], ca = t0[2], bc = t1[2];
+    if (t1[0] != ab || t2[0] != ca || t2[1] != bc || t3 != Triangle{ab, bc, ca}) return std::nullopt;
+    if (a == b || b == c || c == a) return std::nullopt;
+    coarse[f] = {a, b, c};
+  }
+  return coarse;
+}
+
 TriangleMesh makeIcosphere(int level) {
   checkLevel(level);
   TriangleMesh mesh = makeIcosahedron();

@@ -11,6 +11,9 @@
 // numbered when the first face (in face order) with that edge is visited, edges visited (a,b),(b,c),(c,a).
 // Face f of level L becomes faces 4f..4f+3 of level L+1: (a,ab,ca), (ab,b,bc), (ca,bc,c), (ab,bc,ca).
 // Every triangle is counter-clockwise seen from outside (outward normals).
+#include <optional>
+#include <vector>
+
 #include "core/mesh/triangle_mesh.h"
 
 namespace ms {
@@ -26,5 +29,11 @@ int icosphereLevelOfVertexCount(int vertexCount);
 
 // Throws InvalidInputError when level is outside 0..kMaxIcosphereLevel.
 TriangleMesh makeIcosphere(int level);
+
+// The triangles one subdivision level coarser, on the same vertices, when `triangles` are a 1-to-4
+// split in the numbering above (faces 4f..4f+3 = (a,ab,ca), (ab,b,bc), (ca,bc,c), (ab,bc,ca), coarse
+// face f = (a,b,c)), as an icosphere and every remesh over it are; nullopt for any other triangles.
+// Only the numbering is checked, not the positions.
+std::optional<std::vector<Triangle>> coarserSubdivisionTriangles(const std::vector<Triangle>& triangles);
 
 }  // namespace ms

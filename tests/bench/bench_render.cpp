@@ -247,7 +247,9 @@ void BM_MorphFrame1280x800(benchmark::State& state) {
 // a new t (two uniforms), the render and the read-back. With MeasureProcessCPUTime the CPU column
 // counts every thread of the process (llvmpipe's rasterizer threads too). Without the grid: what
 // the lines cost (drawn as ribbons of triangles, line_ribbons.h).
-void gpuMorphFrames(benchmark::State& state, bool withGrid) {
+// Animating (SceneView::setAnimating, as while the morph plays or its slider is held): the surface
+// drawn as its level 6 on its own vertices, the grid whole.
+void gpuMorphFrames(benchmark::State& state, bool withGrid, bool animating = false) {
   if (!displayOrSkip(state)) return;
   MorphScene scene;
   ms::viz::SceneView& view = scene.view;
@@ -257,6 +259,7 @@ void gpuMorphFrames(benchmark::State& state, bool withGrid) {
   view.setLineMorph(grid, scene.linesTo);
   view.setLayerVisible(grid, withGrid);
   view.setStandardView(ms::viz::StandardView::Isometric);
+  view.setAnimating(animating);
   view.renderImage(1280, 800);  // context, shaders and the one upload outside the loop
   int frame = 0;
   for (auto _ : state) {
@@ -266,8 +269,10 @@ void gpuMorphFrames(benchmark::State& state, bool withGrid) {
     benchmark::DoNotOptimize(view.renderImage(1280, 800));
   }
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["triangles"] = static_cast<double>(view.lastDrawnSurfaceTriangles());
 }
 void BM_MorphFrame1280x800_Gpu(benchmark::State& state) { gpuMorphFrames(state, true); }
+void BM_MorphFrame1280x800_GpuAnimating(benchmark::State& state) { gpuMorphFrames(state, true, true); }
 void BM_MorphFrame1280x800_GpuSurfaceOnly(benchmark::State& state) { gpuMorphFrames(state, false); }
 
 // A frame after a camera turn, nothing uploaded: what the rasterizer alone costs.
@@ -367,6 +372,38 @@ void BM_FirstFrame2M(benchmark::State& state) {
   }
 }
 
+// The window thread's share of opening a large mesh (viz::PreparedSurface made by the read job,
+// before the timing): the prepared surface moved into the view, then its first frame (VTK's upload
+// and draw). counter draw_ms: a second frame of the same camera, the draw alone.
+void BM_FirstFramePrepared2M(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  double draw = 0.0, add = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    ms::viz::SceneView view;
+    view.renderImage(1280, 800);  // the context and its shaders, as in an open window
+    if (state.range(0) == 1) {
+      view.addSurface(twoMillionTriangles());
+      view.renderImage(1280, 800);
+      view.clear();
+      view.renderImage(1280, 800);
+    }
+    ms::viz::PreparedSurface prepared(twoMillionTriangles());
+    state.ResumeTiming();
+    const auto a = Clock::now();
+    view.addSurface(std::move(prepared));
+    add += seconds(a, Clock::now());
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
+    state.PauseTiming();
+    const auto start = Clock::now();
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
+    draw += seconds(start, Clock::now());
+    state.ResumeTiming();
+  }
+  state.counters["draw_ms"] = 1e3 * draw / static_cast<double>(state.iterations());
+  state.counters["add_ms"] = 1e3 * add / static_cast<double>(state.iterations());
+}
+
 // A frame of a camera drag over a 2,000,000-triangle surface (the window's size, read back): drawn
 // whole (range 0), or as the stand-in the view draws while the camera moves (range 1; built before
 // the loop, on the drag's first frame). counter triangles: what was drawn.
@@ -436,12 +473,14 @@ BENCHMARK(BM_FigurePng4000x3000_SceneView)->Unit(benchmark::kMillisecond)->Itera
 BENCHMARK(BM_FigurePng4000x3000_BareVtk)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_MorphFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_MorphFrame1280x800_Gpu)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_MorphFrame1280x800_GpuAnimating)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_MorphFrame1280x800_GpuSurfaceOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_CameraFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_MorphFrame1280x800_BareVtk)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_CameraFrame1280x800_BareVtkUnlit)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_AddSurface2M)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_FirstFrame2M)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_FirstFramePrepared2M)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_DragFrame2M)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DragFirstFrame2M)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_PickTreeBuild2M)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);

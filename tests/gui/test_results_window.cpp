@@ -377,10 +377,32 @@ TEST_F(ResultsGui, ReportsTheMorphFrameRateOnALevel7Surface) {
   std::printf("[ timing ] morph frame on a level-7 surface (327,680 triangles), median of %zu: %.1f ms (%.1f fps); "
               "positions + in-place update %.1f ms, render %.1f ms\n",
               frames.size(), median(frames), 1000.0 / median(frames), median(updates), median(renders));
+  const viz::SceneView& view = results.mainView().view();
+  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 327680u) << "a step of the slider draws the whole surface";
+  // The slider held down and dragged (sliderPressed, as the mouse does): each frame draws the
+  // surface as its level 6 (81,920 triangles), the release draws it whole.
+  slider->setSliderDown(true);
+  std::vector<double> dragFrames, dragRenders;
+  for (int i = 1; i <= 7; ++i) {
+    QElapsedTimer clock;
+    clock.start();
+    slider->setValue(500 + 60 * i);
+    dragFrames.push_back(clock.nsecsElapsed() * 1e-6);
+    dragRenders.push_back(results.lastRenderMs());
+    EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 81920u) << "drag frame " << i;
+  }
+  saveGrab(results, "morph_level7_dragging.png");
+  slider->setSliderDown(false);
+  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 327680u) << "the release draws the whole surface";
+  std::printf("[ timing ] morph slider dragged on the level-7 surface (drawn as its level 6), median of %zu: %.1f ms "
+              "(%.1f fps), render %.1f ms\n",
+              dragFrames.size(), median(dragFrames), 1000.0 / median(dragFrames), median(dragRenders));
   // Play: t follows the clock; the frames shown in the last whole second.
   results.setPlaying(true);
   QTest::qWait(2500);
+  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 81920u) << "playing draws the level 6";
   results.setPlaying(false);
+  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 327680u) << "the pause draws the whole surface";
   std::printf("[ timing ] morph playback on the level-7 surface: %.1f fps (last second measured)\n", results.playbackFps());
   EXPECT_GT(results.playbackFps(), 0.0);
   saveGrab(results, "morph_level7.png");

@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "core/common/errors.h"
 #include "core/mesh/icosphere.h"
@@ -147,6 +148,41 @@ TEST(Icosphere, EdgeLengthsAreNearlyUniform) {
     }
   // Projected midpoint subdivision keeps the edge-length ratio bounded (about 1.2 at high levels).
   EXPECT_LT(longest / shortest, 1.3);
+}
+
+}  // namespace
+
+namespace {
+
+// coarserSubdivisionTriangles undoes a subdivision exactly (level 7 to 6 and on to 0), and refuses
+// triangles that are no subdivision in this numbering: reordered faces, one child turned, a count
+// that is no multiple of 4, a coarse face with a repeated corner.
+TEST(Icosphere, CoarserSubdivisionTrianglesAreTheLevelBelow) {
+  std::vector<ms::Triangle> triangles = ms::makeIcosphere(7).triangles;
+  for (int level = 6; level >= 0; --level) {
+    const auto coarse = ms::coarserSubdivisionTriangles(triangles);
+    ASSERT_TRUE(coarse) << "level " << level;
+    EXPECT_EQ(*coarse, ms::makeIcosphere(level).triangles) << "level " << level;
+    triangles = *coarse;
+  }
+  EXPECT_FALSE(ms::coarserSubdivisionTriangles(triangles)) << "the icosahedron is no subdivision";
+  EXPECT_FALSE(ms::coarserSubdivisionTriangles({}));
+
+  const std::vector<ms::Triangle> level3 = ms::makeIcosphere(3).triangles;
+  std::vector<ms::Triangle> reordered = level3;
+  std::swap(reordered[5], reordered[6]);
+  EXPECT_FALSE(ms::coarserSubdivisionTriangles(reordered));
+  std::vector<ms::Triangle> turned = level3;
+  std::rotate(turned[7].begin(), turned[7].begin() + 1, turned[7].end());  // the same face, another first corner
+  EXPECT_FALSE(ms::coarserSubdivisionTriangles(turned));
+  std::vector<ms::Triangle> shorter(level3.begin(), level3.end() - 1);
+  EXPECT_FALSE(ms::coarserSubdivisionTriangles(shorter));
+  // Four children of a face whose corners a and b coincide.
+  const std::vector<ms::Triangle> degenerate = {{0, 3, 4}, {3, 0, 5}, {4, 5, 2}, {3, 5, 4}};
+  EXPECT_FALSE(ms::coarserSubdivisionTriangles(degenerate));
+  const std::vector<ms::Triangle> valid = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}, {3, 5, 4}};
+  ASSERT_TRUE(ms::coarserSubdivisionTriangles(valid));
+  EXPECT_EQ(*ms::coarserSubdivisionTriangles(valid), (std::vector<ms::Triangle>{{0, 1, 2}}));
 }
 
 }  // namespace

@@ -390,17 +390,108 @@ TEST(SceneInteraction, ALargeSurfaceIsDrawnAsItsStandInWhileTheCameraMovesAndWho
   view.mouseRelease(ms::viz::MouseButton::Left, 160, 120);
   view.setStyle(id, {});
 
-  // A wheel burst, bracketed by setInteracting; a morphing surface is always drawn whole.
+  // A wheel burst, bracketed by setInteracting. The icosphere's stand-in is its level 3 on its own
+  // vertices (1,280 triangles), so it follows a GPU morph.
   view.setInteracting(true);
   view.renderImage(320, 240);
-  EXPECT_LT(view.lastDrawnSurfaceTriangles(), 320u + 4000u);
+  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 320u + 1280u);
   std::vector<Vec3> end = sphere.vertices;
   for (Vec3& p : end) p *= 1.1;
   view.setSurfaceMorph(id, end);
-  view.renderImage(320, 240);
-  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 20480u + 320u);
+  view.setSurfaceMorphT(id, 1.0);
+  const RgbImage morphedCoarse = view.renderImage(320, 240);
+  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 320u + 1280u);
   view.setInteracting(false);
+  const RgbImage morphedWhole = view.renderImage(320, 240);
+  EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 20480u + 320u);
+  EXPECT_LT(ms::test::compareImages(morphedCoarse, morphedWhole, 40).fractionDifferent, 0.03);
+  EXPECT_GT(ms::test::compareImages(morphedWhole, whole, 40).fractionDifferent, 0.01) << "the morph moved the surface";
   EXPECT_THROW(view.setInteractionStandIns(0, 100), ms::InvalidInputError);
+
+  // The same sphere with its triangles in another order is no subdivision: clustered while the
+  // camera moves, and drawn whole while it morphs.
+  ms::TriangleMesh reordered = sphere;
+  std::reverse(reordered.triangles.begin(), reordered.triangles.end());
+  SceneView other;
+  other.setViewportSize(320, 240);
+  other.setInteractionStandIns(10000, 2000);
+  const auto otherId = other.addSurface(reordered);
+  other.setInteracting(true);
+  other.renderImage(320, 240);
+  EXPECT_GT(other.lastDrawnSurfaceTriangles(), 1000u);
+  EXPECT_LT(other.lastDrawnSurfaceTriangles(), 4000u);
+  EXPECT_NE(other.lastDrawnSurfaceTriangles(), 1280u) << "clustered, not a subdivision level";
+  other.setSurfaceMorph(otherId, end);
+  other.renderImage(320, 240);
+  EXPECT_EQ(other.lastDrawnSurfaceTriangles(), 20480u);
+}
+
+}  // namespace
+
+namespace {
+
+// A level-7 remesh while its morph animates: drawn as its level 6 on its own vertices (81,920
+// triangles), which follows the GPU morph, a colour map set meanwhile and a spherical texture, and
+// looks as the whole surface does at the same t; whole again on the frame after, and in figures.
+TEST(SceneInteraction, ALevel7RemeshAnimatesAsItsLevel6AndIsWholeWhenTheMorphStops) {
+  REQUIRE_DISPLAY();
+  ms::TriangleMesh remesh = ms::makeIcosphere(7);
+  const std::vector<Vec3> directions = remesh.vertices;
+  for (Vec3& v : remesh.vertices) v *= 1.0 + 0.15 * std::sin(3 * v.x()) * std::cos(2 * v.y());
+  std::vector<Vec3> end = remesh.vertices;
+  for (Vec3& p : end) p = p.cwiseProduct(Vec3(1.3, 0.8, 1.0));
+  SceneView view;
+  view.setViewportSize(400, 300);
+  const auto id = view.addSurface(remesh);
+  view.setSurfaceMorph(id, end);
+  view.setSurfaceMorphT(id, 0.5);
+  view.setCameraFitting(Vec3(0.3, -1.0, 0.4), Vec3(0, 0, 1));
+  int frames = 0;
+  const auto compareAnimatedToWhole = [&](const char* what) {
+    view.setAnimating(true);
+    EXPECT_TRUE(view.interacting());
+    const RgbImage animated = view.renderImage(400, 300);
+    EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 81920u) << what;
+    // A figure meanwhile is whole.
+    view.renderRgba(400, 300, false, 0);
+    EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 327680u) << what;
+    view.setAnimating(false);
+    const RgbImage whole = view.renderImage(400, 300);
+    EXPECT_EQ(view.lastDrawnSurfaceTriangles(), 327680u) << what;
+    const ms::test::ImageDifference d = ms::test::compareImages(animated, whole, 40);
+    EXPECT_LT(d.fractionDifferent, 0.01) << what << " (largest difference " << d.maxDifference << ")";
+    EXPECT_LT(d.meanDifference, 1.5) << what;
+    const std::filesystem::path artifacts = std::filesystem::path(MORPHOSPHERE_BINARY_DIR) / "test-artifacts" / "render";
+    std::filesystem::create_directories(artifacts);
+    const std::string name = std::string("level7_animated_") + std::to_string(++frames);
+    ms::test::writePngImage(animated, artifacts / (name + "_level6.png"));
+    ms::test::writePngImage(whole, artifacts / (name + "_whole.png"));
+    return whole;
+  };
+  const RgbImage half = compareAnimatedToWhole("grey, t = 0.5");
+  view.setSurfaceMorphT(id, 1.0);
+  const RgbImage full = compareAnimatedToWhole("grey, t = 1");
+  EXPECT_GT(ms::test::compareImages(full, half, 40).fractionDifferent, 0.01) << "the morph moved the surface";
+
+  ms::viz::ScalarColoring coloring;
+  coloring.name = "x";
+  coloring.showScalarBar = false;
+  for (const Vec3& v : remesh.vertices) coloring.values.push_back(v.x());
+  view.setScalars(id, coloring);
+  const RgbImage coloured = compareAnimatedToWhole("coloured, t = 1");
+  EXPECT_GT(ms::test::compareImages(coloured, full, 40).fractionDifferent, 0.1) << "the colour map is drawn (the surface covers a quarter of the image)";
+
+  ms::viz::TextureImage checker;
+  checker.width = checker.height = 64;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const std::uint8_t value = ((x / 8 + y / 8) % 2) ? 230 : 30;
+      checker.rgba.insert(checker.rgba.end(), {value, value, value, 255});
+    }
+  }
+  view.setSphericalTexture(id, checker, directions, Eigen::Matrix3d::Identity());
+  const RgbImage textured = compareAnimatedToWhole("textured, t = 1");
+  EXPECT_GT(ms::test::compareImages(textured, coloured, 40).fractionDifferent, 0.1) << "the texture is drawn";
 }
 
 }  // namespace

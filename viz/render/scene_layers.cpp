@@ -12,9 +12,11 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "core/common/errors.h"
+#include "core/mesh/icosphere.h"
 #include "core/topology/mesh_edges.h"
 #include "viz/render/gpu_shaders.h"
 #include "viz/render/scene_props.h"
@@ -36,8 +38,7 @@ vtkSmartPointer<vtkDoubleArray> wrap(std::vector<Vec3>& values, const char* name
 
 // Triangles on points and normals that the VTK arrays wrap in place (the vectors must outlive it
 // and not move).
-vtkSmartPointer<vtkPolyData> wrappedSurface(std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
-                                            std::vector<Vec3>& normals) {
+vtkSmartPointer<vtkCellArray> triangleCells(const std::vector<Triangle>& triangles) {
   vtkNew<vtkIdTypeArray> offsets;
   vtkNew<vtkIdTypeArray> connectivity;
   const vtkIdType count = static_cast<vtkIdType>(triangles.size());
@@ -48,13 +49,18 @@ vtkSmartPointer<vtkPolyData> wrappedSurface(std::vector<Vec3>& positions, const 
     for (int k = 0; k < 3; ++k) connectivity->SetValue(3 * t + k, triangles[static_cast<std::size_t>(t)][k]);
   }
   offsets->SetValue(count, 3 * count);
-  vtkNew<vtkCellArray> cells;
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
   cells->SetData(offsets, connectivity);
+  return cells;
+}
+
+vtkSmartPointer<vtkPolyData> wrappedSurface(std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
+                                            std::vector<Vec3>& normals) {
   vtkNew<vtkPoints> points;
   points->SetData(wrap(positions, "Points"));
   auto polyData = vtkSmartPointer<vtkPolyData>::New();
   polyData->SetPoints(points);
-  polyData->SetPolys(cells);
+  polyData->SetPolys(triangleCells(triangles));
   polyData->GetPointData()->SetNormals(wrap(normals, "Normals"));
   return polyData;
 }
@@ -177,13 +183,58 @@ const TriangleBvh& SurfaceLayer::pickTree() const {
   return *bvh;
 }
 
+namespace {
+// The coarsest subdivision level of `triangles` with at most `target` triangles (at least one level
+// coarser), when its closed orientation is the surface's (its culling and lighting stay right).
+std::optional<std::vector<Triangle>> coarserLevelFor(const TriangleMesh& mesh, int closedOrientationOfMesh, int target) {
+  std::optional<std::vector<Triangle>> coarse = coarserSubdivisionTriangles(mesh.triangles);
+  if (!coarse) return std::nullopt;
+  while (static_cast<int>(coarse->size()) > target) {
+    std::optional<std::vector<Triangle>> coarser = coarserSubdivisionTriangles(*coarse);
+    if (!coarser) break;
+    coarse = std::move(coarser);
+  }
+  TriangleMesh coarseMesh;
+  coarseMesh.vertices = mesh.vertices;
+  coarseMesh.triangles = *coarse;
+  if (closedOrientation(coarseMesh) != closedOrientationOfMesh) return std::nullopt;
+  return coarse;
+}
+}  // namespace
+
 const SurfaceStandIn* SurfaceLayer::standIn(const StandInOptions& options) const {
-  if (morph || texture != nullptr || static_cast<int>(mesh.triangles.size()) < options.minimumTriangles) return nullptr;
-  const int clusterTarget = std::max(options.triangles, 4);
-  if (!standInCache || standInCache->clusterTarget != clusterTarget) {
+  const int triangleCount = static_cast<int>(mesh.triangles.size());
+  const int target = std::max(options.triangles, 4);
+  if (!notSubdivision && triangleCount >= options.minimumTriangles / 2) {
+    if (!subdivisionStandInCache || subdivisionStandInCache->clusterTarget != target) {
+      subdivisionStandInCache.reset();
+      if (std::optional<std::vector<Triangle>> coarse = coarserLevelFor(mesh, closedOrientation, target)) {
+        auto built = std::make_unique<SurfaceStandIn>();
+        built->sharesSurfaceArrays = true;
+        built->clusterTarget = target;
+        built->polyData = vtkSmartPointer<vtkPolyData>::New();
+        built->polyData->SetPolys(triangleCells(*coarse));
+        subdivisionStandInCache = std::move(built);
+      } else {
+        notSubdivision = true;
+      }
+    }
+    if (subdivisionStandInCache) {
+      // The surface's own arrays, shared again when any was replaced or added (a morph's ends).
+      SurfaceStandIn& shared = *subdivisionStandInCache;
+      if (shared.polyData->GetPoints() != polyData->GetPoints()) shared.polyData->SetPoints(polyData->GetPoints());
+      if (shared.pointDataTime != polyData->GetPointData()->GetMTime()) {
+        shared.polyData->GetPointData()->ShallowCopy(polyData->GetPointData());
+        shared.pointDataTime = polyData->GetPointData()->GetMTime();
+      }
+      return &shared;
+    }
+  }
+  if (morph || texture != nullptr || triangleCount < options.minimumTriangles) return nullptr;
+  if (!standInCache || standInCache->clusterTarget != target) {
     auto built = std::make_unique<SurfaceStandIn>();
-    built->clusterTarget = clusterTarget;
-    built->clustered = clusterVertices(mesh, clusterTarget);
+    built->clusterTarget = target;
+    built->clustered = clusterVertices(mesh, target);
     built->normals = clusterNormals(built->clustered, normals);
     TriangleMesh& coarse = built->clustered.mesh;
     built->polyData = wrappedSurface(coarse.vertices, coarse.triangles, built->normals);

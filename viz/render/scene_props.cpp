@@ -70,8 +70,10 @@ vtkSmartPointer<vtkPolyDataMapper> surfaceMapper(const SurfaceLayer& surface, vt
   return mapper;
 }
 
-vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
-  const vtkSmartPointer<vtkPolyDataMapper> mapper = surfaceMapper(surface, surface.polyData);
+// The actor of a surface, drawing `polyData`: the surface's own, or its subdivision stand-in's,
+// which shares its arrays (SurfaceStandIn).
+vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface, vtkPolyData* polyData) {
+  const vtkSmartPointer<vtkPolyDataMapper> mapper = surfaceMapper(surface, polyData);
   const bool textured = surface.texture != nullptr;
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
@@ -119,6 +121,12 @@ vtkSmartPointer<vtkActor> surfaceActor(const SurfaceLayer& surface) {
   }
   if (surface.morph) addMorphShader(*actor, *mapper, surface.style.lit);
   return actor;
+}
+
+// Per frame, nothing uploaded: a morph's t, a camera-fixed texture's frame.
+void setSurfaceUniforms(vtkActor& actor, const SurfaceLayer& layer) {
+  if (layer.morph) setMorphParameter(actor, layer.morph->t);
+  if (layer.sphericalFrame && layer.texture) setSphericalFrame(actor, *layer.sphericalFrame);
 }
 
 vtkSmartPointer<vtkActor> lineActor(const LineLayer& lines) {
@@ -353,16 +361,15 @@ void RendererProps::sync(const SceneContent& content) {
     }
     lightsAdded_ = true;
   }
-  syncLayers(surfaces_, content.surfaces, [](const SurfaceLayer& l) -> vtkSmartPointer<vtkProp> { return surfaceActor(l); });
+  syncLayers(surfaces_, content.surfaces,
+             [](const SurfaceLayer& l) -> vtkSmartPointer<vtkProp> { return surfaceActor(l, l.polyData); });
   syncLayers(lines_, content.lines, [](const LineLayer& l) -> vtkSmartPointer<vtkProp> { return lineActor(l); });
   syncLayers(arrows_, content.arrows, [](const ArrowLayer& l) -> vtkSmartPointer<vtkProp> { return arrowActor(l); });
   // Shader parameters: a morph frame or a camera-fixed grid frame is a uniform, nothing uploads.
   for (auto& [id, built] : surfaces_) {
     const SurfaceLayer& layer = content.surfaces.at(id);
     auto* actor = built.props.empty() ? nullptr : vtkActor::SafeDownCast(built.props.front());
-    if (!actor) continue;
-    if (layer.morph) setMorphParameter(*actor, layer.morph->t);
-    if (layer.sphericalFrame && layer.texture) setSphericalFrame(*actor, *layer.sphericalFrame);
+    if (actor) setSurfaceUniforms(*actor, layer);
   }
   for (auto& [id, built] : lines_) {
     const LineLayer& layer = content.lines.at(id);
@@ -396,13 +403,18 @@ std::size_t RendererProps::drawStandIns(const SceneContent& content, bool moving
     if (existing == standIns_.end() || existing->second.surfaceActor.Get() != actor ||
         existing->second.polyData.Get() != standIn->polyData.Get()) {
       if (existing != standIns_.end()) renderer_.RemoveViewProp(existing->second.actor);
-      // The whole surface's property (colour, opacity, culling, material) but not its edges,
-      // which would show the stand-in's triangles as if they were the mesh's; VTK's own lighting,
-      // since the stand-in need not be closed.
+      // Never the mesh's edges, which would show the stand-in's triangles as if they were the
+      // mesh's. A subdivision stand-in is closed as the surface is: its shaders too. A clustered
+      // one need not be closed: the whole surface's property (colour, opacity, culling, material)
+      // with VTK's own lighting.
       StandInActor entry;
-      entry.actor = vtkSmartPointer<vtkActor>::New();
-      entry.actor->SetMapper(surfaceMapper(layer, standIn->polyData));
-      entry.actor->GetProperty()->DeepCopy(actor->GetProperty());
+      if (standIn->sharesSurfaceArrays) {
+        entry.actor = surfaceActor(layer, standIn->polyData);
+      } else {
+        entry.actor = vtkSmartPointer<vtkActor>::New();
+        entry.actor->SetMapper(surfaceMapper(layer, standIn->polyData));
+        entry.actor->GetProperty()->DeepCopy(actor->GetProperty());
+      }
       entry.actor->GetProperty()->EdgeVisibilityOff();
       entry.actor->PickableOff();
       entry.surfaceActor = actor;
@@ -411,6 +423,7 @@ std::size_t RendererProps::drawStandIns(const SceneContent& content, bool moving
       standIns_[id] = entry;
     }
     standIns_[id].actor->SetVisibility(true);
+    if (standIn->sharesSurfaceArrays) setSurfaceUniforms(*standIns_[id].actor, layer);
     actor->SetVisibility(false);
   }
   // What the renderer will draw, read back from the actors.

@@ -44,18 +44,27 @@ struct GpuMorph {
   mutable std::unique_ptr<TriangleBvh> endBvh;
 };
 
-// Drawn instead of a large surface while the camera moves (SceneView::setInteracting): the surface
-// vertex-clustered (core/mesh/vertex_clustering.h), with its normals and scalars averaged per
-// cluster. Built on the first such frame, dropped with the positions.
+// Drawn instead of a large surface while the camera moves or a morph animates
+// (SceneView::setInteracting, setAnimating). Two kinds:
+// - a coarser subdivision level of the surface's own triangles (an icosphere remesh: level 7 drawn
+//   as level 6): polyData shares the surface's points and point data (positions, normals, scalars,
+//   texture coordinates, a GPU morph's ends), so it follows every change of them and is drawn with
+//   the surface's own shaders; nothing to build but the coarse triangles;
+// - otherwise the surface vertex-clustered (core/mesh/vertex_clustering.h), with its normals and
+//   scalars averaged per cluster, built on the first such frame and dropped with the positions.
 struct SurfaceStandIn {
-  ClusteredMesh clustered;
-  std::vector<Vec3> normals;  // wrapped by the normals array
+  bool sharesSurfaceArrays = false;  // the subdivision kind
+  ClusteredMesh clustered;           // the clustered kind
+  std::vector<Vec3> normals;         // the clustered kind: wrapped by the normals array
   vtkSmartPointer<vtkPolyData> polyData;
-  vtkMTimeType scalarsTime = 0;  // of the surface's scalars it last averaged
-  int clusterTarget = 0;         // the triangle count it was clustered for
+  vtkMTimeType scalarsTime = 0;    // the clustered kind: of the surface's scalars it last averaged
+  vtkMTimeType pointDataTime = 0;  // the subdivision kind: of the surface's point data it last shared
+  int clusterTarget = 0;           // the triangle count it was made for
 };
 
-// Which surfaces get a stand-in while the camera moves, and its size (SceneView::setInteractionStandIns).
+// Which surfaces get a stand-in while the camera moves, and its size (SceneView::setInteractionStandIns):
+// a subdivision surface from half of minimumTriangles on (its stand-in costs no build), any other
+// from minimumTriangles.
 struct StandInOptions {
   int minimumTriangles = 400000;
   int triangles = 120000;
@@ -88,10 +97,13 @@ struct SurfaceLayer {
   std::vector<const TriangleBvh*> occluderTrees() const;
   const TriangleBvh& pickTree() const;
   const BoundingBox& bounds() const;
-  // The stand-in drawn while the camera moves, its scalars brought up to date; null for a surface
-  // below options.minimumTriangles or one with a morph or a texture (always drawn whole).
+  // The stand-in drawn while the camera moves, brought up to date; null for a surface below the
+  // thresholds of `options`, or a clustered one for a surface with a morph or a texture (those are
+  // drawn whole unless their triangles are a subdivision).
   const SurfaceStandIn* standIn(const StandInOptions& options) const;
-  mutable std::unique_ptr<SurfaceStandIn> standInCache;
+  mutable std::unique_ptr<SurfaceStandIn> standInCache;           // the clustered kind
+  mutable std::unique_ptr<SurfaceStandIn> subdivisionStandInCache;  // kept through position changes
+  mutable bool notSubdivision = false;                             // found once: the triangles are no subdivision
   void positionsChanged() {
     bvh.reset();
     box.reset();

@@ -130,6 +130,9 @@ void SceneView::setScalarRange(SurfaceId id, double low, double high) {
     throw InvalidInputError("A colour range needs finite bounds with low < high; got [" + std::to_string(low) + ", " +
                             std::to_string(high) + "].");
   }
+  // The same range again changes nothing: a new range re-maps and re-uploads every vertex's colour.
+  const double* current = entry.lookup->GetTableRange();
+  if (current[0] == low && current[1] == high) return;
   entry.lookup->SetTableRange(low, high);
   entry.lookup->Modified();
 }

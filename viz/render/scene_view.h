@@ -245,16 +245,23 @@ public:
   // Solid background, or a vertical gradient from `bottom` to `top`.
   void setBackground(const Rgb& bottom, const std::optional<Rgb>& top = std::nullopt);
 
-  // --- moving the camera over a large surface --------------------------------------------------
+  // --- moving the camera over a large surface, animating a morph ------------------------------
   // While the camera moves (a drag, from mousePress to mouseRelease, or between setInteracting(true)
-  // and setInteracting(false), e.g. around a burst of wheel steps), each surface of at least
-  // `minimumTriangles` triangles is drawn as a stand-in of about `triangles` (vertex clustering,
-  // built on the first such frame; surfaces with a morph or a texture are always drawn whole), so
-  // the view keeps up with the mouse on a scanned mesh of millions of triangles; the first frame
-  // after the motion draws it whole again. Picking and projections always use the whole surface;
-  // figures (exportFigure, exportPng, renderRgba) are always whole.
+  // and setInteracting(false), e.g. around a burst of wheel steps) or a morph animates (between
+  // setAnimating(true) and setAnimating(false): a morph playing or its slider dragged), each large
+  // surface is drawn as a stand-in of about `triangles` (setInteractionStandIns), so the view keeps
+  // up with the mouse or the morph; the first frame after draws it whole again:
+  // - a surface whose triangles are an icosphere subdivision (a remesh: level 7, 327,680
+  //   triangles) from half of `minimumTriangles` on: its coarsest level of at most `triangles`
+  //   (level 6 by default), on its own vertices, so it follows a GPU morph, a texture and a colour
+  //   map as the whole surface does, with no build;
+  // - any other surface from `minimumTriangles` on: vertex-clustered (built on the first such
+  //   frame); a morphing or textured one of these is drawn whole.
+  // Picking and projections always use the whole surface; figures (exportFigure, exportPng,
+  // renderRgba) are always whole.
   void setInteracting(bool interacting);
-  bool interacting() const;
+  void setAnimating(bool animating);
+  bool interacting() const;  // the camera moves or a morph animates
   void setInteractionStandIns(int minimumTriangles, int triangles);
   // Triangles of the surfaces the last frame drew (render() or renderImage), stand-ins counted as
   // drawn.

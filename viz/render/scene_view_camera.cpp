@@ -139,6 +139,8 @@ void SceneView::mouseRelease(MouseButton /*button*/, int x, int y) {
 
 void SceneView::setInteracting(bool interacting) { impl_->interactingExplicitly = interacting; }
 
+void SceneView::setAnimating(bool animating) { impl_->animating = animating; }
+
 bool SceneView::interacting() const { return impl_->interacting(); }
 
 void SceneView::setInteractionStandIns(int minimumTriangles, int triangles) {

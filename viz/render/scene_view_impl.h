@@ -85,8 +85,9 @@ struct SceneView::Impl {
   enum class Motion { None, Rotate, Pan, Zoom };
   Motion motion = Motion::None;
   bool interactingExplicitly = false;  // setInteracting
+  bool animating = false;              // setAnimating
   std::size_t lastDrawnSurfaceTriangles = 0;
-  bool interacting() const { return interactingExplicitly || motion != Motion::None; }
+  bool interacting() const { return interactingExplicitly || animating || motion != Motion::None; }
   int lastX = 0;
   int lastY = 0;
 

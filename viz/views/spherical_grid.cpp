@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
 #include "core/common/errors.h"
+#include "core/mesh/icosphere.h"
 
 namespace ms::viz {
 namespace {
@@ -268,30 +270,25 @@ std::vector<std::vector<int>> icosphereCoarseEdges(const std::vector<Triangle>& 
     throw InvalidInputError("Level-of-detail wireframe level " + std::to_string(coarseLevel) + " must be in 0.." +
                             std::to_string(level - 1) + " for this level-" + std::to_string(level) + " surface.");
   }
-  // Triangles of every level from the finest down (face f of level l = faces 4f..4f+3 of level l+1:
-  // (a,ab,ca), (ab,b,bc), (ca,bc,c), (ab,bc,ca)), and each level's edge midpoints.
+  // Triangles of every level from the finest down, and each level's edge midpoints (coarse face f =
+  // (a,b,c) of level l has children 4f..4f+3 of level l+1, the first (a,ab,ca), the second (ab,b,bc)).
   std::vector<std::vector<Triangle>> levels(level + 1);
   std::vector<std::unordered_map<std::uint64_t, int>> midpoint(level + 1);
   levels[level] = triangles;
   for (int l = level - 1; l >= coarseLevel; --l) {
     const std::vector<Triangle>& fine = levels[l + 1];
-    std::vector<Triangle>& coarse = levels[l];
-    coarse.resize(fine.size() / 4);
-    for (std::size_t f = 0; f < coarse.size(); ++f) {
-      const Triangle& t0 = fine[4 * f];
-      const Triangle& t1 = fine[4 * f + 1];
-      const Triangle& t2 = fine[4 * f + 2];
-      const Triangle& t3 = fine[4 * f + 3];
-      const int a = t0[0], b = t1[1], c = t2[2], ab = t0[1], ca = t0[2], bc = t1[2];
-      if (t1[0] != ab || t2[0] != ca || t2[1] != bc || t3[0] != ab || t3[1] != bc || t3[2] != ca) {
-        throw InvalidInputError("The surface's triangles are not in icosphere subdivision order (face " +
-                                std::to_string(4 * f) + "); a level-of-detail wireframe needs a remesh.");
-      }
-      coarse[f] = {a, b, c};
-      midpoint[l][edgeKey(a, b)] = ab;
-      midpoint[l][edgeKey(b, c)] = bc;
-      midpoint[l][edgeKey(c, a)] = ca;
+    std::optional<std::vector<Triangle>> coarse = coarserSubdivisionTriangles(fine);
+    if (!coarse) {
+      throw InvalidInputError("The surface's triangles are not in icosphere subdivision order; a level-of-detail "
+                              "wireframe needs a remesh.");
     }
+    for (std::size_t f = 0; f < coarse->size(); ++f) {
+      const Triangle& t = (*coarse)[f];
+      midpoint[l][edgeKey(t[0], t[1])] = fine[4 * f][1];
+      midpoint[l][edgeKey(t[1], t[2])] = fine[4 * f + 1][2];
+      midpoint[l][edgeKey(t[2], t[0])] = fine[4 * f][2];
+    }
+    levels[l] = std::move(*coarse);
   }
   std::vector<std::vector<int>> paths;
   for (const Triangle& t : levels[coarseLevel]) {

@@ -382,6 +382,7 @@ void ResultsWindow::setPlaying(bool playing) {
   playButton_->setChecked(playing);
   playButton_->setText(playing ? tr("Pause") : tr("Play"));
   if (playing) {
+    playT_ = static_cast<double>(morphSlider_->value()) / kSliderSteps;
     playClock_.start();
     fpsClock_.start();
     framesThisSecond_ = 0;
@@ -389,18 +390,34 @@ void ResultsWindow::setPlaying(bool playing) {
   } else {
     playTimer_.stop();
   }
+  updateAnimating();
+}
+
+void ResultsWindow::updateAnimating() {
+  const bool animating = playTimer_.isActive() || morphSlider_->isSliderDown() || sdSlider_->isSliderDown();
+  if (animating == animating_) return;
+  animating_ = animating;
+  for (SceneWidget* view : {mainView_, tpsView_}) {
+    view->view().setAnimating(animating);
+    if (!animating && view->isVisible()) view->refresh();  // the last shape, whole
+  }
 }
 
 void ResultsWindow::advancePlayback() {
-  // t follows the clock (ping-pong), so slow frames skip ahead instead of slowing the morph down.
-  const double dt = playClock_.restart() / 1000.0 / kSweepSeconds;
-  double t = static_cast<double>(morphSlider_->value()) / kSliderSteps + playDirection_ * dt;
-  if (t >= 1.0 || t <= 0.0) {
-    t = std::clamp(t, 0.0, 1.0);
+  // t follows the clock (ping-pong), so slow frames skip ahead instead of slowing the morph down;
+  // kept in full precision, since a fast frame moves it by less than one slider step. A frame is
+  // shown (and counted) when the slider's step changes.
+  const double dt = static_cast<double>(playClock_.nsecsElapsed()) * 1e-9 / kSweepSeconds;
+  playClock_.restart();
+  const int shownStep = morphSlider_->value();
+  if (shownStep != static_cast<int>(playT_ * kSliderSteps + 0.5)) playT_ = static_cast<double>(shownStep) / kSliderSteps;  // moved by hand
+  playT_ += playDirection_ * dt;
+  if (playT_ >= 1.0 || playT_ <= 0.0) {
+    playT_ = std::clamp(playT_, 0.0, 1.0);
     playDirection_ = -playDirection_;
   }
-  setMorphT(t);
-  ++framesThisSecond_;
+  setMorphT(playT_);
+  if (morphSlider_->value() != shownStep) ++framesThisSecond_;
   if (fpsClock_.elapsed() >= 1000) {
     playbackFps_ = framesThisSecond_ * 1000.0 / static_cast<double>(fpsClock_.restart());
     framesThisSecond_ = 0;

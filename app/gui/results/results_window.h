@@ -90,6 +90,9 @@ private:
   void showShape(bool rebuild);
   void syncControlsFromModel();
   void advancePlayback();
+  // The views draw large surfaces as their stand-ins while the shape animates (playing, or a shape
+  // slider held down), whole again on the frame after (viz::SceneView::setAnimating).
+  void updateAnimating();
   void linkCamera(SceneWidget& from, SceneWidget& to);
   SceneLayers layers() const;
   void fitCameras();
@@ -135,7 +138,9 @@ private:
   bool sphereShown_ = false;
   bool cameraTouched_ = false;  // turned or zoomed by the user since the last framing  // the main scene shows a sphere map (another size than the shapes)
   QTimer playTimer_;
+  bool animating_ = false;  // updateAnimating
   QElapsedTimer playClock_;
+  double playT_ = 0.0;  // the morph's t while playing (the slider shows it to the step)
   double playDirection_ = 1.0;
   int framesThisSecond_ = 0;
   QElapsedTimer fpsClock_;

@@ -215,6 +215,10 @@ void ResultsWindow::buildControls() {
   connect(arrowDensitySpin_, &QSpinBox::valueChanged, this, layers);
   connect(arrowScaleSpin_, &QDoubleSpinBox::valueChanged, this, layers);
   connect(playButton_, &QPushButton::toggled, this, &ResultsWindow::setPlaying);
+  for (QSlider* shapeSlider : {morphSlider_, sdSlider_}) {
+    connect(shapeSlider, &QSlider::sliderPressed, this, &ResultsWindow::updateAnimating);
+    connect(shapeSlider, &QSlider::sliderReleased, this, &ResultsWindow::updateAnimating);
+  }
 
   pcaPanel_ = new PcaScatterPanel;
   auto* pcaDock = new QDockWidget(tr("PCA Scores"), this);
