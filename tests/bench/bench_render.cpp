@@ -275,6 +275,45 @@ void BM_MorphFrame1280x800_Gpu(benchmark::State& state) { gpuMorphFrames(state, 
 void BM_MorphFrame1280x800_GpuAnimating(benchmark::State& state) { gpuMorphFrames(state, true, true); }
 void BM_MorphFrame1280x800_GpuSurfaceOnly(benchmark::State& state) { gpuMorphFrames(state, false); }
 
+// The animating frame with 12 labelled landmarks following the morph, set each frame as the
+// results window's MorphView does. Arg 1: moved in place (their actors' matrices); arg 0: rebuilt
+// every frame (spheres, mappers, label texts and their uploads), which is what every morph frame
+// did before in-place moves, forced here by a radius that alternates in its 12th digit; arg 2:
+// moved in place, without labels (what the labels cost).
+void BM_MorphFrame1280x800_GpuAnimatingLandmarks(benchmark::State& state) {
+  if (!displayOrSkip(state)) return;
+  const bool inPlace = state.range(0) >= 1;
+  MorphScene scene;
+  ms::viz::SceneView& view = scene.view;
+  view.setSurfaceMorph(scene.id, scene.to);
+  view.setLineMorph(scene.grid, scene.linesTo);
+  view.setStandardView(ms::viz::StandardView::Isometric);
+  view.setAnimating(true);
+  std::vector<ms::viz::Landmark> from, landmarks;
+  for (int k = 0; k < 12; ++k) {
+    const ms::Vec3 direction = ms::Vec3(std::cos(0.52 * k), std::sin(0.52 * k), 0.6 * std::sin(1.7 * k)).normalized();
+    from.push_back({"landmark_" + std::to_string(k + 1), 1.1 * direction});
+  }
+  landmarks = from;
+  ms::viz::LandmarkStyle style;
+  style.showLabels = state.range(0) != 2;
+  view.setLandmarks(landmarks, style);
+  view.renderImage(1280, 800);
+  int frame = 0;
+  for (auto _ : state) {
+    const double t = 0.5 - 0.5 * std::cos(0.2 * frame++);
+    view.setSurfaceMorphT(scene.id, t);
+    view.setLineMorphT(scene.grid, t);
+    for (std::size_t k = 0; k < from.size(); ++k) {
+      landmarks[k].position = (1 - t) * from[k].position + t * from[k].position.cwiseProduct(ms::Vec3(1.3, 0.8, 1.0));
+    }
+    if (!inPlace) style.radiusRelative = (frame % 2) ? 0.012 : 0.012 * (1 + 1e-12);
+    view.setLandmarks(landmarks, style);
+    benchmark::DoNotOptimize(view.renderImage(1280, 800));
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // A frame after a camera turn, nothing uploaded: what the rasterizer alone costs.
 void BM_CameraFrame1280x800(benchmark::State& state) {
   if (!displayOrSkip(state)) return;
@@ -474,6 +513,7 @@ BENCHMARK(BM_FigurePng4000x3000_BareVtk)->Unit(benchmark::kMillisecond)->Iterati
 BENCHMARK(BM_MorphFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_MorphFrame1280x800_Gpu)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_MorphFrame1280x800_GpuAnimating)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_MorphFrame1280x800_GpuAnimatingLandmarks)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_MorphFrame1280x800_GpuSurfaceOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_CameraFrame1280x800)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(BM_MorphFrame1280x800_BareVtk)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();

@@ -12,12 +12,14 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/common/errors.h"
 #include "core/mesh/icosphere.h"
+#include "tests/render/image_compare.h"
 #include "tests/render/pixel_checks.h"
 #include "tests/render/require_display.h"
 #include "tests/render/test_meshes.h"
@@ -290,6 +292,131 @@ TEST(SceneLayers, LabelsAtTheImageEdgeAreNotClipped) {
   EXPECT_NEAR(right, middle, 0.1 * middle);
   EXPECT_NEAR(top, middle, 0.1 * middle);
   EXPECT_EQ(edgeRight + edgeTop, 0);
+}
+
+// Landmarks that only move (a morph frame, a drag step) keep their props and are moved by their
+// actors; a change of label, state or highlight rebuilds them. Either way a view draws what a fresh
+// view given the same landmarks draws.
+TEST(SceneLayers, MovedLandmarksAreDrawnAsAFreshViewDrawsThem) {
+  REQUIRE_DISPLAY();
+  const auto makeView = [] {
+    auto view = std::make_unique<SceneView>();
+    view->setBackground(kBackground);
+    view->addSurface(ms::makeIcosphere(3));
+    view->setCamera({Vec3(0, 0, 5), Vec3::Zero(), Vec3(0, 1, 0), 30.0});
+    view->setViewportSize(400, 300);
+    return view;
+  };
+  using ms::viz::Landmark;
+  using ms::viz::LandmarkState;
+  ms::viz::LandmarkStyle style;
+  style.radiusRelative = 0.03;  // discs of about 11 pixels' radius: a state left undrawn is seen
+  const std::vector<std::vector<Landmark>> steps{
+      {{"nasion", Vec3(-0.5, 0.1, 0.87)}, {"inion", Vec3(0.5, -0.2, 0.86)}},
+      {{"nasion", Vec3(-0.2, 0.4, 0.92)}, {"inion", Vec3(0.6, 0.3, 0.78)}},  // moved
+      {{"nasion", Vec3(-0.2, 0.4, 0.92)}, {"inion", Vec3(0.6, 0.3, 0.78), LandmarkState::Proposed, false}},
+      {{"nasion", Vec3(-0.3, 0.4, 0.88), LandmarkState::Placed, true}, {"inion", Vec3(0.6, 0.2, 0.8)}},
+      {{"glabella", Vec3(-0.3, 0.4, 0.88)}, {"inion", Vec3(0.0, -0.5, 0.87)}},  // renamed and moved
+  };
+  auto view = makeView();
+  RgbImage previous;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    view->setLandmarks(steps[i], style);
+    const RgbImage image = view->renderImage(400, 300);
+    auto fresh = makeView();
+    fresh->setLandmarks(steps[i], style);
+    const RgbImage expected = fresh->renderImage(400, 300);
+    const ms::test::ImageDifference d = ms::test::compareImages(image, expected, 24);
+    EXPECT_LT(d.fractionDifferent, 0.0005) << "step " << i << " (largest difference " << d.maxDifference << ")";
+    if (i > 0) {
+      EXPECT_GT(ms::test::compareImages(image, previous, 24).fractionDifferent, 0.002) << "step " << i << " changed the image";
+    }
+    previous = image;
+  }
+}
+
+// The props themselves: moved landmarks keep every actor, whose matrix carries the new position.
+TEST(SceneLayers, MovedLandmarksKeepTheirActors) {
+  ms::viz::detail::SceneContent content;
+  content.landmarks = {{"a", Vec3(0, 0, 1)}, {"b", Vec3(1, 0, 0)}};
+  vtkNew<vtkRenderer> renderer;
+  ms::viz::detail::RendererProps props(*renderer);
+  props.sync(content);
+  auto actors = [&renderer] {
+    std::vector<vtkActor*> result;
+    vtkActorCollection* collection = renderer->GetActors();
+    collection->InitTraversal();
+    while (vtkActor* actor = collection->GetNextActor()) result.push_back(actor);
+    return result;
+  };
+  const auto before = actors();
+  ASSERT_EQ(before.size(), 2u);
+  content.landmarks[1].position = Vec3(0.2, 0.7, -0.4);
+  ++content.landmarkPositionsVersion;
+  props.sync(content);
+  ASSERT_EQ(actors(), before);
+  const double* moved = before[1]->GetPosition();
+  EXPECT_EQ(Vec3(moved[0], moved[1], moved[2]), content.landmarks[1].position);
+  ++content.landmarkVersion;
+  props.sync(content);
+  EXPECT_NE(actors().front(), before.front()) << "a structural change rebuilds";
+}
+
+// Label extents are kept between frames: a label renamed in the same view, or drawn at another
+// size, is placed by its new extent, as in a view that never drew it before.
+TEST(SceneLayers, ARenamedOrResizedLabelIsPlacedByItsNewExtent) {
+  REQUIRE_DISPLAY();
+  ms::viz::LandmarkStyle style;
+  style.radiusRelative = 0.002;
+  const Vec3 nearRightEdge(3.9, 0, 0);
+  const auto makeView = [] {
+    auto view = std::make_unique<SceneView>();
+    view->setBackground(kBackground);
+    view->setCamera({Vec3(0, 0, 10), Vec3::Zero(), Vec3(0, 1, 0), 30.0});
+    return view;
+  };
+  // Pixels the label changes against the bare view, and how many of them lie on the image's edge.
+  const auto labelPixels = [&](SceneView& view, int width, int height, int* atEdge) {
+    view.setViewportSize(width, height);
+    const RgbImage labelled = view.renderImage(width, height);
+    auto bareView = makeView();
+    bareView->setViewportSize(width, height);
+    const RgbImage bare = bareView->renderImage(width, height);
+    int changed = 0;
+    *atEdge = 0;
+    for (int y = 0; y < height; ++y) {
+      for (int x = 0; x < width; ++x) {
+        const bool differs = difference(pixel(bare, x, y), pixel(labelled, x, y)) > 10;
+        changed += differs;
+        if (differs && (x == 0 || x == width - 1 || y == 0 || y == height - 1)) ++*atEdge;
+      }
+    }
+    return changed;
+  };
+  const std::string longName = "occipital_pole_left";
+  auto fresh = makeView();
+  fresh->setLandmarks({{longName, nearRightEdge}}, style);
+  int freshEdge = 0, renamedEdge = 0, freshLargeEdge = 0, resizedEdge = 0;
+  const int freshPixels = labelPixels(*fresh, 300, 200, &freshEdge);
+  auto large = makeView();
+  large->setLandmarks({{longName, nearRightEdge}}, style);
+  const int freshLargePixels = labelPixels(*large, 1500, 1000, &freshLargeEdge);
+
+  auto view = makeView();
+  view->setLandmarks({{"a", nearRightEdge}}, style);
+  int shortEdge = 0;
+  const int shortPixels = labelPixels(*view, 300, 200, &shortEdge);
+  view->setLandmarks({{longName, nearRightEdge}}, style);
+  const int renamedPixels = labelPixels(*view, 300, 200, &renamedEdge);
+  const int resizedPixels = labelPixels(*view, 1500, 1000, &resizedEdge);
+
+  EXPECT_GT(freshPixels, 2 * shortPixels) << "the long label is drawn longer";
+  EXPECT_EQ(freshEdge + freshLargeEdge + shortEdge, 0);
+  EXPECT_EQ(renamedEdge, 0) << "the renamed label is placed by its own width, not the short one's";
+  EXPECT_NEAR(renamedPixels, freshPixels, 0.1 * freshPixels);
+  EXPECT_EQ(resizedEdge, 0) << "at a larger font the label is placed by its larger extent";
+  EXPECT_NEAR(resizedPixels, freshLargePixels, 0.1 * freshLargePixels);
+  EXPECT_GT(freshLargePixels, 1.5 * freshPixels) << "the font grows with the image";
 }
 
 TEST(SceneLayers, LandmarkStatesAreDrawnInTheirColoursAndTheCurrentOneLarger) {

@@ -3,16 +3,21 @@
 // The parts of RendererProps that follow the image: sizes scaled with its height, the scalar bar
 // and its title placed (per tile), the landmark labels placed beside their anchors.
 #include <vtkActor.h>
+#include <vtkActor2D.h>
 #include <vtkCoordinate.h>
 #include <vtkProperty.h>
+#include <vtkRenderWindow.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
+#include <vtkTextMapper.h>
 #include <vtkTextProperty.h>
+#include <vtkTextRenderer.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "viz/render/gpu_shaders.h"
 
@@ -68,7 +73,7 @@ void RendererProps::adaptToImage(const SceneContent& content, int width, int hei
   }
   const int labelSize = std::max(12, static_cast<int>(std::lround(content.landmarkStyle.labelHeightRelative * height)));
   for (const auto& prop : landmarks_.props) {
-    if (auto* label = vtkTextActor::SafeDownCast(prop)) label->GetTextProperty()->SetFontSize(labelSize);
+    if (vtkTextMapper* text = landmarkLabel(prop)) text->GetTextProperty()->SetFontSize(labelSize);
   }
   labelOffset_ = labelSize / 2;
   const int titleSize = std::max(13, static_cast<int>(std::lround(0.03 * height)));
@@ -80,9 +85,7 @@ void RendererProps::adaptToImage(const SceneContent& content, int width, int hei
       // A long title in a narrow view (a split window) gets a smaller font rather than being cut at
       // the left edge: it must fit in 95 % of the width (measured at the height's size).
       title->GetTextProperty()->SetFontSize(titleSize);
-      double box[4] = {0, 0, 0, 0};
-      title->GetBoundingBox(&renderer_, box);
-      const double textWidth = box[1] - box[0];
+      const double textWidth = textExtent(*title).first;
       const double available = 0.95 * width;
       if (textWidth > available && textWidth > 0.0) {
         title->GetTextProperty()->SetFontSize(std::max(9, static_cast<int>(titleSize * available / textWidth)));
@@ -91,11 +94,36 @@ void RendererProps::adaptToImage(const SceneContent& content, int width, int hei
   }
 }
 
+std::pair<double, double> RendererProps::textExtent(vtkTextActor& text) {
+  vtkTextProperty& font = *text.GetTextProperty();
+  const int dpi = renderer_.GetRenderWindow() ? renderer_.GetRenderWindow()->GetDPI() : 72;
+  std::string key = std::to_string(font.GetFontSize()) + '/' + std::to_string(dpi) + '/' +
+                    std::to_string(font.GetFontFamily()) + '/' + std::to_string(font.GetBold()) +
+                    std::to_string(font.GetItalic()) + '/' + (font.GetFontFile() ? font.GetFontFile() : "") + '/' +
+                    (text.GetInput() ? text.GetInput() : "");
+  const auto known = textExtents_.find(key);
+  if (known != textExtents_.end()) return known->second;
+  double box[4] = {0, 0, 0, 0};  // at the text's position: only the extent is kept
+  text.GetBoundingBox(&renderer_, box);
+  if (textExtents_.size() >= 256) textExtents_.clear();  // a title changed many times over
+  return textExtents_[std::move(key)] = {box[1] - box[0], box[3] - box[2]};
+}
+
+std::pair<double, double> RendererProps::labelExtent(vtkTextMapper& text) const {
+  int box[4] = {0, 0, 0, 0};  // the text with its background box, at its current font
+  vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
+  const int dpi = renderer_.GetRenderWindow() ? renderer_.GetRenderWindow()->GetDPI() : 72;
+  if (!renderer || !renderer->GetBoundingBox(text.GetTextProperty(), text.GetInput() ? text.GetInput() : "", box, dpi)) {
+    return {0.0, 0.0};
+  }
+  return {box[1] - box[0], box[3] - box[2]};
+}
+
 std::size_t RendererProps::labelCount(vtkProp* label) const {
   std::size_t index = 0;
   for (const auto& prop : landmarks_.props) {
     if (prop.Get() == label) return index;
-    if (vtkTextActor::SafeDownCast(prop)) ++index;
+    if (landmarkLabel(prop)) ++index;
   }
   return index;
 }
@@ -104,24 +132,21 @@ void RendererProps::placeLabels(const SceneContent& content, const std::vector<s
                                 int fullHeight, int x0, int y0) {
   labelShown_.clear();
   std::size_t next = 0;  // label actors follow the landmarks with labels, in order
-  std::vector<vtkTextActor*> labels;
+  std::vector<vtkProp*> labels;
   for (const auto& prop : landmarks_.props) {
-    if (auto* label = vtkTextActor::SafeDownCast(prop)) labels.push_back(label);
+    if (landmarkLabel(prop)) labels.push_back(prop);
   }
   std::vector<std::pair<Vec2, Vec2>> placed;  // boxes (lower left, upper right) of the labels so far
   if (barBox_) placed.push_back(*barBox_);     // and the scalar bar with its tick labels
   for (std::size_t i = 0; i < content.landmarks.size() && i < anchors.size(); ++i) {
     if (!content.landmarkStyle.showLabels || content.landmarks[i].label.empty()) continue;
     if (next >= labels.size()) break;
-    vtkTextActor* label = labels[next++];
+    auto* label = static_cast<vtkActor2D*>(labels[next++]);
     const bool shown = anchors[i].has_value();
     labelShown_.push_back(shown);
     label->SetVisibility(shown);
     if (!shown) continue;
-    double box[4] = {0, 0, 0, 0};  // the text's extent at its current font, relative to its position
-    label->SetPosition(0, 0);
-    label->GetBoundingBox(&renderer_, box);
-    const double w = box[1] - box[0], h = box[3] - box[2];
+    const auto [w, h] = labelExtent(*landmarkLabel(label));
     // Above right, above left, below right, below left of the anchor: the first that lies inside the
     // image and over no label placed before; else the one overlapping least (clamped into the image).
     const double margin = 2.0;
@@ -152,7 +177,7 @@ void RendererProps::placeLabels(const SceneContent& content, const std::vector<s
 
 void RendererProps::setTextVisible(bool visible) {
   for (const auto& prop : landmarks_.props) {
-    if (vtkTextActor::SafeDownCast(prop)) prop->SetVisibility(visible && labelShown_[labelCount(prop)]);
+    if (landmarkLabel(prop)) prop->SetVisibility(visible && labelShown_[labelCount(prop)]);
   }
   for (const auto& prop : scalarBar_.props) {
     if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {

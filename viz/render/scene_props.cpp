@@ -17,6 +17,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
+#include <vtkTextMapper.h>
 #include <vtkTextProperty.h>
 #include <vtkTexture.h>
 
@@ -178,23 +179,33 @@ vtkSmartPointer<vtkActor> arrowActor(const ArrowLayer& arrows) {
   return actor;
 }
 
+// A landmark's sphere is a unit sphere scaled and moved by its actor, so that a landmark that only
+// moves (each morph frame, each drag step) costs a new matrix, not a new mesh, mapper and upload.
+void placeLandmarkSphere(vtkActor& sphere, const Landmark& landmark, const LandmarkStyle& style, double sceneDiagonal) {
+  sphere.SetPosition(landmark.position.x(), landmark.position.y(), landmark.position.z());
+  sphere.SetScale(style.radiusRelative * sceneDiagonal * (landmark.current ? style.currentScale : 1.0));
+}
+
+double landmarkSceneDiagonal(const SceneContent& content) {
+  const auto bounds = sceneBounds(content);
+  return bounds ? std::max(bounds->diagonal(), 1e-12) : 1.0;
+}
+
 std::vector<vtkSmartPointer<vtkProp>> landmarkProps(const SceneContent& content) {
   std::vector<vtkSmartPointer<vtkProp>> props;
-  const auto bounds = sceneBounds(content);
-  const double diagonal = bounds ? std::max(bounds->diagonal(), 1e-12) : 1.0;
+  const double diagonal = landmarkSceneDiagonal(content);
   const LandmarkStyle& style = content.landmarkStyle;
   for (const Landmark& landmark : content.landmarks) {
     const bool proposed = landmark.state == LandmarkState::Proposed;
-    const double radius = style.radiusRelative * diagonal * (landmark.current ? style.currentScale : 1.0);
     vtkNew<vtkSphereSource> sphere;
-    sphere->SetCenter(landmark.position.x(), landmark.position.y(), landmark.position.z());
-    sphere->SetRadius(radius);
+    sphere->SetRadius(1.0);
     sphere->SetThetaResolution(24);
     sphere->SetPhiResolution(16);
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputConnection(sphere->GetOutputPort());
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
+    placeLandmarkSphere(*actor, landmark, style, diagonal);
     const Rgb color = landmark.current ? style.currentColor : (proposed ? style.proposedColor : style.color);
     actor->GetProperty()->SetColor(color.r, color.g, color.b);
     actor->GetProperty()->SetSpecular(0.3);
@@ -208,14 +219,18 @@ std::vector<vtkSmartPointer<vtkProp>> landmarkProps(const SceneContent& content)
     if (style.showLabels && !landmark.label.empty()) {
       // A 2D text placed at the landmark's projection each frame (placeLabels): drawn over the
       // surface, hidden only when the landmark itself is hidden behind a surface.
-      auto label = vtkSmartPointer<vtkTextActor>::New();
-      label->SetInput(landmark.label.c_str());
+      // A text mapper, not a vtkTextActor: that one renders its text and uploads it again whenever
+      // it moves, which a label does on every morph frame and camera turn.
+      vtkNew<vtkTextMapper> text;
+      text->SetInput(landmark.label.c_str());
+      styleText(*text->GetTextProperty(), {0.97, 0.97, 0.97}, 13, true);
+      // A dark box keeps the label readable over light surfaces and light backgrounds alike.
+      text->GetTextProperty()->SetBackgroundColor(0.08, 0.09, 0.11);
+      text->GetTextProperty()->SetBackgroundOpacity(0.72);
+      auto label = vtkSmartPointer<vtkActor2D>::New();
+      label->SetMapper(text);
       label->GetPositionCoordinate()->SetCoordinateSystemToViewport();
       label->VisibilityOff();
-      styleText(*label->GetTextProperty(), {0.97, 0.97, 0.97}, 13, true);
-      // A dark box keeps the label readable over light surfaces and light backgrounds alike.
-      label->GetTextProperty()->SetBackgroundColor(0.08, 0.09, 0.11);
-      label->GetTextProperty()->SetBackgroundOpacity(0.72);
       label->PickableOff();
       props.push_back(label);
     }
@@ -298,6 +313,11 @@ Rgb textColorFor(const SceneContent& content) {
   return luma > 0.5 ? Rgb{0.08, 0.08, 0.10} : Rgb{0.95, 0.95, 0.95};
 }
 
+vtkTextMapper* landmarkLabel(vtkProp* prop) {
+  auto* actor = vtkActor2D::SafeDownCast(prop);
+  return actor ? vtkTextMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+}
+
 RendererProps::RendererProps(vtkRenderer& renderer) : renderer_(renderer) {}
 
 RendererProps::~RendererProps() {
@@ -376,8 +396,23 @@ void RendererProps::sync(const SceneContent& content) {
     auto* actor = built.props.empty() ? nullptr : vtkActor::SafeDownCast(built.props.front());
     if (actor && layer.morph) setMorphParameter(*actor, layer.morph->t);
   }
-  if (landmarks_.version != content.landmarkVersion) replace(landmarks_, landmarkProps(content), content.landmarkVersion);
+  if (landmarks_.version != content.landmarkVersion) {
+    replace(landmarks_, landmarkProps(content), content.landmarkVersion);
+    landmarkPositionsKey_ = content.landmarkPositionsVersion;
+  } else if (landmarkPositionsKey_ != content.landmarkPositionsVersion) {
+    placeLandmarks(content);
+  }
   if (scalarBar_.version != content.scalarBarVersion) replace(scalarBar_, scalarBarProps(content), content.scalarBarVersion);
+}
+
+void RendererProps::placeLandmarks(const SceneContent& content) {
+  const double diagonal = landmarkSceneDiagonal(content);
+  std::size_t next = 0;  // the sphere actors follow the landmarks in order, each maybe with its label
+  for (const auto& prop : landmarks_.props) {
+    auto* sphere = vtkActor::SafeDownCast(prop);  // not a label (a 2D actor)
+    if (sphere && next < content.landmarks.size()) placeLandmarkSphere(*sphere, content.landmarks[next++], content.landmarkStyle, diagonal);
+  }
+  landmarkPositionsKey_ = content.landmarkPositionsVersion;
 }
 
 std::size_t RendererProps::drawStandIns(const SceneContent& content, bool moving) {

@@ -12,6 +12,8 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/mesh/triangle_bvh.h"
@@ -25,6 +27,8 @@ class vtkImageData;
 class vtkLookupTable;
 class vtkPolyData;
 class vtkProp;
+class vtkTextActor;
+class vtkTextMapper;
 
 namespace ms::viz::detail {
 
@@ -134,7 +138,8 @@ struct SceneContent {
   std::map<int, ArrowLayer> arrows;
   std::vector<Landmark> landmarks;
   LandmarkStyle landmarkStyle;
-  unsigned landmarkVersion = 1;
+  unsigned landmarkVersion = 1;           // labels, states, style: the landmark props rebuilt
+  unsigned landmarkPositionsVersion = 1;  // positions only: the props moved (a morph frame, a drag)
   unsigned scalarBarVersion = 1;  // which surface has a bar, its title
   StandInOptions standIns;
   Rgb background{0.32, 0.34, 0.43};
@@ -175,6 +180,9 @@ double scalarBarReservation(const SceneContent& content, int width, int height);
 
 // Text drawn over `content`'s background: dark on light backgrounds, light on dark ones.
 Rgb textColorFor(const SceneContent& content);
+
+// The text of a landmark's label prop (a 2D actor drawing a text mapper); nullptr for other props.
+vtkTextMapper* landmarkLabel(vtkProp* prop);
 
 // The props of one renderer. sync() adds, removes and rebuilds only what changed; adaptToImage()
 // sets the sizes that follow the image (fonts, line widths) before a render at that size.
@@ -225,6 +233,8 @@ private:
   std::map<int, Built> lines_;
   std::map<int, Built> arrows_;
   Built landmarks_;
+  unsigned landmarkPositionsKey_ = 0;  // content.landmarkPositionsVersion they were placed for
+  void placeLandmarks(const SceneContent& content);
   Built scalarBar_;
   unsigned scalarBarKey_ = 0;  // content.scalarBarVersion it was built for
   bool lightsAdded_ = false;
@@ -232,6 +242,12 @@ private:
   std::vector<std::pair<vtkActor*, double>> ribbonWidths_;  // line ribbons' widths in pixels (adaptToImage)
   std::vector<bool> labelShown_;  // per label actor, from the last placeLabels
   std::optional<std::pair<Vec2, Vec2>> barBox_;  // the scalar bar's box in the full image (placeOverlays)
+  // Measuring the scalar bar's title costs milliseconds and is needed every frame, so extents are
+  // kept by what decides them (text, font, size, DPI).
+  std::pair<double, double> textExtent(vtkTextActor& text);
+  std::map<std::string, std::pair<double, double>> textExtents_;
+  // A landmark label's extent in pixels at its current font (its mapper's text, background included).
+  std::pair<double, double> labelExtent(vtkTextMapper& text) const;
   std::size_t labelCount(vtkProp* label) const;  // of the scalar bar's labels at the current image size
 };
 

@@ -305,10 +305,34 @@ void SceneView::clear() {
 
 int SceneView::surfaceCount() const { return static_cast<int>(impl_->content.surfaces.size()); }
 
+namespace {
+
+bool sameColor(const Rgb& a, const Rgb& b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+
+bool sameLandmarkStyle(const LandmarkStyle& a, const LandmarkStyle& b) {
+  return sameColor(a.color, b.color) && sameColor(a.proposedColor, b.proposedColor) &&
+         sameColor(a.currentColor, b.currentColor) && a.radiusRelative == b.radiusRelative &&
+         a.currentScale == b.currentScale && a.showLabels == b.showLabels &&
+         a.labelHeightRelative == b.labelHeightRelative;
+}
+
+// The same landmarks drawn the same way, wherever they are.
+bool onlyPositionsDiffer(const std::vector<Landmark>& a, const std::vector<Landmark>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].label != b[i].label || a[i].state != b[i].state || a[i].current != b[i].current) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void SceneView::setLandmarks(const std::vector<Landmark>& landmarks, const LandmarkStyle& style) {
-  impl_->content.landmarks = landmarks;
-  impl_->content.landmarkStyle = style;
-  ++impl_->content.landmarkVersion;
+  detail::SceneContent& content = impl_->content;
+  const bool moved = sameLandmarkStyle(content.landmarkStyle, style) && onlyPositionsDiffer(content.landmarks, landmarks);
+  content.landmarks = landmarks;
+  content.landmarkStyle = style;
+  ++(moved ? content.landmarkPositionsVersion : content.landmarkVersion);
   impl_->changed();
 }
 
