@@ -294,6 +294,49 @@ TEST(SceneLayers, LabelsAtTheImageEdgeAreNotClipped) {
   EXPECT_EQ(edgeRight + edgeTop, 0);
 }
 
+// The scalar bar title's fitted font is kept between frames: a new title, or the view at another
+// size, is fitted anew and drawn as a fresh view draws it (a long title in a narrow view shrinks to
+// fit rather than being cut at the left edge).
+TEST(SceneLayers, ARetitledOrResizedScalarBarIsDrawnAsInAFreshView) {
+  REQUIRE_DISPLAY();
+  const ms::TriangleMesh sphere = ms::makeIcosphere(3);
+  struct Scene {
+    SceneView view;
+    SceneView::SurfaceId id = 0;
+  };
+  const auto setTitle = [&](Scene& scene, const std::string& title) {
+    ms::viz::ScalarColoring coloring;
+    coloring.name = title;
+    for (const Vec3& v : sphere.vertices) coloring.values.push_back(v.z());
+    scene.view.setScalars(scene.id, coloring);
+  };
+  const auto makeScene = [&](const std::string& title) {
+    auto scene = std::make_unique<Scene>();
+    scene->view.setBackground(kBackground);
+    scene->view.setOrientationAxesVisible(false);
+    scene->id = scene->view.addSurface(sphere);
+    setTitle(*scene, title);
+    scene->view.setCamera({Vec3(0, 0, 5), Vec3::Zero(), Vec3(0, 1, 0), 30.0});
+    return scene;
+  };
+  const auto image = [](Scene& scene, int width, int height) {
+    scene.view.setViewportSize(width, height);
+    return scene.view.renderImage(width, height);
+  };
+  const std::string longTitle = "Normal displacement of the left hemisphere (mm)";
+  auto scene = makeScene("z");
+  image(*scene, 240, 400);
+  setTitle(*scene, longTitle);
+  const RgbImage retitled = image(*scene, 240, 400);
+  const RgbImage resized = image(*scene, 480, 800);
+  const RgbImage expected = image(*makeScene(longTitle), 240, 400);
+  const RgbImage expectedLarge = image(*makeScene(longTitle), 480, 800);
+  EXPECT_LT(ms::test::compareImages(retitled, expected, 24).fractionDifferent, 0.0005);
+  EXPECT_LT(ms::test::compareImages(resized, expectedLarge, 24).fractionDifferent, 0.0005);
+  EXPECT_GT(ms::test::compareImages(image(*makeScene("z"), 240, 400), expected, 24).fractionDifferent, 0.005)
+      << "the titles are drawn differently";
+}
+
 // Landmarks that only move (a morph frame, a drag step) keep their props and are moved by their
 // actors; a change of label, state or highlight rebuilds them. Either way a view draws what a fresh
 // view given the same landmarks draws.
