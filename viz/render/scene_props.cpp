@@ -218,9 +218,9 @@ std::vector<vtkSmartPointer<vtkProp>> landmarkProps(const SceneContent& content)
     props.push_back(actor);
     if (style.showLabels && !landmark.label.empty()) {
       // A 2D text placed at the landmark's projection each frame (placeLabels): drawn over the
-      // surface, hidden only when the landmark itself is hidden behind a surface.
-      // A text mapper, not a vtkTextActor: that one renders its text and uploads it again whenever
-      // it moves, which a label does on every morph frame and camera turn.
+      // surface, hidden only when the landmark itself is hidden behind a surface. A text mapper on
+      // a 2D actor, not a vtkTextActor, which renders and uploads its text again whenever it moves
+      // (as a label does on every morph frame and camera turn).
       vtkNew<vtkTextMapper> text;
       text->SetInput(landmark.label.c_str());
       styleText(*text->GetTextProperty(), {0.97, 0.97, 0.97}, 13, true);
