@@ -1,9 +1,11 @@
 #include "app/gui/specimen_view.h"
 
 #include <QEvent>
+#include <QFutureWatcher>
 #include <QLabel>
 #include <QLocale>
 #include <QTextBrowser>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include "app/gui/annotation_selection.h"
 #include "app/gui/check_report_html.h"
@@ -44,17 +46,19 @@ const Specimen* currentSpecimen(const ProjectDocument& document, const Annotatio
   return row >= 0 && row < document.specimens().count() ? &document.specimens().specimen(row) : nullptr;
 }
 
-// The specimen's surface into the view: the one its loading job prepared when there is one for
-// this mesh (taken, so shown once), else prepared here.
-viz::SceneView::SurfaceId addSpecimenSurface(viz::SceneView& view, const Specimen& s, const viz::SurfaceStyle& style) {
-  PreparedForView* prepared = s.preparedForView.get();
-  if (prepared != nullptr && prepared->surface && prepared->from.lock() == s.mesh) {
-    viz::PreparedSurface surface = std::move(*prepared->surface);
-    prepared->surface.reset();
-    return view.addSurface(std::move(surface), style);
-  }
-  return view.addSurface(*s.mesh, style);
+// The prepared surface for `mesh` out of `prepared` (left empty), if it holds one.
+std::optional<viz::PreparedSurface> takeIfFor(PreparedForView* prepared, const std::shared_ptr<const TriangleMesh>& mesh) {
+  if (prepared == nullptr || !prepared->surface || prepared->from.lock() != mesh) return std::nullopt;
+  std::optional<viz::PreparedSurface> surface = std::move(prepared->surface);
+  prepared->surface.reset();
+  return surface;
 }
+
+// What a worker thread made of a mesh for the view, or why it could not.
+struct ViewPreparation {
+  std::shared_ptr<PreparedForView> prepared;
+  QString error;
+};
 
 // A prepared surface not taken by its specimen's first show is of no more use: its memory goes.
 void dropPreparedSurfaces(const SpecimenModel& specimens) {
@@ -75,8 +79,17 @@ void SpecimenView::show(bool fitCamera) {
     meshInfo_.clear();
   } else {
     report_.setHtml(checkReportHtml(*s));
+    if (s->mesh && preparesAhead(*s)) {
+      if (fitCamera) this->fitCamera();  // noted: the fit comes with the surface
+      dropPreparedSurfaces(document_.specimens());
+      meshInfo_.setText(tr("%1: preparing the view of %2 triangles\u2026")
+                            .arg(QString::fromStdString(s->id), QLocale().toString(s->mesh->triangleCount())));
+      scene_.refresh();  // the former specimen's surface goes now, not when this one comes
+      emit shown(selection_.specimen());
+      return;
+    }
     if (s->mesh) {
-      shown_ = {s->mesh, addSpecimenSurface(view, *s, surfaceStyle())};
+      shown_ = {s->mesh, addSurface(*s)};
       applyColorBy(shown_.id, s->scalars);
       if (fitCamera) this->fitCamera();
       meshInfo_.setText(tr("%1: %2 vertices, %3 triangles")
@@ -88,8 +101,65 @@ void SpecimenView::show(bool fitCamera) {
     }
   }
   dropPreparedSurfaces(document_.specimens());
+  preparedAhead_.reset();
+  preparing_ = {};
   emit sceneRebuilt();  // the landmarks go on top and render
   emit shown(s != nullptr ? selection_.specimen() : -1);
+}
+
+viz::SceneView::SurfaceId SpecimenView::addSurface(const Specimen& specimen) {
+  viz::SceneView& view = scene_.view();
+  if (auto surface = takeIfFor(specimen.preparedForView.get(), specimen.mesh)) return view.addSurface(std::move(*surface), surfaceStyle());
+  if (auto surface = takeIfFor(preparedAhead_.get(), specimen.mesh)) return view.addSurface(std::move(*surface), surfaceStyle());
+  return view.addSurface(*specimen.mesh, surfaceStyle());
+}
+
+bool SpecimenView::preparesAhead(const Specimen& specimen) {
+  const auto preparedFor = [&](const std::shared_ptr<PreparedForView>& prepared) {
+    return prepared && prepared->surface && prepared->from.lock() == specimen.mesh;
+  };
+  if (specimen.mesh->triangleCount() < preparationAheadMinimum_ || preparedFor(specimen.preparedForView) ||
+      preparedFor(preparedAhead_)) {
+    return false;
+  }
+  if (preparing_.mesh == specimen.mesh) return true;  // shown again while its preparation runs: it waits
+  preparing_ = {specimen.mesh, false};
+  preparedAhead_.reset();
+  // The worker holds the mesh, not this object: a preparation that outlives the view is dropped.
+  auto* watcher = new QFutureWatcher<ViewPreparation>(this);
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, mesh = specimen.mesh] {
+    const ViewPreparation result = watcher->result();
+    watcher->deleteLater();
+    preparationDone(mesh, result.prepared, result.error);
+  });
+  watcher->setFuture(QtConcurrent::run([mesh = specimen.mesh]() -> ViewPreparation {
+    try {
+      return {std::make_shared<PreparedForView>(PreparedForView{mesh, viz::PreparedSurface(*mesh)}), {}};
+    } catch (const std::exception& e) {
+      return {nullptr, QString::fromStdString(e.what())};
+    }
+  }));
+  return true;
+}
+
+void SpecimenView::preparationDone(const std::shared_ptr<const TriangleMesh>& mesh,
+                                   const std::shared_ptr<PreparedForView>& prepared, const QString& error) {
+  if (preparing_.mesh != mesh) return;  // another specimen was shown since: of no more use
+  const Specimen* s = currentSpecimen(document_, selection_);
+  if (s == nullptr || s->mesh != mesh) {
+    preparing_ = {};
+    return;
+  }
+  if (!prepared) {
+    preparing_ = {};
+    meshInfo_.setText(tr("%1: the view could not be prepared: %2").arg(QString::fromStdString(s->id), error));
+    return;
+  }
+  const bool fit = preparing_.fitCamera;
+  preparing_ = {};
+  preparedAhead_ = prepared;
+  show(fit);
+  if (!fit) refitUntouched();  // a standard view chosen meanwhile, on the surface now there
 }
 
 const SpecimenView::ShownSurface* SpecimenView::currentShownSurface() const {
@@ -126,6 +196,10 @@ void SpecimenView::refitUntouched() {
 void SpecimenView::fitCamera() {
   cameraTouched_ = false;
   standardView_.reset();
+  if (preparing()) {  // nothing to fit yet: fitted when the surface comes
+    preparing_.fitCamera = true;
+    return;
+  }
   const Specimen* s = currentSpecimen(document_, selection_);
   if (s == nullptr || !s->mesh || s->mesh->vertices.empty()) {
     scene_.view().resetCamera();
@@ -161,6 +235,7 @@ void SpecimenView::fitCamera() {
 void SpecimenView::setStandardView(viz::StandardView view) {
   cameraTouched_ = false;
   standardView_ = view;
+  preparing_.fitCamera = false;  // the surface, when it comes, takes this view
   scene_.view().setStandardView(view);
 }
 

@@ -22,6 +22,8 @@ namespace ms::gui {
 class AnnotationSelection;
 class ProjectDocument;
 class SceneWidget;
+struct PreparedForView;
+struct Specimen;
 
 class SpecimenView : public QObject {
   Q_OBJECT
@@ -29,8 +31,15 @@ public:
   SpecimenView(ProjectDocument& document, AnnotationSelection& selection, SceneWidget& scene, QTextBrowser& report,
                QLabel& meshInfo, QObject* parent = nullptr);
 
-  // Rebuilds the scene for the current specimen; fitCamera: the canonical lateral view.
+  // Rebuilds the scene for the current specimen; fitCamera: the canonical lateral view. A surface
+  // of preparationAheadMinimum() triangles or more that its read job did not prepare is prepared
+  // on a worker thread (normals, VTK arrays, pick tree, stand-in): the view stays empty, the status
+  // line says so, and the surface comes when ready, if its specimen is still the current one.
   void show(bool fitCamera = true);
+  // True while the current specimen's surface is being prepared on a worker thread.
+  bool preparing() const { return preparing_.mesh != nullptr; }
+  int preparationAheadMinimum() const { return preparationAheadMinimum_; }
+  void setPreparationAheadMinimum(int triangles) { preparationAheadMinimum_ = triangles; }
   // Only the check report (landmark, id and group edits, a finished topology check).
   void showReport();
   // A surface that is not (yet) in the list, e.g. a prepared one, with its report.
@@ -71,6 +80,13 @@ private:
   void applyColorBy(viz::SceneView::SurfaceId surface, const std::vector<ScalarField>& fields);
   // The last fit again (canonical or standard view) unless the user has turned or zoomed since.
   void refitUntouched();
+  // The specimen's surface into the view from what was prepared for it (by its read job or by
+  // prepareAhead), else prepared here.
+  viz::SceneView::SurfaceId addSurface(const Specimen& specimen);
+  // True when the surface waits for (or now starts) its preparation on a worker thread.
+  bool preparesAhead(const Specimen& specimen);
+  void preparationDone(const std::shared_ptr<const TriangleMesh>& mesh, const std::shared_ptr<PreparedForView>& prepared,
+                       const QString& error);
 
   ProjectDocument& document_;
   AnnotationSelection& selection_;
@@ -82,6 +98,14 @@ private:
   std::optional<viz::StandardView> standardView_;  // the last fit was this standard view
   std::string colorBy_;
   ShownSurface shown_;
+  // A preparation under way for the current specimen's mesh (null: none), and what it made.
+  struct Preparing {
+    std::shared_ptr<const TriangleMesh> mesh;
+    bool fitCamera = false;
+  };
+  Preparing preparing_;
+  std::shared_ptr<PreparedForView> preparedAhead_;
+  int preparationAheadMinimum_ = 200000;  // below: about 90 ms with the pick tree, on the window's thread
 };
 
 }  // namespace ms::gui

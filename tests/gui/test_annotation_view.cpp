@@ -188,7 +188,8 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
       for (int x = 75; x < 125; ++x) sum += image.at(x, y)[0] + image.at(x, y)[1] + image.at(x, y)[2];
     return sum / (3 * 50 * 50);
   };
-  window->specimenView().show(/*fitCamera=*/true);
+  window->specimenView().show(/*fitCamera=*/true);  // prepared on a worker thread (below)
+  ASSERT_TRUE(waitFor([&] { return window->scene().view().surfaceCount() > 0; }, 60000));
   const double solid = meanBrightness();
   QElapsedTimer clock;
   clock.start();
@@ -200,12 +201,37 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
   const double edgesOff = clock.nsecsElapsed() * 1e-9;
   EXPECT_NEAR(meanBrightness(), solid, 1.0);
   EXPECT_EQ(window->scene().view().surfaceCount(), 1);
-  clock.restart();
-  window->specimenView().show(/*fitCamera=*/false);  // what turning edges off did before: the surface anew
+  // The surface shown anew (as when the user comes back to this specimen): prepared on a worker
+  // thread, the window meanwhile answering; its first pick finds the pick tree made there.
+  double shownAgainGap = 0.0;
+  {
+    QElapsedTimer beat;
+    QTimer heartbeat;
+    heartbeat.setInterval(10);
+    QObject::connect(&heartbeat, &QTimer::timeout, [&] {
+      shownAgainGap = std::max(shownAgainGap, beat.nsecsElapsed() * 1e-6);
+      beat.restart();
+    });
+    clock.restart();
+    beat.start();
+    heartbeat.start();
+    window->specimenView().show(/*fitCamera=*/false);
+    EXPECT_TRUE(window->specimenView().preparing());
+    EXPECT_EQ(window->scene().view().surfaceCount(), 0) << "nothing drawn until the preparation ends";
+    ASSERT_TRUE(waitFor([&] { return window->scene().view().lastDrawnSurfaceTriangles() == 1310720u; }, 60000))
+        << "shown and drawn";
+    QElapsedTimer after;  // a few more beats: the gap of the frame that drew it ends with the next one
+    after.start();
+    while (after.elapsed() < 50) QApplication::processEvents(QEventLoop::AllEvents, 5);
+    heartbeat.stop();
+  }
   const double rebuilt = clock.nsecsElapsed() * 1e-9;
-  clock.restart();  // shown anew on the GUI thread: its first pick builds the pick tree there
-  ASSERT_TRUE(window->scene().view().pick(window->scene().width() / 2.0, window->scene().height() / 2.0));
-  const double firstPickUnprepared = clock.nsecsElapsed() * 1e-9;
+  EXPECT_FALSE(window->specimenView().preparing());
+  clock.restart();
+  const auto again = window->scene().view().pick(window->scene().width() / 2.0, window->scene().height() / 2.0);
+  const double firstPickAgain = clock.nsecsElapsed() * 1e-9;
+  ASSERT_TRUE(again);
+  EXPECT_LT((ms::evaluateSurfacePoint(*window->specimens().specimen(0).mesh, again->point) - again->position).norm(), 1e-9);
   // A camera drag across the view: every frame of it draws the surface's stand-in (the first one
   // builds it), the release draws it whole again.
   ms::gui::SceneWidget& scene = window->scene();
@@ -231,13 +257,74 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
               "gap %.0f ms, first pick %.1f ms; alone: read %.2f s, topology check %.2f s, add + upload + first render %.2f s\n",
               runs, median(shown), median(readInWindow), median(applyInWindow), median(checked), median(gaps),
               1e3 * median(firstPicks), median(reading), median(checking), median(uploading));
-  std::printf("[ timing ] edges on %.0f ms, off %.0f ms (in place); the surface shown anew %.0f ms, its first pick "
-              "(the tree built on the GUI thread) %.0f ms\n",
-              1e3 * edgesOn, 1e3 * edgesOff, 1e3 * rebuilt, 1e3 * firstPickUnprepared);
+  std::printf("[ timing ] edges on %.0f ms, off %.0f ms (in place); the surface shown anew (prepared on a worker "
+              "thread) %.0f ms, largest event-loop gap meanwhile %.0f ms, its first pick %.1f ms\n",
+              1e3 * edgesOn, 1e3 * edgesOff, 1e3 * rebuilt, shownAgainGap, 1e3 * firstPickAgain);
   std::printf("[ timing ] camera drag: first frame (stand-in built) %.0f ms, then median %.0f ms per frame; release "
               "(whole) %.0f ms\n",
               1e3 * firstDragFrame, 1e3 * median(dragFrames), 1e3 * releaseFrame);
   saveScreenshot(*window, "open_level8.png");
+}
+
+// A large specimen that its read job did not prepare (the second one opened, or any one shown
+// again) is prepared on a worker thread: the view is empty until it comes, it comes fitted and
+// pickable, and one that comes after the user moved on to another specimen is not shown.
+TEST(AnnotationWindow, ALargeSpecimenShownAgainIsPreparedOffTheWindowThread) {
+  REQUIRE_DISPLAY();
+  const fs::path folder = scratch("prepare_ahead");
+  application(folder / "home");
+  ms::writePly(folder / "large.ply", ms::makeIcosphere(5));  // 20,480 triangles
+  ms::TriangleMesh small = ms::makeIcosphere(3);               // 1,280 triangles, away from the origin
+  for (ms::Vec3& v : small.vertices) v = 3.0 * v + ms::Vec3(40.0, 0.0, 0.0);
+  ms::writePly(folder / "small.ply", small);
+  MainWindow window(true);
+  window.resize(1000, 700);
+  window.show();
+  ASSERT_TRUE(waitFor([&] { return window.scene().view().isAttached(); }));
+  ms::gui::SpecimenView& specimenView = window.specimenView();
+  specimenView.setPreparationAheadMinimum(10000);
+  window.openFiles({QString::fromStdString((folder / "large.ply").string()), QString::fromStdString((folder / "small.ply").string())});
+  ASSERT_TRUE(waitFor([&] { return window.specimens().count() == 2 && window.scene().view().surfaceCount() > 0; }));
+  ASSERT_TRUE(waitFor([&] { return !window.tasks().busy(); }));
+  const auto shownTriangles = [&]() -> std::size_t {
+    ms::viz::SceneView& view = window.scene().view();
+    if (view.surfaceCount() == 0) return 0;
+    view.renderImage(64, 48);
+    return view.lastDrawnSurfaceTriangles();
+  };
+  EXPECT_FALSE(specimenView.preparing()) << "the first specimen came prepared by its read job";
+  EXPECT_EQ(shownTriangles(), 20480u);
+
+  window.selectRow(1);  // small: prepared on the window's thread, at once
+  EXPECT_FALSE(specimenView.preparing());
+  EXPECT_EQ(shownTriangles(), 1280u);
+
+  window.selectRow(0);  // large again: its read job's preparation was taken by its first show
+  EXPECT_TRUE(specimenView.preparing());
+  EXPECT_EQ(window.scene().view().surfaceCount(), 0) << "the small specimen went at once";
+  ASSERT_TRUE(waitFor([&] { return shownTriangles() > 0; }));
+  EXPECT_FALSE(specimenView.preparing());
+  EXPECT_EQ(shownTriangles(), 20480u);
+  // Fitted when it came: the view's middle is on the unit sphere, and the pick there lies on the
+  // picked triangle.
+  const auto hit = window.scene().view().pick(window.scene().width() / 2.0, window.scene().height() / 2.0);
+  ASSERT_TRUE(hit) << "the surface came fitted into the view";
+  const ms::TriangleMesh& large = *window.specimens().specimen(0).mesh;
+  EXPECT_LT((ms::evaluateSurfacePoint(large, hit->point) - hit->position).norm(), 1e-9);
+  EXPECT_NEAR(hit->position.norm(), 1.0, 0.01);
+
+  // Moved on while the large one is prepared: it never replaces the small one.
+  window.selectRow(1);
+  window.selectRow(0);
+  ASSERT_TRUE(specimenView.preparing());
+  window.selectRow(1);
+  EXPECT_FALSE(specimenView.preparing());
+  QElapsedTimer settle;
+  settle.start();
+  while (settle.elapsed() < 1000) QApplication::processEvents(QEventLoop::AllEvents, 20);
+  EXPECT_EQ(shownTriangles(), 1280u) << "the late preparation was dropped";
+  EXPECT_EQ(window.scene().view().surfaceCount(), 1);
+  fs::remove_all(folder);
 }
 
 }  // namespace
