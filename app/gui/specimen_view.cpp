@@ -1,5 +1,7 @@
 #include "app/gui/specimen_view.h"
 
+#include <algorithm>
+
 #include <QEvent>
 #include <QFutureWatcher>
 #include <QLabel>
@@ -71,6 +73,7 @@ void dropPreparedSurfaces(const SpecimenModel& specimens) {
 
 void SpecimenView::show(bool fitCamera) {
   viz::SceneView& view = scene_.view();
+  keepShownSurface();
   view.clear();
   shown_ = {};
   const Specimen* s = currentSpecimen(document_, selection_);
@@ -84,6 +87,7 @@ void SpecimenView::show(bool fitCamera) {
       dropPreparedSurfaces(document_.specimens());
       meshInfo_.setText(tr("%1: preparing the view of %2 triangles\u2026")
                             .arg(QString::fromStdString(s->id), QLocale().toString(s->mesh->triangleCount())));
+      trimKeptSurfaces();
       scene_.refresh();  // the former specimen's surface goes now, not when this one comes
       emit shown(selection_.specimen());
       return;
@@ -103,6 +107,7 @@ void SpecimenView::show(bool fitCamera) {
   dropPreparedSurfaces(document_.specimens());
   preparedAhead_.reset();
   preparing_ = {};
+  trimKeptSurfaces();
   emit sceneRebuilt();  // the landmarks go on top and render
   emit shown(s != nullptr ? selection_.specimen() : -1);
 }
@@ -111,6 +116,8 @@ viz::SceneView::SurfaceId SpecimenView::addSurface(const Specimen& specimen) {
   viz::SceneView& view = scene_.view();
   if (auto surface = takeIfFor(specimen.preparedForView.get(), specimen.mesh)) return view.addSurface(std::move(*surface), surfaceStyle());
   if (auto surface = takeIfFor(preparedAhead_.get(), specimen.mesh)) return view.addSurface(std::move(*surface), surfaceStyle());
+  for (const auto& kept : kept_)
+    if (auto surface = takeIfFor(kept.get(), specimen.mesh)) return view.addSurface(std::move(*surface), surfaceStyle());
   return view.addSurface(*specimen.mesh, surfaceStyle());
 }
 
@@ -119,7 +126,7 @@ bool SpecimenView::preparesAhead(const Specimen& specimen) {
     return prepared && prepared->surface && prepared->from.lock() == specimen.mesh;
   };
   if (specimen.mesh->triangleCount() < preparationAheadMinimum_ || preparedFor(specimen.preparedForView) ||
-      preparedFor(preparedAhead_)) {
+      preparedFor(preparedAhead_) || std::any_of(kept_.begin(), kept_.end(), preparedFor)) {
     return false;
   }
   if (preparing_.mesh == specimen.mesh) return true;  // shown again while its preparation runs: it waits
@@ -140,6 +147,20 @@ bool SpecimenView::preparesAhead(const Specimen& specimen) {
     }
   }));
   return true;
+}
+
+void SpecimenView::keepShownSurface() {
+  viz::SceneView& view = scene_.view();
+  if (!shown_.mesh || !view.hasSurface(shown_.id) || shown_.mesh->triangleCount() < preparationAheadMinimum_) return;
+  kept_.insert(kept_.begin(), std::make_shared<PreparedForView>(PreparedForView{shown_.mesh, view.takeSurface(shown_.id)}));
+}
+
+void SpecimenView::trimKeptSurfaces() {
+  // Taken ones and those of meshes no specimen holds any more go; of the rest, the last shown stays.
+  kept_.erase(std::remove_if(kept_.begin(), kept_.end(),
+                             [](const auto& kept) { return !kept->surface || kept->from.expired(); }),
+              kept_.end());
+  if (kept_.size() > 1) kept_.resize(1);
 }
 
 void SpecimenView::preparationDone(const std::shared_ptr<const TriangleMesh>& mesh,

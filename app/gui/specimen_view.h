@@ -85,6 +85,9 @@ private:
   viz::SceneView::SurfaceId addSurface(const Specimen& specimen);
   // True when the surface waits for (or now starts) its preparation on a worker thread.
   bool preparesAhead(const Specimen& specimen);
+  // The shown surface into kept_ (before the view is cleared), and kept_ back to at most the last.
+  void keepShownSurface();
+  void trimKeptSurfaces();
   void preparationDone(const std::shared_ptr<const TriangleMesh>& mesh, const std::shared_ptr<PreparedForView>& prepared,
                        const QString& error);
 
@@ -105,6 +108,9 @@ private:
   };
   Preparing preparing_;
   std::shared_ptr<PreparedForView> preparedAhead_;
+  // The large surface shown last, taken out of the view with its pick tree and stand-in, so that
+  // coming back to its specimen costs only the upload and the frame (at most one is kept).
+  std::vector<std::shared_ptr<PreparedForView>> kept_;
   int preparationAheadMinimum_ = 200000;  // below: about 90 ms with the pick tree, on the window's thread
 };
 

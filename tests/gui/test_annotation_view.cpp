@@ -201,37 +201,52 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
   const double edgesOff = clock.nsecsElapsed() * 1e-9;
   EXPECT_NEAR(meanBrightness(), solid, 1.0);
   EXPECT_EQ(window->scene().view().surfaceCount(), 1);
-  // The surface shown anew (as when the user comes back to this specimen): prepared on a worker
-  // thread, the window meanwhile answering; its first pick finds the pick tree made there.
-  double shownAgainGap = 0.0;
-  {
-    QElapsedTimer beat;
+  // The surface shown anew: the largest event-loop gap (a 10 ms heartbeat) from the show until a
+  // frame has drawn the whole surface, and that time.
+  const auto showAnew = [&](bool expectPreparing, double& gap, double& seconds) {
+    gap = 0.0;
+    QElapsedTimer beat, since;
     QTimer heartbeat;
     heartbeat.setInterval(10);
     QObject::connect(&heartbeat, &QTimer::timeout, [&] {
-      shownAgainGap = std::max(shownAgainGap, beat.nsecsElapsed() * 1e-6);
+      gap = std::max(gap, beat.nsecsElapsed() * 1e-6);
       beat.restart();
     });
-    clock.restart();
+    since.start();
     beat.start();
     heartbeat.start();
     window->specimenView().show(/*fitCamera=*/false);
-    EXPECT_TRUE(window->specimenView().preparing());
-    EXPECT_EQ(window->scene().view().surfaceCount(), 0) << "nothing drawn until the preparation ends";
+    EXPECT_EQ(window->specimenView().preparing(), expectPreparing);
+    if (expectPreparing) {
+      EXPECT_EQ(window->scene().view().surfaceCount(), 0) << "nothing drawn until the preparation ends";
+    }
     ASSERT_TRUE(waitFor([&] { return window->scene().view().lastDrawnSurfaceTriangles() == 1310720u; }, 60000))
         << "shown and drawn";
+    seconds = since.nsecsElapsed() * 1e-9;
     QElapsedTimer after;  // a few more beats: the gap of the frame that drew it ends with the next one
     after.start();
     while (after.elapsed() < 50) QApplication::processEvents(QEventLoop::AllEvents, 5);
     heartbeat.stop();
-  }
-  const double rebuilt = clock.nsecsElapsed() * 1e-9;
-  EXPECT_FALSE(window->specimenView().preparing());
+    EXPECT_FALSE(window->specimenView().preparing());
+  };
+  // Nothing kept (the view cleared behind the window's back, as a second large specimen of a
+  // project is): prepared on a worker thread, the window answering meanwhile; its first pick finds
+  // the pick tree made there.
+  window->scene().view().clear();
+  double rebuilt = 0.0, shownAgainGap = 0.0;
+  showAnew(/*expectPreparing=*/true, shownAgainGap, rebuilt);
   clock.restart();
   const auto again = window->scene().view().pick(window->scene().width() / 2.0, window->scene().height() / 2.0);
   const double firstPickAgain = clock.nsecsElapsed() * 1e-9;
   ASSERT_TRUE(again);
   EXPECT_LT((ms::evaluateSurfacePoint(*window->specimens().specimen(0).mesh, again->point) - again->position).norm(), 1e-9);
+  // Shown anew once more (as on coming back to this specimen): the surface shown last was kept
+  // with its pick tree and stand-in, so only the upload and the frame remain.
+  double returned = 0.0, returnedGap = 0.0;
+  showAnew(/*expectPreparing=*/false, returnedGap, returned);
+  clock.restart();
+  ASSERT_TRUE(window->scene().view().pick(window->scene().width() / 2.0, window->scene().height() / 2.0));
+  const double firstPickReturned = clock.nsecsElapsed() * 1e-9;
   // A camera drag across the view: every frame of it draws the surface's stand-in (the first one
   // builds it), the release draws it whole again.
   ms::gui::SceneWidget& scene = window->scene();
@@ -258,23 +273,29 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
               runs, median(shown), median(readInWindow), median(applyInWindow), median(checked), median(gaps),
               1e3 * median(firstPicks), median(reading), median(checking), median(uploading));
   std::printf("[ timing ] edges on %.0f ms, off %.0f ms (in place); the surface shown anew (prepared on a worker "
-              "thread) %.0f ms, largest event-loop gap meanwhile %.0f ms, its first pick %.1f ms\n",
-              1e3 * edgesOn, 1e3 * edgesOff, 1e3 * rebuilt, shownAgainGap, 1e3 * firstPickAgain);
+              "thread) %.0f ms, largest event-loop gap meanwhile %.0f ms, its first pick %.1f ms; shown anew from the "
+              "kept surface %.0f ms, largest gap %.0f ms, first pick %.1f ms\n",
+              1e3 * edgesOn, 1e3 * edgesOff, 1e3 * rebuilt, shownAgainGap, 1e3 * firstPickAgain, 1e3 * returned,
+              returnedGap, 1e3 * firstPickReturned);
   std::printf("[ timing ] camera drag: first frame (stand-in built) %.0f ms, then median %.0f ms per frame; release "
               "(whole) %.0f ms\n",
               1e3 * firstDragFrame, 1e3 * median(dragFrames), 1e3 * releaseFrame);
   saveScreenshot(*window, "open_level8.png");
 }
 
-// A large specimen that its read job did not prepare (the second one opened, or any one shown
-// again) is prepared on a worker thread: the view is empty until it comes, it comes fitted and
-// pickable, and one that comes after the user moved on to another specimen is not shown.
+// A large specimen that its read job did not prepare (the second one opened, or one shown again
+// after another large one) is prepared on a worker thread: the view is empty until it comes, it
+// comes fitted and pickable, and one that comes after the user moved on is not shown. The large
+// surface shown last is kept: coming back to its specimen needs no preparation.
 TEST(AnnotationWindow, ALargeSpecimenShownAgainIsPreparedOffTheWindowThread) {
   REQUIRE_DISPLAY();
   const fs::path folder = scratch("prepare_ahead");
   application(folder / "home");
-  ms::writePly(folder / "large.ply", ms::makeIcosphere(5));  // 20,480 triangles
-  ms::TriangleMesh small = ms::makeIcosphere(3);               // 1,280 triangles, away from the origin
+  ms::writePly(folder / "unit.ply", ms::makeIcosphere(5));  // 20,480 triangles, radius 1
+  ms::TriangleMesh twice = ms::makeIcosphere(5);           // the same, radius 2
+  for (ms::Vec3& v : twice.vertices) v *= 2.0;
+  ms::writePly(folder / "twice.ply", twice);
+  ms::TriangleMesh small = ms::makeIcosphere(3);  // 1,280 triangles, away from the origin
   for (ms::Vec3& v : small.vertices) v = 3.0 * v + ms::Vec3(40.0, 0.0, 0.0);
   ms::writePly(folder / "small.ply", small);
   MainWindow window(true);
@@ -283,9 +304,17 @@ TEST(AnnotationWindow, ALargeSpecimenShownAgainIsPreparedOffTheWindowThread) {
   ASSERT_TRUE(waitFor([&] { return window.scene().view().isAttached(); }));
   ms::gui::SpecimenView& specimenView = window.specimenView();
   specimenView.setPreparationAheadMinimum(10000);
-  window.openFiles({QString::fromStdString((folder / "large.ply").string()), QString::fromStdString((folder / "small.ply").string())});
-  ASSERT_TRUE(waitFor([&] { return window.specimens().count() == 2 && window.scene().view().surfaceCount() > 0; }));
+  window.openFiles({QString::fromStdString((folder / "unit.ply").string()), QString::fromStdString((folder / "small.ply").string()),
+                    QString::fromStdString((folder / "twice.ply").string())});
+  ASSERT_TRUE(waitFor([&] { return window.specimens().count() == 3 && window.scene().view().surfaceCount() > 0; }));
   ASSERT_TRUE(waitFor([&] { return !window.tasks().busy(); }));
+  // The radius under the view's middle (0: nothing there), from a pick that lies on its triangle.
+  const auto radiusInTheMiddle = [&](int row) {
+    const auto hit = window.scene().view().pick(window.scene().width() / 2.0, window.scene().height() / 2.0);
+    if (!hit) return 0.0;
+    EXPECT_LT((ms::evaluateSurfacePoint(*window.specimens().specimen(row).mesh, hit->point) - hit->position).norm(), 1e-9);
+    return hit->position.norm();
+  };
   const auto shownTriangles = [&]() -> std::size_t {
     ms::viz::SceneView& view = window.scene().view();
     if (view.surfaceCount() == 0) return 0;
@@ -293,27 +322,29 @@ TEST(AnnotationWindow, ALargeSpecimenShownAgainIsPreparedOffTheWindowThread) {
     return view.lastDrawnSurfaceTriangles();
   };
   EXPECT_FALSE(specimenView.preparing()) << "the first specimen came prepared by its read job";
-  EXPECT_EQ(shownTriangles(), 20480u);
+  EXPECT_NEAR(radiusInTheMiddle(0), 1.0, 0.01);
 
   window.selectRow(1);  // small: prepared on the window's thread, at once
   EXPECT_FALSE(specimenView.preparing());
   EXPECT_EQ(shownTriangles(), 1280u);
 
-  window.selectRow(0);  // large again: its read job's preparation was taken by its first show
+  window.selectRow(2);  // large, never prepared
   EXPECT_TRUE(specimenView.preparing());
   EXPECT_EQ(window.scene().view().surfaceCount(), 0) << "the small specimen went at once";
   ASSERT_TRUE(waitFor([&] { return shownTriangles() > 0; }));
   EXPECT_FALSE(specimenView.preparing());
   EXPECT_EQ(shownTriangles(), 20480u);
-  // Fitted when it came: the view's middle is on the unit sphere, and the pick there lies on the
-  // picked triangle.
-  const auto hit = window.scene().view().pick(window.scene().width() / 2.0, window.scene().height() / 2.0);
-  ASSERT_TRUE(hit) << "the surface came fitted into the view";
-  const ms::TriangleMesh& large = *window.specimens().specimen(0).mesh;
-  EXPECT_LT((ms::evaluateSurfacePoint(large, hit->point) - hit->position).norm(), 1e-9);
-  EXPECT_NEAR(hit->position.norm(), 1.0, 0.01);
+  EXPECT_NEAR(radiusInTheMiddle(2), 2.0, 0.02) << "it came fitted into the view";
 
-  // Moved on while the large one is prepared: it never replaces the small one.
+  window.selectRow(0);  // the first one, kept since it was shown: no preparation
+  EXPECT_FALSE(specimenView.preparing());
+  EXPECT_NEAR(radiusInTheMiddle(0), 1.0, 0.01);
+  window.selectRow(2);  // and back: kept too
+  EXPECT_FALSE(specimenView.preparing());
+  EXPECT_NEAR(radiusInTheMiddle(2), 2.0, 0.02);
+
+  // Moved on while one is prepared (only the last large surface shown, radius 2, is kept): it
+  // never replaces the specimen selected since.
   window.selectRow(1);
   window.selectRow(0);
   ASSERT_TRUE(specimenView.preparing());
@@ -326,5 +357,4 @@ TEST(AnnotationWindow, ALargeSpecimenShownAgainIsPreparedOffTheWindowThread) {
   EXPECT_EQ(window.scene().view().surfaceCount(), 1);
   fs::remove_all(folder);
 }
-
 }  // namespace

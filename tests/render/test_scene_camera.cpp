@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -330,6 +331,56 @@ TEST(SceneInteraction, APreparedSurfaceIsDrawnPickedAndStoodInForAsTheMeshAddedT
   empty.addSurface(ms::viz::PreparedSurface(points));
   EXPECT_EQ(empty.surfaceCount(), 1);
   EXPECT_FALSE(empty.pick(32, 24));
+}
+
+// A surface taken out of a view (to come back to later without preparing it anew) is drawn and
+// picked, in that view again or in another, as it was, with its colouring.
+TEST(SceneInteraction, ATakenSurfaceIsDrawnAndPickedAgainAsBefore) {
+  REQUIRE_DISPLAY();
+  ms::TriangleMesh mesh = ms::makeIcosphere(5);
+  for (Vec3& v : mesh.vertices) v = v.cwiseProduct(Vec3(1.3, 0.8, 1.0));
+  ms::viz::ScalarColoring coloring;
+  coloring.name = "height";
+  coloring.showScalarBar = false;
+  for (const Vec3& v : mesh.vertices) coloring.values.push_back(v.z());
+  SceneView first, second;
+  for (SceneView* view : {&first, &second}) view->setViewportSize(320, 240);
+  const auto id = first.addSurface(mesh);
+  first.setScalars(id, coloring);
+  first.setCameraFitting(Vec3(0.3, -1.0, 0.4), Vec3(0, 0, 1));
+  const RgbImage before = first.renderImage(320, 240);
+  std::vector<std::optional<SceneView::SurfacePick>> picks;
+  for (int y = 10; y < 240; y += 20)
+    for (int x = 10; x < 320; x += 20) picks.push_back(first.pick(x, y));
+
+  ms::viz::PreparedSurface taken = first.takeSurface(id);
+  EXPECT_FALSE(taken.empty());
+  EXPECT_FALSE(first.hasSurface(id));
+  EXPECT_EQ(first.surfaceCount(), 0);
+  EXPECT_THROW(first.takeSurface(id), ms::InvalidInputError);
+  EXPECT_FALSE(first.pick(160, 120)) << "nothing left to pick";
+
+  const auto secondId = second.addSurface(std::move(taken));
+  EXPECT_TRUE(taken.empty());
+  second.setCameraFitting(Vec3(0.3, -1.0, 0.4), Vec3(0, 0, 1));
+  EXPECT_EQ(ms::test::compareImages(second.renderImage(320, 240), before, 0).maxDifference, 0) << "colours kept";
+  std::size_t k = 0, hits = 0;
+  for (int y = 10; y < 240; y += 20) {
+    for (int x = 10; x < 320; x += 20, ++k) {
+      const auto again = second.pick(x, y);
+      ASSERT_EQ(again.has_value(), picks[k].has_value()) << x << ", " << y;
+      if (!again) continue;
+      ++hits;
+      EXPECT_EQ(again->surface, secondId);
+      EXPECT_EQ(again->point.triangle, picks[k]->point.triangle);
+      EXPECT_EQ(again->point.barycentric, picks[k]->point.barycentric);
+    }
+  }
+  EXPECT_GT(hits, 20u);
+
+  // Back into the view it came from (what the annotation window does on returning to a specimen).
+  first.addSurface(second.takeSurface(secondId));
+  EXPECT_EQ(ms::test::compareImages(first.renderImage(320, 240), before, 0).maxDifference, 0);
 }
 
 TEST(SceneInteraction, ALargeSurfaceIsDrawnAsItsStandInWhileTheCameraMovesAndWholeAfter) {

@@ -294,6 +294,17 @@ void SceneView::removeSurface(SurfaceId id) {
   ++impl_->content.scalarBarVersion;
 }
 
+PreparedSurface SceneView::takeSurface(SurfaceId id) {
+  detail::SurfaceLayer& layer = impl_->surface(id);  // throws for an unknown id
+  PreparedSurface taken;
+  taken.layer_ = std::make_unique<detail::SurfaceLayer>(std::move(layer));  // the wrapped vectors keep their storage
+  impl_->content.surfaces.erase(id);
+  ++impl_->content.scalarBarVersion;
+  return taken;
+}
+
+bool SceneView::hasSurface(SurfaceId id) const { return impl_->content.surfaces.count(id) > 0; }
+
 void SceneView::clear() {
   impl_->content.surfaces.clear();
   impl_->content.lines.clear();

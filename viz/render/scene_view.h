@@ -162,6 +162,7 @@ public:
 
 private:
   friend class SceneView;
+  PreparedSurface() = default;
   std::unique_ptr<detail::SurfaceLayer> layer_;
 };
 
@@ -220,6 +221,11 @@ public:
   void setStyle(SurfaceId surface, const SurfaceStyle& style);
   void setVisible(SurfaceId surface, bool visible);
   void removeSurface(SurfaceId surface);
+  // The surface out of the view with all it holds (normals, VTK arrays, colouring, the pick tree
+  // and stand-in once built), to be added again later without preparing it anew; throws
+  // InvalidInputError for an unknown id.
+  PreparedSurface takeSurface(SurfaceId surface);
+  bool hasSurface(SurfaceId surface) const;
   void clear();  // surfaces and landmarks
   int surfaceCount() const;
   void setLandmarks(const std::vector<Landmark>& landmarks, const LandmarkStyle& style = {});
