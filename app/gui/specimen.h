@@ -14,9 +14,10 @@
 
 namespace ms::gui {
 
-// A surface made ready for the view on the loading thread, so that showing a large mesh the first
-// time leaves the window's thread only the upload and the frame. Taken by that first show; of no
-// use once `from` is no longer the specimen's mesh.
+// A surface made ready for the view away from its show (by the loading job, a worker thread, or
+// kept from an earlier show), so that showing a large mesh leaves the window's thread only the
+// upload and the frame. Taken by the show that uses it; of no use once `from` is no longer the
+// specimen's mesh.
 struct PreparedForView {
   std::weak_ptr<const TriangleMesh> from;
   std::optional<viz::PreparedSurface> surface;

@@ -48,9 +48,13 @@ const Specimen* currentSpecimen(const ProjectDocument& document, const Annotatio
   return row >= 0 && row < document.specimens().count() ? &document.specimens().specimen(row) : nullptr;
 }
 
+bool holdsSurfaceFor(const PreparedForView* prepared, const std::shared_ptr<const TriangleMesh>& mesh) {
+  return prepared != nullptr && prepared->surface && prepared->from.lock() == mesh;
+}
+
 // The prepared surface for `mesh` out of `prepared` (left empty), if it holds one.
 std::optional<viz::PreparedSurface> takeIfFor(PreparedForView* prepared, const std::shared_ptr<const TriangleMesh>& mesh) {
-  if (prepared == nullptr || !prepared->surface || prepared->from.lock() != mesh) return std::nullopt;
+  if (!holdsSurfaceFor(prepared, mesh)) return std::nullopt;
   std::optional<viz::PreparedSurface> surface = std::move(prepared->surface);
   prepared->surface.reset();
   return surface;
@@ -87,6 +91,7 @@ void SpecimenView::show(bool fitCamera) {
       dropPreparedSurfaces(document_.specimens());
       meshInfo_.setText(tr("%1: preparing the view of %2 triangles\u2026")
                             .arg(QString::fromStdString(s->id), QLocale().toString(s->mesh->triangleCount())));
+      view.setMessage(tr("Preparing the view of %1\u2026").arg(QString::fromStdString(s->id)).toStdString());
       trimKeptSurfaces();
       scene_.refresh();  // the former specimen's surface goes now, not when this one comes
       emit shown(selection_.specimen());
@@ -123,7 +128,7 @@ viz::SceneView::SurfaceId SpecimenView::addSurface(const Specimen& specimen) {
 
 bool SpecimenView::preparesAhead(const Specimen& specimen) {
   const auto preparedFor = [&](const std::shared_ptr<PreparedForView>& prepared) {
-    return prepared && prepared->surface && prepared->from.lock() == specimen.mesh;
+    return holdsSurfaceFor(prepared.get(), specimen.mesh);
   };
   if (specimen.mesh->triangleCount() < preparationAheadMinimum_ || preparedFor(specimen.preparedForView) ||
       preparedFor(preparedAhead_) || std::any_of(kept_.begin(), kept_.end(), preparedFor)) {
@@ -173,7 +178,10 @@ void SpecimenView::preparationDone(const std::shared_ptr<const TriangleMesh>& me
   }
   if (!prepared) {
     preparing_ = {};
-    meshInfo_.setText(tr("%1: the view could not be prepared: %2").arg(QString::fromStdString(s->id), error));
+    const QString message = tr("%1: the view could not be prepared: %2").arg(QString::fromStdString(s->id), error);
+    meshInfo_.setText(message);
+    scene_.view().setMessage(message.toStdString());
+    scene_.refresh();
     return;
   }
   const bool fit = preparing_.fitCamera;

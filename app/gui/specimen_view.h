@@ -80,8 +80,8 @@ private:
   void applyColorBy(viz::SceneView::SurfaceId surface, const std::vector<ScalarField>& fields);
   // The last fit again (canonical or standard view) unless the user has turned or zoomed since.
   void refitUntouched();
-  // The specimen's surface into the view from what was prepared for it (by its read job or by
-  // prepareAhead), else prepared here.
+  // The specimen's surface into the view from what was prepared for it (by its read job, by
+  // preparesAhead, or kept when it was last shown), else prepared here.
   viz::SceneView::SurfaceId addSurface(const Specimen& specimen);
   // True when the surface waits for (or now starts) its preparation on a worker thread.
   bool preparesAhead(const Specimen& specimen);

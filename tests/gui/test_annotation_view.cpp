@@ -219,6 +219,7 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
     EXPECT_EQ(window->specimenView().preparing(), expectPreparing);
     if (expectPreparing) {
       EXPECT_EQ(window->scene().view().surfaceCount(), 0) << "nothing drawn until the preparation ends";
+      saveScreenshot(*window, "open_level8_preparing.png");  // what the user sees meanwhile
     }
     ASSERT_TRUE(waitFor([&] { return window->scene().view().lastDrawnSurfaceTriangles() == 1310720u; }, 60000))
         << "shown and drawn";
@@ -229,9 +230,9 @@ TEST(AnnotationWindow, ReportsTheOpenTimeOfAMillionTriangleMesh) {
     heartbeat.stop();
     EXPECT_FALSE(window->specimenView().preparing());
   };
-  // Nothing kept (the view cleared behind the window's back, as a second large specimen of a
-  // project is): prepared on a worker thread, the window answering meanwhile; its first pick finds
-  // the pick tree made there.
+  // Nothing prepared or kept for it (here: the view cleared behind the window's back; for a user:
+  // a second large specimen of a project): prepared on a worker thread, the window answering
+  // meanwhile; its first pick finds the pick tree made there.
   window->scene().view().clear();
   double rebuilt = 0.0, shownAgainGap = 0.0;
   showAnew(/*expectPreparing=*/true, shownAgainGap, rebuilt);

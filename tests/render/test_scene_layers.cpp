@@ -9,6 +9,7 @@
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -292,6 +293,45 @@ TEST(SceneLayers, LabelsAtTheImageEdgeAreNotClipped) {
   EXPECT_NEAR(right, middle, 0.1 * middle);
   EXPECT_NEAR(top, middle, 0.1 * middle);
   EXPECT_EQ(edgeRight + edgeTop, 0);
+}
+
+// The view's message is a line of light text (on the dark background) in the middle of the view,
+// at any size; setting it empty or clearing the view removes it.
+TEST(SceneLayers, AMessageIsDrawnInTheMiddleOfTheViewUntilClearedOrEmptied) {
+  REQUIRE_DISPLAY();
+  ms::viz::SceneView view;
+  view.setBackground(Rgb{0.1, 0.1, 0.12});
+  // Light pixels, and how far their box's centre lies from the image's centre (in pixels).
+  const auto lightText = [&](int width, int height, double* offCentre) {
+    const RgbImage image = view.renderImage(width, height);
+    int count = 0, left = width, right = -1, bottom = height, top = -1;
+    for (int y = 0; y < height; ++y) {
+      for (int x = 0; x < width; ++x) {
+        const auto p = image.at(x, y);
+        if (p[0] + p[1] + p[2] < 3 * 160) continue;
+        ++count;
+        left = std::min(left, x), right = std::max(right, x), bottom = std::min(bottom, y), top = std::max(top, y);
+      }
+    }
+    if (offCentre != nullptr && count > 0)
+      *offCentre = std::hypot(0.5 * (left + right) - 0.5 * width, 0.5 * (bottom + top) - 0.5 * height);
+    return count;
+  };
+  EXPECT_EQ(lightText(320, 200, nullptr), 0);
+  view.setMessage("Preparing the view of A01\u2026");
+  double offSmall = 1e9, offLarge = 1e9;
+  const int small = lightText(320, 200, &offSmall);
+  const int large = lightText(1600, 1000, &offLarge);
+  EXPECT_GT(small, 50);
+  EXPECT_LT(offSmall, 6.0);
+  EXPECT_LT(offLarge, 20.0);
+  EXPECT_GT(large, 2 * small) << "its font follows the view's height";
+  view.setMessage("");
+  EXPECT_EQ(lightText(320, 200, nullptr), 0);
+  view.setMessage("Preparing");
+  ASSERT_GT(lightText(320, 200, nullptr), 0);
+  view.clear();
+  EXPECT_EQ(lightText(320, 200, nullptr), 0) << "clear() removes the message";
 }
 
 // The scalar bar title's fitted font is kept between frames: a new title, or the view at another

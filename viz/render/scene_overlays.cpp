@@ -76,6 +76,9 @@ void RendererProps::adaptToImage(const SceneContent& content, int width, int hei
     if (vtkTextMapper* text = landmarkLabel(prop)) text->GetTextProperty()->SetFontSize(labelSize);
   }
   labelOffset_ = labelSize / 2;
+  for (const auto& prop : message_.props) {
+    if (auto* text = vtkTextActor::SafeDownCast(prop)) text->GetTextProperty()->SetFontSize(std::max(14, static_cast<int>(std::lround(0.025 * height))));
+  }
   const int titleSize = std::max(13, static_cast<int>(std::lround(0.03 * height)));
   const int tickSize = tickFontSizeFor(height);
   for (const auto& prop : scalarBar_.props) {

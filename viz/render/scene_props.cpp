@@ -313,6 +313,20 @@ Rgb textColorFor(const SceneContent& content) {
   return luma > 0.5 ? Rgb{0.08, 0.08, 0.10} : Rgb{0.95, 0.95, 0.95};
 }
 
+// The view's message, centred in the viewport at any size.
+std::vector<vtkSmartPointer<vtkProp>> messageProps(const SceneContent& content) {
+  if (content.message.empty()) return {};
+  auto text = vtkSmartPointer<vtkTextActor>::New();
+  text->SetInput(content.message.c_str());
+  styleText(*text->GetTextProperty(), textColorFor(content), 16, false);
+  text->GetTextProperty()->SetJustificationToCentered();
+  text->GetTextProperty()->SetVerticalJustificationToCentered();
+  text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  text->SetPosition(0.5, 0.5);
+  text->PickableOff();
+  return {text};
+}
+
 vtkTextMapper* landmarkLabel(vtkProp* prop) {
   auto* actor = vtkActor2D::SafeDownCast(prop);
   return actor ? vtkTextMapper::SafeDownCast(actor->GetMapper()) : nullptr;
@@ -403,6 +417,7 @@ void RendererProps::sync(const SceneContent& content) {
     placeLandmarks(content);
   }
   if (scalarBar_.version != content.scalarBarVersion) replace(scalarBar_, scalarBarProps(content), content.scalarBarVersion);
+  if (message_.version != content.messageVersion) replace(message_, messageProps(content), content.messageVersion);
 }
 
 void RendererProps::placeLandmarks(const SceneContent& content) {

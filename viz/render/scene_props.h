@@ -141,6 +141,8 @@ struct SceneContent {
   unsigned landmarkVersion = 1;           // labels, states, style: the landmark props rebuilt
   unsigned landmarkPositionsVersion = 1;  // positions only: the props moved (a morph frame, a drag)
   unsigned scalarBarVersion = 1;  // which surface has a bar, its title
+  std::string message;            // a line in the middle of the view (SceneView::setMessage)
+  unsigned messageVersion = 1;
   StandInOptions standIns;
   Rgb background{0.32, 0.34, 0.43};
   std::optional<Rgb> backgroundTop;
@@ -236,6 +238,7 @@ private:
   unsigned landmarkPositionsKey_ = 0;  // content.landmarkPositionsVersion they were placed for
   void placeLandmarks(const SceneContent& content);
   Built scalarBar_;
+  Built message_;
   unsigned scalarBarKey_ = 0;  // content.scalarBarVersion it was built for
   bool lightsAdded_ = false;
   int labelOffset_ = 8;

@@ -311,6 +311,7 @@ void SceneView::clear() {
   impl_->content.arrows.clear();
   impl_->content.landmarks.clear();
   ++impl_->content.landmarkVersion;
+  if (!impl_->content.message.empty()) setMessage({});
   ++impl_->content.scalarBarVersion;
 }
 
@@ -404,8 +405,15 @@ void SceneView::setOrientationAxesVisible(bool visible) { impl_->showAxes = visi
 void SceneView::setBackground(const Rgb& bottom, const std::optional<Rgb>& top) {
   impl_->content.background = bottom;
   impl_->content.backgroundTop = top;
-  ++impl_->content.scalarBarVersion;  // the bar's text colour follows the background
+  ++impl_->content.scalarBarVersion;  // the bar's and the message's text colour follow the background
+  ++impl_->content.messageVersion;
   ++impl_->content.landmarkVersion;
+}
+
+void SceneView::setMessage(const std::string& message) {
+  if (message == impl_->content.message) return;
+  impl_->content.message = message;
+  ++impl_->content.messageVersion;
 }
 
 }  // namespace ms::viz

@@ -226,7 +226,7 @@ public:
   // InvalidInputError for an unknown id.
   PreparedSurface takeSurface(SurfaceId surface);
   bool hasSurface(SurfaceId surface) const;
-  void clear();  // surfaces and landmarks
+  void clear();  // surfaces, lines, arrows, landmarks and the message
   int surfaceCount() const;
   void setLandmarks(const std::vector<Landmark>& landmarks, const LandmarkStyle& style = {});
 
@@ -248,6 +248,9 @@ public:
   // A small X/Y/Z triad in the lower-left corner (off by default).
   void setOrientationAxesVisible(bool visible);
 
+  // A line of text in the middle of the view, in the background's text colour (e.g. while its
+  // surface is being prepared); empty: none. clear() removes it.
+  void setMessage(const std::string& message);
   // Solid background, or a vertical gradient from `bottom` to `top`.
   void setBackground(const Rgb& bottom, const std::optional<Rgb>& top = std::nullopt);
 
